@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(gfem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GFEM_BUILD_TESTS "Build the Catch2 test suite" ON)
+set(GFEM_SANITIZE "" CACHE STRING
+    "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GFEM_SANITIZE)
+  add_compile_options(-fsanitize=${GFEM_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${GFEM_SANITIZE})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(solver)
+add_subdirectory(tasks)
+add_subdirectory(scenarios)
+add_subdirectory(app)
+
+if(GFEM_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

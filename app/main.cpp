@@ -1,0 +1,108 @@
+// gfem: the command line program (`gfem run`, `gfem check`).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "app/progress.hpp"
+#include "scenarios/scenario.hpp"
+#include "tasks/run_driver.hpp"
+#include "tasks/simulation.hpp"
+#include "tasks/thread_limit.hpp"
+
+namespace {
+
+// Exit codes, documented in README.md.
+constexpr int kExitOk = 0;
+constexpr int kExitError = 1;      // I/O and other failures
+constexpr int kExitBadInput = 2;   // the scenario or the command line is wrong
+constexpr int kExitRunFailed = 3;  // the run went numerically wrong
+
+gfem::Scenario load(const std::string& file) {
+  gfem::Scenario s = gfem::load_scenario(file);
+  for (const auto& w : s.warnings) fmt::print(stderr, "{}: warning: {}\n", file, w);
+  return s;
+}
+
+int check(const std::string& file) {
+  const gfem::Scenario s = load(file);
+  double mass = 0.0;
+  for (std::size_t i = 0; i < s.model.spheres.size(); ++i) mass += s.model.nodes.mass[s.model.spheres.node[i]];
+  const auto& ts = s.time_step;
+  fmt::print("scenario: {}\n", file);
+  fmt::print("spheres: {}\nnodes: {}\nplanes: {}\nmaterials: {}\n", s.model.spheres.size(), s.model.nodes.size(),
+             s.model.planes.size(), s.model.materials.size());
+  fmt::print("total_mass_kg: {:.6g}\n", mass);
+  fmt::print("dt_s: {}\nsteps: {}\n", s.run.dt, gfem::steps_to_reach(s.run.end_time, s.run.dt));
+  fmt::print("rayleigh_step_s: {:.6g} (sphere {}; dt is {:.3g} of it)\n", ts.rayleigh_step, ts.rayleigh_sphere,
+             s.run.dt / ts.rayleigh_step);
+  if (ts.smallest_contact_time > 0.0)
+    fmt::print("contact_time_s: {:.6g} ({}; {:.0f} steps)\n", ts.smallest_contact_time, ts.contact_time_source,
+               ts.smallest_contact_time / s.run.dt);
+  else
+    fmt::print("contact_time_s: none estimated (no hooke law, and the spheres start at rest)\n");
+  fmt::print("skin_m: {}\n", s.run.skin);
+  fmt::print("memory_estimate_mb: {:.1f}\n", static_cast<double>(gfem::estimated_memory_bytes(s)) / 1048576.0);
+  return kExitOk;
+}
+
+int run(const std::string& file, const std::string& out_dir, int threads, double until) {
+  gfem::Scenario s = load(file);
+  const gfem::ThreadLimit limit(threads);
+  gfem::RunPlan plan;
+  plan.end_time = until > 0.0 ? until : s.run.end_time;
+  plan.probe_every = s.run.probe_every;
+  plan.probed_spheres = s.probed_spheres;
+  plan.output_dir = out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
+                                    : std::filesystem::path(out_dir);
+  const std::size_t particles = s.model.spheres.size();
+  gfem::Simulation sim(std::move(s.model), s.run.dt, s.run.skin);
+  gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
+  const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
+  progress.finish();
+  if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
+                           plan.output_dir->string());
+  fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "
+             "state_hash={:016x}\n",
+             r.failed ? "failed" : "done", r.steps, r.particles, gfem::ThreadLimit::active(), r.rebuilds, r.wall_s,
+             r.particle_steps_per_s, r.state_hash);
+  return r.failed ? kExitRunFailed : kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gfem: granular flows and deformable structures in one explicit finite element model"};
+  app.require_subcommand(1);
+
+  std::string file, out_dir;
+  int threads = 0;
+  double until = 0.0;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scenario");
+  run_cmd->add_option("file", file, "scenario file (TOML)")->required();
+  run_cmd->add_option("--out", out_dir, "output folder (default: out/<scenario name>)");
+  run_cmd->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--until", until, "end time in s, instead of [run] end_time")->check(CLI::PositiveNumber);
+
+  std::string check_file;
+  CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario and print its counts and estimates");
+  check_cmd->add_option("file", check_file, "scenario file (TOML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (*run_cmd) return run(file, out_dir, threads, until);
+    return check(check_file);
+  } catch (const gfem::ScenarioError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "gfem: error: {}\n", e.what());
+    return kExitError;
+  }
+}

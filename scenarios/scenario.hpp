@@ -1,0 +1,56 @@
+#pragma once
+// A scenario file (TOML, docs/scenarios.md) turned into a model and a run plan.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scenarios/scenario_error.hpp"
+#include "solver/model.hpp"
+
+namespace gfem {
+
+// Where each sphere came from, for messages.
+struct SphereSource {
+  std::uint32_t first_sphere = 0;  // this entry made spheres [first, first + count)
+  std::uint32_t count = 0;
+  std::string entry;               // "[[sphere]] #2", "[[sphere_block]] #1"
+  SourceLocation where;
+};
+
+struct RunSettings {
+  double dt = 0.0;            // s
+  double end_time = 0.0;      // s
+  double probe_every = 0.0;   // s
+  double skin = 0.0;          // m, Verlet skin
+  bool allow_unstable_dt = false;
+  double initial_overlap_tolerance = 1e-4;  // fraction of the smaller radius
+};
+
+// The checks that decide whether dt is safe, and what `gfem check` prints.
+struct TimeStepEstimate {
+  double rayleigh_step = 0.0;          // s, smallest over spheres
+  std::uint32_t rayleigh_sphere = 0;   // the sphere that sets it
+  double smallest_contact_time = 0.0;  // s, over hooke laws and Hertz at the fastest initial speed; 0: none
+  std::string contact_time_source;     // what sets it
+};
+
+struct Scenario {
+  std::string file;
+  Model model;
+  RunSettings run;
+  std::vector<std::uint32_t> probed_spheres;
+  std::vector<SphereSource> sphere_sources;
+  TimeStepEstimate time_step;
+  std::vector<std::string> warnings;
+};
+
+// Parses and validates; throws ScenarioError naming file, line and column.
+Scenario parse_scenario(std::string_view text, const std::string& file_name);
+Scenario load_scenario(const std::filesystem::path& file);
+
+// Bytes the run will need: node store, elements, pair lists, grid (an estimate).
+std::size_t estimated_memory_bytes(const Scenario& scenario);
+
+}  // namespace gfem

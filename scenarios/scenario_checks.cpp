@@ -1,0 +1,135 @@
+#include "scenarios/scenario_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "solver/cell_grid.hpp"
+#include "solver/pair_detection.hpp"
+#include "solver/restitution.hpp"
+#include "solver/stable_time_step.hpp"
+
+namespace gfem {
+
+namespace {
+const SphereSource& source_of(const Scenario& s, std::uint32_t sphere) {
+  const auto it = std::upper_bound(s.sphere_sources.begin(), s.sphere_sources.end(), sphere,
+                                   [](std::uint32_t id, const SphereSource& src) { return id < src.first_sphere; });
+  return *(it - 1);
+}
+}  // namespace
+
+void check_initial_overlaps(const Scenario& scenario) {
+  const Model& model = scenario.model;
+  const std::size_t n = model.spheres.size();
+  CellGrid grid;
+  Bounds bounds;
+  for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
+  plan_grid(grid, bounds, 2.0 * max_sphere_radius(model), n);
+  assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
+  sort_into_cells(grid);
+  PairList touching;
+  const DetectionInput in{model, grid, 0.0};
+  const double tolerance = scenario.run.initial_overlap_tolerance;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t count = count_sphere_candidates(in, i);
+    if (count == 0) continue;
+    touching.resize(count);
+    fill_sphere_candidates(in, i, 0, touching);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const std::uint32_t j = touching.second[k];
+      const double ri = model.spheres.radius[i], rj = model.spheres.radius[j];
+      const double distance =
+          (model.nodes.position[model.spheres.node[j]] - model.nodes.position[model.spheres.node[i]]).norm();
+      const double overlap = ri + rj - distance;
+      if (overlap > tolerance * std::min(ri, rj)) {
+        const SphereSource& a = source_of(scenario, i);
+        const SphereSource& b = source_of(scenario, j);
+        throw ScenarioError(b.where, fmt::format("spheres {} ({}, line {}) and {} ({}) overlap by {:.3g} m at the "
+                                                 "start, more than initial_overlap_tolerance = {} of the radius",
+                                                 i, a.entry, a.where.line, j, b.entry, overlap, tolerance));
+      }
+    }
+  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::size_t p = 0; p < model.planes.size(); ++p) {
+      const double overlap = model.spheres.radius[i] - model.planes[p].signed_distance(model.nodes.position[model.spheres.node[i]]);
+      if (overlap > tolerance * model.spheres.radius[i]) {
+        const SphereSource& a = source_of(scenario, i);
+        throw ScenarioError(a.where, fmt::format("sphere {} ({}) overlaps [[plane]] #{} by {:.3g} m at the start",
+                                                 i, a.entry, p + 1, overlap));
+      }
+    }
+}
+
+void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
+  const Model& model = scenario.model;
+  TimeStepEstimate& est = scenario.time_step;
+  est.rayleigh_step = std::numeric_limits<double>::infinity();
+  double fastest = 0.0;  // m/s, fastest initial sphere
+  for (std::uint32_t i = 0; i < model.spheres.size(); ++i) {
+    const Material& m = model.materials[model.spheres.material[i]];
+    const double step = rayleigh_time_step(model.spheres.radius[i], m.density, m.shear_modulus(), m.poisson);
+    if (step < est.rayleigh_step) {
+      est.rayleigh_step = step;
+      est.rayleigh_sphere = i;
+    }
+    fastest = std::max(fastest, model.nodes.velocity[model.spheres.node[i]].norm());
+  }
+
+  // Contact durations: of each hooke law for two of its smallest spheres, and
+  // of each hertz law at twice the fastest initial speed (head-on).
+  est.smallest_contact_time = 0.0;
+  const std::size_t nm = model.materials.size();
+  std::vector<double> smallest_mass(nm, std::numeric_limits<double>::infinity());
+  std::vector<double> smallest_radius(nm, std::numeric_limits<double>::infinity());
+  for (std::uint32_t i = 0; i < model.spheres.size(); ++i) {
+    const auto mat = model.spheres.material[i];
+    smallest_mass[mat] = std::min(smallest_mass[mat], model.nodes.mass[model.spheres.node[i]]);
+    smallest_radius[mat] = std::min(smallest_radius[mat], model.spheres.radius[i]);
+  }
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = a; b < nm; ++b) {
+      if (!model.interactions.has(a, b) || !std::isfinite(smallest_mass[a]) || !std::isfinite(smallest_mass[b])) continue;
+      const ContactLaw& law = model.interactions.get(a, b);
+      const double m_eff = smallest_mass[a] * smallest_mass[b] / (smallest_mass[a] + smallest_mass[b]);
+      const double r_eff = smallest_radius[a] * smallest_radius[b] / (smallest_radius[a] + smallest_radius[b]);
+      double t = 0.0;
+      if (law.normal == NormalModel::hooke) t = linear_contact_time(m_eff, law.stiffness, linear_damping_ratio(law.restitution));
+      else if (law.normal == NormalModel::hertz && fastest > 0.0) t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
+      if (t > 0.0 && std::isfinite(t) && (est.smallest_contact_time == 0.0 || t < est.smallest_contact_time)) {
+        est.smallest_contact_time = t;
+        est.contact_time_source = fmt::format("{} contact '{}'-'{}'", law.normal == NormalModel::hooke ? "hooke" : "hertz",
+                                              model.materials[a].name, model.materials[b].name);
+      }
+    }
+
+  const double dt = scenario.run.dt;
+  const double ratio = dt / est.rayleigh_step;
+  const std::string what = fmt::format("dt = {} s is {:.3g} times the Rayleigh time step {:.4g} s of sphere {}", dt,
+                                       ratio, est.rayleigh_step, est.rayleigh_sphere);
+  if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
+    throw ScenarioError(dt_where, what + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
+  if (ratio > 0.3) scenario.warnings.push_back(what + " (above 0.3: watch the energy)");
+  if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
+    scenario.warnings.push_back(fmt::format("the {} lasts about {:.3g} s, fewer than 20 steps of dt = {} s",
+                                            est.contact_time_source, est.smallest_contact_time, dt));
+}
+
+std::size_t estimated_memory_bytes(const Scenario& s) {
+  const std::size_t nodes = s.model.nodes.size();
+  const std::size_t spheres = s.model.spheres.size();
+  const std::size_t node_bytes = nodes * (6 * sizeof(Vec3) + 2 * sizeof(double) + 1) + nodes * 3 * sizeof(Vec3);
+  const std::size_t sphere_bytes = spheres * (sizeof(std::uint32_t) + sizeof(double) + sizeof(std::uint16_t) +
+                                              sizeof(Vec3) + 3 * sizeof(std::uint32_t) + 8 * 2);
+  // A dense bed has about 6 candidates per sphere in a half list with skin;
+  // two lists (current, previous) plus the gather map.
+  const std::size_t pair_bytes = 6 * spheres *
+                                 (2 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) +
+                                  sizeof(ForceRecord) + 2 * sizeof(std::uint32_t));
+  const std::size_t grid_bytes = (2 * spheres + 28) * sizeof(std::uint32_t);
+  return node_bytes + sphere_bytes + pair_bytes + grid_bytes;
+}
+
+}  // namespace gfem

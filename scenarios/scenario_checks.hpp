@@ -1,0 +1,16 @@
+#pragma once
+// Whole-scenario checks that need the model built: spheres overlapping at
+// the start, and the time step against its stable estimate.
+#include "scenarios/scenario.hpp"
+
+namespace gfem {
+
+// Throws naming both spheres' entries if two overlap by more than the
+// tolerance at t = 0.
+void check_initial_overlaps(const Scenario& scenario);
+
+// Fills scenario.time_step; warns above 0.3 of the Rayleigh step and refuses
+// above it unless allow_unstable_dt. `dt_where` locates dt in the file.
+void check_time_step(Scenario& scenario, const SourceLocation& dt_where);
+
+}  // namespace gfem

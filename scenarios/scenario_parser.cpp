@@ -1,0 +1,264 @@
+// Scenario files: reading and validating every table (docs/scenarios.md).
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "scenarios/scenario.hpp"
+#include "scenarios/scenario_checks.hpp"
+#include "scenarios/sphere_lattice.hpp"
+#include "scenarios/toml_reader.hpp"
+#include "solver/pair_detection.hpp"
+
+namespace gfem {
+
+namespace {
+
+struct Parser {
+  const toml::table& root;
+  const std::string& file;
+  Scenario& out;
+  std::map<std::string, std::uint16_t> material_index;
+  SourceLocation dt_location;
+
+  // The array of tables under `key`, or none; [key] written as a single
+  // table is refused, since users mean [[key]].
+  const toml::array* tables(std::string_view key) {
+    const toml::node* node = root.get(key);
+    if (!node) return nullptr;
+    const toml::array* array = node->as_array();
+    if (!array || !array->is_array_of_tables())
+      throw ScenarioError(location_of(node->source(), file),
+                          fmt::format("'{}' must be an array of tables, written [[{}]]", key, key));
+    return array;
+  }
+
+  std::uint16_t material(const TableReader& t, std::string_view key) {
+    const std::string name = t.string(key);
+    const auto it = material_index.find(name);
+    if (it == material_index.end()) {
+      std::string known;
+      for (const auto& [n, i] : material_index) known += (known.empty() ? "'" : ", '") + n + "'";
+      t.fail(key, fmt::format("unknown material '{}'{}", name,
+                              known.empty() ? " (no [[material]] is defined)" : "; defined: " + known));
+    }
+    return it->second;
+  }
+
+  void read_top_level() {
+    TableReader top(root, "the scenario", file, {"run", "material", "interaction", "sphere", "sphere_block", "plane"});
+    if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
+    if (!root.get("run")->is_table())
+      throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
+  }
+
+  void read_run() {
+    TableReader t(*root.get("run")->as_table(), "[run]", file,
+                  {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "skin",
+                   "initial_overlap_tolerance"});
+    RunSettings& run = out.run;
+    run.dt = t.positive("dt");
+    dt_location = t.where("dt");
+    run.end_time = t.positive("end_time");
+    out.model.gravity = t.optional_vector("gravity").value_or(Vec3::Zero());
+    run.probe_every = t.optional_positive("probe_every").value_or(run.dt);
+    if (run.probe_every < run.dt * (1.0 - 1e-9))
+      t.fail("probe_every", fmt::format("must be at least dt = {} s", run.dt));
+    run.allow_unstable_dt = t.boolean("allow_unstable_dt", false);
+    out.model.mass_damping = t.optional_number("mass_damping").value_or(0.0);
+    if (out.model.mass_damping < 0.0 || out.model.mass_damping * run.dt >= 1.0)
+      t.fail("mass_damping", fmt::format("expected 0 <= alpha < 1/dt = {} 1/s", 1.0 / run.dt));
+    if (auto skin = t.optional_number("skin")) {
+      if (*skin < 0.0) t.fail("skin", "expected a length >= 0 m");
+      run.skin = *skin;
+    } else {
+      run.skin = -1.0;  // set from the largest radius once spheres are read
+    }
+    run.initial_overlap_tolerance = t.optional_number_in("initial_overlap_tolerance", 0.0, 0.5).value_or(1e-4);
+  }
+
+  void read_materials() {
+    const toml::array* array = tables("material");
+    if (!array) throw ScenarioError({file, 1, 1}, "the scenario defines no [[material]]");
+    int number = 0;
+    for (const auto& node : *array) {
+      TableReader t(*node.as_table(), fmt::format("[[material]] #{}", ++number), file,
+                    {"name", "young", "poisson", "density"});
+      Material m;
+      m.name = t.string("name");
+      if (material_index.count(m.name)) t.fail("name", fmt::format("material '{}' is defined twice", m.name));
+      m.young = t.positive("young");
+      m.poisson = t.number("poisson");
+      if (!(m.poisson > -1.0 && m.poisson < 0.5)) t.fail("poisson", "expected -1 < nu < 0.5");
+      m.density = t.positive("density");
+      if (out.model.materials.size() >= 65535) t.fail("name", "too many materials");
+      material_index[m.name] = static_cast<std::uint16_t>(out.model.materials.size());
+      out.model.materials.push_back(m);
+    }
+  }
+
+  void read_interactions() {
+    out.model.interactions = InteractionTable(out.model.materials.size());
+    const toml::array* array = tables("interaction");
+    if (!array) return;
+    int number = 0;
+    for (const auto& node : *array) {
+      TableReader t(*node.as_table(), fmt::format("[[interaction]] #{}", ++number), file,
+                    {"materials", "normal", "stiffness", "restitution", "friction", "tangential_stiffness",
+                     "clip_attraction"});
+      const auto names = t.strings("materials", 2);
+      std::uint16_t ab[2];
+      for (int k = 0; k < 2; ++k) {
+        const auto it = material_index.find(names[k]);
+        if (it == material_index.end()) t.fail("materials", fmt::format("unknown material '{}'", names[k]));
+        ab[k] = it->second;
+      }
+      if (out.model.interactions.has(ab[0], ab[1]))
+        t.fail("materials", fmt::format("the pair ('{}', '{}') has an interaction already", names[0], names[1]));
+      ContactLaw law;
+      const std::string normal = t.string("normal");
+      if (normal == "hooke") law.normal = NormalModel::hooke;
+      else if (normal == "hertz") law.normal = NormalModel::hertz;
+      else if (normal == "winkler") law.normal = NormalModel::winkler;
+      else t.fail("normal", fmt::format("unknown law '{}'; expected \"hooke\", \"hertz\" or \"winkler\"", normal));
+      if (law.normal == NormalModel::hertz) {
+        if (t.has("stiffness")) t.fail("stiffness", "hertz takes its stiffness from the materials' E and nu; remove it");
+      } else {
+        law.stiffness = t.positive("stiffness");
+      }
+      law.restitution = t.number_in("restitution", 0.0, 1.0);
+      law.friction = t.optional_number("friction").value_or(0.0);
+      if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
+      if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
+      law.clip_attraction = t.boolean("clip_attraction", false);
+      out.model.interactions.set(
+          ab[0], ab[1], make_contact_law(law, out.model.materials[ab[0]], out.model.materials[ab[1]]));
+    }
+  }
+
+  void add_spheres(const TableReader& t, const std::vector<Vec3>& centres, double radius, std::uint16_t mat,
+                   const Vec3& velocity, const Vec3& spin) {
+    SphereSource source{static_cast<std::uint32_t>(out.model.spheres.size()),
+                        static_cast<std::uint32_t>(centres.size()), t.name(), t.where()};
+    for (const Vec3& c : centres) {
+      const std::size_t id = out.model.add_sphere(c, radius, mat);
+      const std::size_t node = out.model.spheres.node[id];
+      out.model.nodes.velocity[node] = velocity;
+      out.model.nodes.angular_velocity[node] = spin;
+    }
+    out.sphere_sources.push_back(source);
+  }
+
+  void read_spheres() {
+    if (const toml::array* array = tables("sphere")) {
+      int number = 0;
+      for (const auto& node : *array) {
+        TableReader t(*node.as_table(), fmt::format("[[sphere]] #{}", ++number), file,
+                      {"material", "radius", "position", "velocity", "spin", "probe"});
+        const std::uint16_t mat = material(t, "material");
+        const double radius = t.positive("radius");
+        const Vec3 position = t.vector("position");
+        if (t.boolean("probe", false)) out.probed_spheres.push_back(static_cast<std::uint32_t>(out.model.spheres.size()));
+        add_spheres(t, {position}, radius, mat, t.optional_vector("velocity").value_or(Vec3::Zero()),
+                    t.optional_vector("spin").value_or(Vec3::Zero()));
+      }
+    }
+    if (const toml::array* array = tables("sphere_block")) {
+      int number = 0;
+      for (const auto& node : *array) {
+        TableReader t(*node.as_table(), fmt::format("[[sphere_block]] #{}", ++number), file,
+                      {"material", "radius", "lattice", "min", "max", "gap", "velocity", "spin"});
+        const std::uint16_t mat = material(t, "material");
+        const double radius = t.positive("radius");
+        const std::string lattice_name = t.string("lattice");
+        Lattice lattice;
+        if (lattice_name == "cubic") lattice = Lattice::cubic;
+        else if (lattice_name == "hcp") lattice = Lattice::hcp;
+        else t.fail("lattice", fmt::format("unknown lattice '{}'; expected \"cubic\" or \"hcp\"", lattice_name));
+        const Vec3 lower = t.vector("min"), upper = t.vector("max");
+        if ((upper - lower).minCoeff() <= 0.0) t.fail("max", "expected max > min in every coordinate");
+        const double gap = t.optional_number("gap").value_or(0.0);
+        if (gap < 0.0) t.fail("gap", "expected a clearance >= 0 m");
+        const auto centres = lattice_centres(lattice, radius, gap, lower, upper);
+        if (centres.empty()) t.fail("max", fmt::format("no sphere of radius {} m fits in the block", radius));
+        if (out.model.spheres.size() + centres.size() > 0xffffffffull) t.fail("max", "too many spheres");
+        add_spheres(t, centres, radius, mat, t.optional_vector("velocity").value_or(Vec3::Zero()),
+                    t.optional_vector("spin").value_or(Vec3::Zero()));
+      }
+    }
+  }
+
+  void read_planes() {
+    const toml::array* array = tables("plane");
+    if (!array) return;
+    int number = 0;
+    for (const auto& node : *array) {
+      TableReader t(*node.as_table(), fmt::format("[[plane]] #{}", ++number), file, {"material", "point", "normal"});
+      Plane p;
+      p.material = material(t, "material");
+      p.point = t.vector("point");
+      const Vec3 n = t.vector("normal");
+      if (n.norm() == 0.0) t.fail("normal", "expected a non-zero vector");
+      p.normal = n.normalized();
+      // Every sphere material must know how to touch this wall.
+      for (std::uint16_t s : out.model.spheres.material)
+        if (!out.model.interactions.has(s, p.material))
+          t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')",
+                                         out.model.materials[s].name, out.model.materials[p.material].name));
+      out.model.planes.push_back(p);
+    }
+  }
+
+  // Every pair of sphere materials needs a law; blame the later entry.
+  void check_sphere_interactions() {
+    std::vector<std::pair<std::uint16_t, const SphereSource*>> seen;
+    for (const SphereSource& src : out.sphere_sources) {
+      const std::uint16_t m = out.model.spheres.material[src.first_sphere];
+      bool known = false;
+      for (const auto& [other, other_src] : seen) known = known || other == m;
+      if (!known) seen.emplace_back(m, &src);
+      for (const auto& [other, other_src] : seen)
+        if (!out.model.interactions.has(m, other))
+          throw ScenarioError(src.where, fmt::format("{}: no [[interaction]] for materials ('{}', '{}')", src.entry,
+                                                     out.model.materials[other].name, out.model.materials[m].name));
+    }
+  }
+};
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& file_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file_name);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(location_of(e.source(), file_name), std::string(e.description()));
+  }
+  Scenario out;
+  out.file = file_name;
+  Parser p{root, file_name, out, {}, {}};
+  p.read_top_level();
+  p.read_run();
+  p.read_materials();
+  p.read_interactions();
+  p.read_spheres();
+  p.check_sphere_interactions();
+  p.read_planes();
+  if (out.model.spheres.size() == 0) throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres");
+  if (out.run.skin < 0.0) out.run.skin = 0.2 * max_sphere_radius(out.model);
+  check_initial_overlaps(out);
+  check_time_step(out, p.dt_location);
+  return out;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError({file.string(), 0, 0}, "cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string());
+}
+
+}  // namespace gfem

@@ -1,0 +1,39 @@
+#pragma once
+// Central-difference update of Wang et al. (2006), eq. 23, with mass-
+// proportional damping C = alpha M:
+//   v(n+1/2) = [(1 - alpha dt/2) v(n-1/2) + dt (F(n)/m + g)] / (1 + alpha dt/2)
+//   x(n+1)   = x(n) + dt v(n+1/2)
+// and the same for the spin of nodes with rotary inertia (spheres: no
+// gyroscopic term, the inertia is isotropic). Fixed DOFs keep zero velocity.
+#include <cstddef>
+#include <vector>
+
+#include "solver/node_store.hpp"
+
+namespace gfem {
+
+struct UpdateParameters {
+  double dt = 0.0;            // s
+  Vec3 gravity = Vec3::Zero();  // m/s2
+  double mass_damping = 0.0;  // alpha, 1/s
+};
+
+// Updates nodes [begin, end); returns false if any updated value is not finite.
+bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end);
+
+}  // namespace gfem
+
+namespace gfem {
+
+// The state at the start of the step just taken, t(n): x(n) = x(n+1) - dt v(n+1/2)
+// and the leapfrog velocities v(n) = (v(n-1/2) + v(n+1/2)) / 2, recovered from
+// the store after update_nodes. Output and energies use these, so that
+// position, velocity and the contact force of step n belong to one instant.
+struct SynchronisedState {
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<Vec3> angular_velocity;
+};
+void synchronise(const NodeStore& nodes, const UpdateParameters& p, SynchronisedState& out);
+
+}  // namespace gfem

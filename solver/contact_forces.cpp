@@ -1,0 +1,127 @@
+#include "solver/contact_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gfem {
+
+namespace {
+
+// Geometry and motion of one contact, from the first body's point of view.
+struct ContactKinematics {
+  Vec3 normal;              // unit, from the first body towards the second
+  double overlap;           // m
+  double lever_first;       // m, centre of the first body to the contact point
+  double lever_second;      // m; 0 for a wall
+  Vec3 relative_velocity;   // m/s, contact point of the first relative to the second
+  double twist_rate;        // rad/s, mean spin of the pair about the normal
+  double r_eff, m_eff;      // R*, m*
+  double r1, r2;            // radii; r2 = 0 for a wall
+};
+
+// Evaluates the law for one touching pair and updates its history.
+double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
+               TangentialHistory& history, ForceRecord& record) {
+  const double normal_speed = k.relative_velocity.dot(k.normal);  // > 0 approaching
+  const NormalResponse normal =
+      normal_response(law, {k.overlap, normal_speed, k.r_eff, k.m_eff, k.r1, k.r2});
+
+  Vec3 tangential = Vec3::Zero();
+  double tangential_energy = 0.0;
+  if (law.friction > 0.0) {
+    const double kt = tangential_stiffness(law, k.r_eff, k.overlap);
+    const Vec3 slip_velocity = k.relative_velocity - normal_speed * k.normal;
+    const Vec3 corotated = corotate_tangential(history, k.normal, k.twist_rate * dt);
+    const double bound = law.friction * std::max(normal.force, 0.0);
+    tangential = tangential_force(corotated, slip_velocity * dt, kt, bound);
+    if (kt > 0.0) tangential_energy = 0.5 * tangential.squaredNorm() / kt;
+  }
+  history.force = tangential;
+  history.normal = k.normal;
+
+  record.force = -normal.force * k.normal + tangential;
+  record.torque_first = (k.lever_first * k.normal).cross(tangential);
+  record.torque_second = (k.lever_second * k.normal).cross(tangential);
+  record.elastic_energy = normal.elastic_energy + tangential_energy;
+  record.touching = true;
+  return normal.force;
+}
+
+void clear(TangentialHistory& history, ForceRecord& record) {
+  history = TangentialHistory{};
+  record = ForceRecord{};
+}
+
+}  // namespace
+
+ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double dt,
+                                     std::size_t begin, std::size_t end) {
+  const auto& s = model.spheres;
+  const auto& n = model.nodes;
+  ContactTally tally;
+  for (std::size_t p = begin; p < end; ++p) {
+    const std::uint32_t i = pairs.first[p], j = pairs.second[p];
+    const std::uint32_t ni = s.node[i], nj = s.node[j];
+    const Vec3 d = n.position[nj] - n.position[ni];
+    const double distance = d.norm();
+    const double ri = s.radius[i], rj = s.radius[j];
+    const double overlap = ri + rj - distance;
+    if (overlap <= 0.0 || distance == 0.0) {
+      clear(pairs.history[p], pairs.record[p]);
+      continue;
+    }
+    ContactKinematics k;
+    k.normal = d / distance;
+    k.overlap = overlap;
+    k.lever_first = ri - 0.5 * overlap;
+    k.lever_second = rj - 0.5 * overlap;
+    k.relative_velocity = n.velocity[ni] + n.angular_velocity[ni].cross(k.lever_first * k.normal) -
+                          n.velocity[nj] - n.angular_velocity[nj].cross(-k.lever_second * k.normal);
+    k.twist_rate = 0.5 * (n.angular_velocity[ni] + n.angular_velocity[nj]).dot(k.normal);
+    k.r_eff = ri * rj / (ri + rj);
+    k.m_eff = n.mass[ni] * n.mass[nj] / (n.mass[ni] + n.mass[nj]);
+    k.r1 = ri;
+    k.r2 = rj;
+    respond(model.interactions.get(s.material[i], s.material[j]), k, dt, pairs.history[p],
+            pairs.record[p]);
+    ++tally.touching;
+    if (overlap > 0.5 * std::min(ri, rj)) ++tally.excessive_overlaps;
+  }
+  return tally;
+}
+
+ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double dt,
+                                    std::size_t begin, std::size_t end) {
+  const auto& s = model.spheres;
+  const auto& n = model.nodes;
+  ContactTally tally;
+  for (std::size_t p = begin; p < end; ++p) {
+    const std::uint32_t i = pairs.first[p];
+    const Plane& plane = model.planes[pairs.second[p]];
+    const std::uint32_t ni = s.node[i];
+    const double ri = s.radius[i];
+    const double overlap = ri - plane.signed_distance(n.position[ni]);
+    if (overlap <= 0.0) {
+      clear(pairs.history[p], pairs.record[p]);
+      continue;
+    }
+    ContactKinematics k;
+    k.normal = -plane.normal;
+    k.overlap = overlap;
+    k.lever_first = ri - 0.5 * overlap;
+    k.lever_second = 0.0;
+    k.relative_velocity = n.velocity[ni] + n.angular_velocity[ni].cross(k.lever_first * k.normal);
+    k.twist_rate = 0.5 * n.angular_velocity[ni].dot(k.normal);  // mean with the wall at rest
+    k.r_eff = ri;
+    k.m_eff = n.mass[ni];
+    k.r1 = ri;
+    k.r2 = 0.0;
+    respond(model.interactions.get(s.material[i], plane.material), k, dt, pairs.history[p],
+            pairs.record[p]);
+    ++tally.touching;
+    if (overlap > 0.5 * ri) ++tally.excessive_overlaps;
+  }
+  return tally;
+}
+
+}  // namespace gfem

@@ -1,0 +1,30 @@
+#pragma once
+// Contact detection state carried from step to step: the cell grid, the two
+// Verlet pair lists with their history, and the node maps for the gather.
+#include <cstdint>
+#include <vector>
+
+#include "solver/cell_grid.hpp"
+#include "solver/node_incidence.hpp"
+#include "solver/pair_list.hpp"
+
+namespace gfem {
+
+struct ContactState {
+  double skin = 0.0;  // m, extra range of the Verlet lists
+  CellGrid grid;
+  PairList sphere_pairs;
+  PairList plane_pairs;
+  PairList previous_pairs;  // scratch for the history merge
+  NodeIncidence sphere_incidence;
+  NodeIncidence plane_incidence;
+  std::vector<Vec3> position_at_build;  // per sphere
+  bool rebuild_due = true;
+  std::uint64_t rebuild_count = 0;
+
+  // Scratch of the two-pass detection.
+  std::vector<std::uint32_t> counts;
+  std::vector<std::size_t> offsets;
+};
+
+}  // namespace gfem

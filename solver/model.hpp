@@ -1,0 +1,34 @@
+#pragma once
+// Everything the step needs to know about the system: the node store, the
+// element arrays, rigid walls, materials and their contact laws.
+#include <vector>
+
+#include "solver/interaction_table.hpp"
+#include "solver/material.hpp"
+#include "solver/node_store.hpp"
+#include "solver/plane.hpp"
+#include "solver/sphere_elements.hpp"
+
+namespace gfem {
+
+struct Model {
+  NodeStore nodes;
+  SphereElements spheres;
+  std::vector<Plane> planes;
+  std::vector<Material> materials;
+  InteractionTable interactions;
+  Vec3 gravity = Vec3::Zero();  // m/s2
+  double mass_damping = 0.0;    // alpha of C = alpha M, 1/s
+
+  // Adds a sphere element with its own node; returns the sphere id.
+  std::size_t add_sphere(const Vec3& position, double radius_m, std::uint16_t material_index) {
+    const double mass = sphere_mass(radius_m, materials.at(material_index).density);
+    const std::size_t node = nodes.add(position, mass, sphere_rotary_inertia(mass, radius_m));
+    spheres.node.push_back(static_cast<std::uint32_t>(node));
+    spheres.radius.push_back(radius_m);
+    spheres.material.push_back(material_index);
+    return spheres.size() - 1;
+  }
+};
+
+}  // namespace gfem

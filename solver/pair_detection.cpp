@@ -1,0 +1,103 @@
+#include "solver/pair_detection.hpp"
+
+#include <algorithm>
+
+namespace gfem {
+
+namespace {
+
+// Calls visit(j) for every sphere j > i in the 27 cells around sphere i
+// whose surface lies within the skin of sphere i's surface.
+template <class Visit>
+void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit) {
+  const auto& spheres = in.model.spheres;
+  const auto& x = in.model.nodes.position;
+  const Vec3& xi = x[spheres.node[i]];
+  const double ri = spheres.radius[i];
+  const auto c = in.grid.coordinates(xi);
+  for (std::int64_t dz = -1; dz <= 1; ++dz) {
+    const std::int64_t cz = c[2] + dz;
+    if (cz < 0 || cz >= in.grid.dims[2]) continue;
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+      const std::int64_t cy = c[1] + dy;
+      if (cy < 0 || cy >= in.grid.dims[1]) continue;
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::int64_t cx = c[0] + dx;
+        if (cx < 0 || cx >= in.grid.dims[0]) continue;
+        const std::size_t cell = in.grid.cell_index({cx, cy, cz});
+        for (std::uint32_t s = in.grid.cell_start[cell]; s < in.grid.cell_start[cell + 1]; ++s) {
+          const std::uint32_t j = in.grid.sphere_in_cell[s];
+          if (j <= i) continue;
+          const double range = ri + spheres.radius[j] + in.skin;
+          if ((x[spheres.node[j]] - xi).squaredNorm() < range * range) visit(j);
+        }
+      }
+    }
+  }
+}
+
+template <class Visit>
+void for_each_plane(const DetectionInput& in, std::uint32_t i, Visit&& visit) {
+  const Vec3& xi = in.model.nodes.position[in.model.spheres.node[i]];
+  const double ri = in.model.spheres.radius[i];
+  for (std::uint32_t p = 0; p < in.model.planes.size(); ++p)
+    if (in.model.planes[p].signed_distance(xi) < ri + in.skin) visit(p);
+}
+
+}  // namespace
+
+std::uint32_t count_sphere_candidates(const DetectionInput& in, std::uint32_t i) {
+  std::uint32_t count = 0;
+  for_each_neighbour(in, i, [&](std::uint32_t) { ++count; });
+  return count;
+}
+
+void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                            PairList& pairs) {
+  const std::size_t begin = offset;
+  for_each_neighbour(in, i, [&](std::uint32_t j) { pairs.second[offset++] = j; });
+  std::sort(pairs.second.begin() + static_cast<std::ptrdiff_t>(begin),
+            pairs.second.begin() + static_cast<std::ptrdiff_t>(offset));
+  for (std::size_t k = begin; k < offset; ++k) {
+    pairs.first[k] = i;
+    pairs.key[k] = pair_key(i, pairs.second[k]);
+  }
+}
+
+std::uint32_t count_plane_candidates(const DetectionInput& in, std::uint32_t i) {
+  std::uint32_t count = 0;
+  for_each_plane(in, i, [&](std::uint32_t) { ++count; });
+  return count;
+}
+
+void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                           PairList& pairs) {
+  for_each_plane(in, i, [&](std::uint32_t p) {
+    pairs.first[offset] = i;
+    pairs.second[offset] = p;
+    pairs.key[offset] = pair_key(i, p);
+    ++offset;
+  });
+}
+
+void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets) {
+  offsets.resize(counts.size() + 1);
+  offsets[0] = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i) offsets[i + 1] = offsets[i] + counts[i];
+}
+
+double max_displacement_squared(const Model& model, const std::vector<Vec3>& reference,
+                                std::size_t begin, std::size_t end) {
+  double largest = 0.0;
+  for (std::size_t i = begin; i < end; ++i)
+    largest = std::max(largest, (model.nodes.position[model.spheres.node[i]] - reference[i]).squaredNorm());
+  return largest;
+}
+
+double max_sphere_radius(const Model& model) {
+  double r = 0.0;
+  for (const double ri : model.spheres.radius) r = std::max(r, ri);
+  return r;
+}
+
+}  // namespace gfem

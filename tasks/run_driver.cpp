@@ -1,0 +1,54 @@
+#include "tasks/run_driver.hpp"
+
+#include <tbb/tick_count.h>
+
+#include <cmath>
+#include <memory>
+
+#include "solver/state_hash.hpp"
+#include "tasks/run_output.hpp"
+
+namespace gfem {
+
+std::uint64_t steps_to_reach(double end_time, double dt) {
+  // The relative slack keeps 1e-4 / 1e-7 at 1000 steps despite round-off.
+  return static_cast<std::uint64_t>(std::ceil(end_time / dt * (1.0 - 1e-12)));
+}
+
+RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
+                      const std::function<void(const RunProgress&)>& on_progress) {
+  const std::uint64_t total = steps_to_reach(plan.end_time, sim.dt());
+  const std::uint64_t rows_every =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(plan.probe_every / sim.dt())));
+  std::unique_ptr<RunOutput> output;
+  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres);
+
+  RunSummary summary;
+  summary.particles = sim.model().spheres.size();
+  const auto start = tbb::tick_count::now();
+  const std::uint64_t first = sim.steps();
+  // Report progress about every 1 % of the run.
+  const std::uint64_t progress_every = std::max<std::uint64_t>(1, total / 100);
+  while (sim.steps() < first + total) {
+    sim.step();
+    if (sim.report().failed()) {
+      summary.failed = true;
+      summary.failure = sim.describe_failure();
+      break;
+    }
+    const std::uint64_t n = sim.steps() - 1;  // rows describe step n
+    if (output && n % rows_every == 0) output->write_rows(sim);
+    if (on_progress && (sim.steps() - first) % progress_every == 0)
+      on_progress({sim.steps() - first, total, (tbb::tick_count::now() - start).seconds()});
+  }
+  if (output) output->flush();
+  summary.wall_s = (tbb::tick_count::now() - start).seconds();
+  summary.steps = sim.steps() - first;
+  summary.particle_steps_per_s =
+      summary.wall_s > 0.0 ? static_cast<double>(summary.steps * summary.particles) / summary.wall_s : 0.0;
+  summary.state_hash = state_hash(sim.model().nodes);
+  summary.rebuilds = sim.contacts().rebuild_count;
+  return summary;
+}
+
+}  // namespace gfem

@@ -1,0 +1,52 @@
+#pragma once
+// A model in motion: owns the model, its contact state and the step graph,
+// and counts steps and time.
+#include <cstdint>
+#include <string>
+
+#include "solver/central_difference.hpp"
+#include "solver/contact_state.hpp"
+#include "solver/energy.hpp"
+#include "solver/model.hpp"
+#include "tasks/step_graph.hpp"
+
+namespace gfem {
+
+class Simulation {
+ public:
+  Simulation(Model model, double dt_s, double skin_m);
+
+  void step();
+
+  double dt() const { return update_.dt; }
+  double time() const { return static_cast<double>(steps_) * update_.dt; }
+  std::uint64_t steps() const { return steps_; }
+  const Model& model() const { return model_; }
+  Model& model() { return model_; }
+  const ContactState& contacts() const { return contacts_; }
+  const StepReport& report() const { return graph_.report(); }
+  const StepGraph& graph() const { return graph_; }
+  const UpdateParameters& update_parameters() const { return update_; }
+
+  // Contacts touching after the last step's force stage.
+  std::uint32_t touching_contacts() const {
+    return report().sphere_contacts.touching + report().plane_contacts.touching;
+  }
+  // State of the step just taken (see synchronise) and its energies.
+  void synchronised(SynchronisedState& out) const { synchronise(model_.nodes, update_, out); }
+  Energies energies(const SynchronisedState& state) const {
+    return compute_energies(model_, state, contacts_.sphere_pairs, contacts_.plane_pairs);
+  }
+
+  // After a failed step: which step, and which elements went wrong.
+  std::string describe_failure() const;
+
+ private:
+  Model model_;
+  UpdateParameters update_;
+  ContactState contacts_;
+  StepGraph graph_;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace gfem

@@ -1,0 +1,200 @@
+#include "tasks/step_graph.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/flow_graph.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/tick_count.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "solver/node_incidence.hpp"
+#include "solver/pair_detection.hpp"
+
+namespace gfem {
+
+using tbb::flow::continue_msg;
+using tbb::flow::continue_node;
+
+std::string_view stage_name(Stage s) {
+  switch (s) {
+    case Stage::bin_cells: return "bin cells";
+    case Stage::detect_pairs: return "detect pairs";
+    case Stage::contact_forces: return "contact forces";
+    case Stage::element_forces: return "element internal forces";
+    case Stage::gather: return "gather";
+    case Stage::update_nodes: return "update nodes";
+  }
+  return "?";
+}
+
+struct StepGraph::Graph {
+  tbb::flow::graph graph;
+  tbb::flow::broadcast_node<continue_msg> start{graph};
+  continue_node<continue_msg> bin, detect, contact, elements, gather, update;
+
+  explicit Graph(StepGraph& s)
+      : bin(graph, [&s](continue_msg) { s.bin_cells(); }),
+        detect(graph, [&s](continue_msg) { s.detect_pairs(); }),
+        contact(graph, [&s](continue_msg) { s.compute_contact_forces(); }),
+        elements(graph, [&s](continue_msg) { s.compute_element_forces(); }),
+        gather(graph, [&s](continue_msg) { s.gather(); }),
+        update(graph, [&s](continue_msg) { s.update(); }) {
+    make_edge(start, bin);
+    make_edge(bin, detect);
+    make_edge(detect, contact);
+    make_edge(start, elements);
+    make_edge(contact, gather);
+    make_edge(elements, gather);
+    make_edge(gather, update);
+  }
+};
+
+ContactState make_contact_state(const Model& model, double skin_m) {
+  ContactState c;
+  c.skin = skin_m;
+  c.position_at_build.resize(model.spheres.size());
+  c.rebuild_due = true;
+  return c;
+}
+
+StepGraph::StepGraph(Model& model, ContactState& contacts, const UpdateParameters& update,
+                     GrainSizes grains)
+    : model_(model), contacts_(contacts), update_(update), grains_(grains),
+      graph_(std::make_unique<Graph>(*this)) {}
+
+StepGraph::~StepGraph() = default;
+
+void StepGraph::run_step() {
+  graph_->start.try_put(continue_msg{});
+  graph_->graph.wait_for_all();
+}
+
+template <class Body>
+void StepGraph::timed(Stage stage, Body&& body) {
+  const auto t0 = tbb::tick_count::now();
+  body();
+  stage_seconds_[static_cast<std::size_t>(stage)] += (tbb::tick_count::now() - t0).seconds();
+}
+
+void StepGraph::bin_cells() {
+  timed(Stage::bin_cells, [&] {
+    const std::size_t n = model_.spheres.size();
+    const double half_skin = 0.5 * contacts_.skin;
+    const double moved_sq = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, grains_.spheres), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& r, double m) {
+          return std::max(m, max_displacement_squared(model_, contacts_.position_at_build, r.begin(), r.end()));
+        },
+        [](double a, double b) { return std::max(a, b); });
+    report_.rebuilt = contacts_.rebuild_due || moved_sq > half_skin * half_skin;
+    if (!report_.rebuilt) return;
+
+    const auto& x = model_.nodes.position;
+    const auto& node = model_.spheres.node;
+    const Bounds bounds = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, grains_.spheres), Bounds{},
+        [&](const tbb::blocked_range<std::size_t>& r, Bounds b) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) b.include(x[node[i]]);
+          return b;
+        },
+        [](Bounds a, const Bounds& b) {
+          a.include(b);
+          return a;
+        });
+    const double range = 2.0 * max_sphere_radius(model_) + contacts_.skin;
+    plan_grid(contacts_.grid, n > 0 ? bounds : Bounds{Vec3::Zero(), Vec3::Zero()}, range, n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grains_.spheres),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        assign_cells(contacts_.grid, x, node, r.begin(), r.end());
+                      });
+    sort_into_cells(contacts_.grid);
+  });
+}
+
+namespace {
+// Two-pass parallel fill of one pair list, sorted by key; then history carry
+// and the gather map.
+template <class Count, class Fill>
+void rebuild_list(PairList& pairs, PairList& previous, ContactState& c, const Model& model,
+                  std::size_t grain, bool second_is_sphere, Count&& count, Fill&& fill) {
+  const std::size_t n = model.spheres.size();
+  c.counts.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) c.counts[i] = count(static_cast<std::uint32_t>(i));
+  });
+  counts_to_offsets(c.counts, c.offsets);
+  std::swap(previous, pairs);
+  pairs.resize(c.offsets[n]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) fill(static_cast<std::uint32_t>(i), c.offsets[i], pairs);
+  });
+  carry_history(previous, pairs);
+  build_incidence(second_is_sphere ? c.sphere_incidence : c.plane_incidence, pairs, model.spheres,
+                  model.nodes.size(), second_is_sphere);
+}
+}  // namespace
+
+void StepGraph::detect_pairs() {
+  timed(Stage::detect_pairs, [&] {
+    if (!report_.rebuilt) return;
+    const DetectionInput in{model_, contacts_.grid, contacts_.skin};
+    rebuild_list(contacts_.sphere_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, true,
+                 [&](std::uint32_t i) { return count_sphere_candidates(in, i); },
+                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_sphere_candidates(in, i, o, p); });
+    rebuild_list(contacts_.plane_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, false,
+                 [&](std::uint32_t i) { return count_plane_candidates(in, i); },
+                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_plane_candidates(in, i, o, p); });
+    const auto& x = model_.nodes.position;
+    for (std::size_t i = 0; i < model_.spheres.size(); ++i) contacts_.position_at_build[i] = x[model_.spheres.node[i]];
+    contacts_.rebuild_due = false;
+    ++contacts_.rebuild_count;
+  });
+}
+
+void StepGraph::compute_contact_forces() {
+  timed(Stage::contact_forces, [&] {
+    auto run = [&](PairList& pairs, auto kernel) {
+      return tbb::parallel_reduce(
+          tbb::blocked_range<std::size_t>(0, pairs.size(), grains_.pairs), ContactTally{},
+          [&](const tbb::blocked_range<std::size_t>& r, ContactTally t) {
+            t += kernel(model_, pairs, update_.dt, r.begin(), r.end());
+            return t;
+          },
+          [](ContactTally a, const ContactTally& b) { return a += b; });
+    };
+    report_.sphere_contacts = run(contacts_.sphere_pairs, compute_sphere_contacts);
+    report_.plane_contacts = run(contacts_.plane_pairs, compute_plane_contacts);
+  });
+}
+
+void StepGraph::compute_element_forces() {
+  // Shell and tetrahedron internal forces join here when those elements come;
+  // the stage is in the graph already so that its place in the step is fixed.
+  timed(Stage::element_forces, [] {});
+}
+
+void StepGraph::gather() {
+  timed(Stage::gather, [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, model_.nodes.size(), grains_.nodes),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
+                                              contacts_.plane_incidence, contacts_.plane_pairs, r.begin(),
+                                              r.end());
+                      });
+  });
+}
+
+void StepGraph::update() {
+  timed(Stage::update_nodes, [&] {
+    report_.finite = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, model_.nodes.size(), grains_.nodes), true,
+        [&](const tbb::blocked_range<std::size_t>& r, bool ok) {
+          return update_nodes(model_.nodes, update_, r.begin(), r.end()) && ok;
+        },
+        [](bool a, bool b) { return a && b; });
+  });
+}
+
+}  // namespace gfem

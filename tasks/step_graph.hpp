@@ -1,0 +1,85 @@
+#pragma once
+// One explicit time step as a oneTBB flow graph (DESIGN.md, "One time step
+// is one flow graph"). Built once per run; each stage is a continue_node
+// whose body runs a parallel_for over a solver kernel:
+//
+//            +-> bin cells -> detect pairs -> contact forces -+
+//   start ---+                                                +-> gather -> update nodes
+//            +-> element internal forces --------------------+
+//
+// Stages never throw: trouble is recorded in the StepReport, which the
+// driver reads after wait_for_all (DESIGN.md rule 6).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "solver/central_difference.hpp"
+#include "solver/contact_forces.hpp"
+#include "solver/contact_state.hpp"
+#include "solver/model.hpp"
+
+namespace gfem {
+
+enum class Stage { bin_cells, detect_pairs, contact_forces, element_forces, gather, update_nodes };
+inline constexpr std::size_t kStageCount = 6;
+std::string_view stage_name(Stage s);
+
+// Items per task of each stage's parallel_for.
+struct GrainSizes {
+  std::size_t spheres = 256;
+  std::size_t pairs = 1024;
+  std::size_t nodes = 1024;
+};
+
+// What the last step found; written by the stages, read between steps.
+struct StepReport {
+  bool rebuilt = false;                 // the Verlet lists were rebuilt this step
+  ContactTally sphere_contacts;         // touching sphere-sphere pairs
+  ContactTally plane_contacts;          // touching sphere-plane pairs
+  bool finite = true;                   // every updated value finite
+
+  bool failed() const {
+    return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0;
+  }
+};
+
+class StepGraph {
+ public:
+  StepGraph(Model& model, ContactState& contacts, const UpdateParameters& update,
+            GrainSizes grains = {});
+  ~StepGraph();
+  StepGraph(const StepGraph&) = delete;
+  StepGraph& operator=(const StepGraph&) = delete;
+
+  // Moves every node from step n to n + 1.
+  void run_step();
+
+  const StepReport& report() const { return report_; }
+  // Wall seconds spent in each stage so far.
+  const std::array<double, kStageCount>& stage_seconds() const { return stage_seconds_; }
+
+ private:
+  struct Graph;  // the tbb graph and its nodes
+  void bin_cells();
+  void detect_pairs();
+  void compute_contact_forces();
+  void compute_element_forces();
+  void gather();
+  void update();
+  template <class Body>
+  void timed(Stage stage, Body&& body);
+
+  Model& model_;
+  ContactState& contacts_;
+  UpdateParameters update_;
+  GrainSizes grains_;
+  StepReport report_;
+  std::array<double, kStageCount> stage_seconds_{};
+  std::unique_ptr<Graph> graph_;
+};
+
+// Binds the contact state to a model for a fresh run (skin in m).
+ContactState make_contact_state(const Model& model, double skin_m);
+
+}  // namespace gfem
