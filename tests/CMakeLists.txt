@@ -1,0 +1,10 @@
+# Catch2 tests: unit, validation against published numbers, determinism.
+include(Catch)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(gfem_tests main.cpp ${test_sources})
+target_link_libraries(gfem_tests PRIVATE gfem::scenarios gfem::tasks Catch2::Catch2)
+# End-to-end tests run the real program.
+target_compile_definitions(gfem_tests PRIVATE GFEM_EXECUTABLE="$<TARGET_FILE:gfem>"
+                                              GFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gfem_tests gfem)
+catch_discover_tests(gfem_tests)
