@@ -1,0 +1,115 @@
+// Contact detection: the Verlet list with skin never misses a touching pair,
+// is sorted by pair key, rebuilds only when needed, and carries history.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+
+#include "solver/pair_list.hpp"
+#include "support.hpp"
+
+namespace {
+
+// A cloud of spheres of mixed radii with random velocities, no gravity.
+std::string cloud(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::string toml = R"(
+[run]
+dt = 2e-5
+end_time = 0.02
+
+[[material]]
+name = "m"
+young = 1e7
+poisson = 0.3
+density = 1000.0
+
+[[interaction]]
+materials = ["m", "m"]
+normal = "hooke"
+stiffness = 500.0
+restitution = 0.9
+friction = 0.3
+)";
+  std::vector<std::pair<gfem::Vec3, double>> placed;
+  while (static_cast<int>(placed.size()) < count) {
+    const gfem::Vec3 x(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng));
+    const double r = 0.004 + 0.004 * u(rng);
+    bool free = true;
+    for (const auto& [y, ry] : placed) free = free && (x - y).norm() > r + ry;
+    if (!free) continue;
+    placed.emplace_back(x, r);
+    toml += "[[sphere]]\nmaterial = \"m\"\nradius = " + std::to_string(r) + "\nposition = [" + std::to_string(x.x()) +
+            ", " + std::to_string(x.y()) + ", " + std::to_string(x.z()) + "]\nvelocity = [" +
+            std::to_string(2.0 * u(rng) - 1.0) + ", " + std::to_string(2.0 * u(rng) - 1.0) + ", " +
+            std::to_string(2.0 * u(rng) - 1.0) + "]\n";
+  }
+  return toml;
+}
+
+bool listed(const gfem::PairList& pairs, std::uint64_t key) {
+  return std::binary_search(pairs.key.begin(), pairs.key.end(), key);
+}
+
+}  // namespace
+
+TEST_CASE("the Verlet list holds every touching pair at every step", "[detection]") {
+  const unsigned seed = GENERATE(1u, 2u, 3u);
+  CAPTURE(seed);
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(cloud(seed, 300)));
+  const auto& s = sim.model().spheres;
+  std::uint64_t touching_seen = 0;
+  for (int step = 0; step < 1000; ++step) {
+    sim.step();
+    // The force stage of this step saw the positions before the update: check
+    // the list against the positions the next step will see.
+    const auto& pairs = sim.contacts().sphere_pairs;
+    REQUIRE(std::is_sorted(pairs.key.begin(), pairs.key.end()));
+    const auto& x = sim.model().nodes.position;
+    const double skin = sim.contacts().skin;
+    // Pairs closer than the sum of radii plus the skin left unused.
+    for (std::uint32_t i = 0; i < s.size(); ++i)
+      for (std::uint32_t j = i + 1; j < s.size(); ++j) {
+        const double gap = (x[s.node[j]] - x[s.node[i]]).norm() - s.radius[i] - s.radius[j];
+        if (gap < 0.0) ++touching_seen;
+        if (gap < 0.0 && !sim.report().rebuilt) {
+          INFO("step " << step << " pair " << i << "," << j << " gap " << gap << " skin " << skin);
+          REQUIRE(listed(pairs, gfem::pair_key(i, j)));
+        }
+      }
+  }
+  CHECK(touching_seen > 100);
+  CHECK(sim.contacts().rebuild_count > 2);
+}
+
+TEST_CASE("a list of spheres at rest is built once", "[detection]") {
+  std::string toml = cloud(4, 50);
+  for (std::size_t at = toml.find("velocity"); at != std::string::npos; at = toml.find("velocity", at + 1))
+    toml.replace(toml.find('[', at), toml.find(']', at) - toml.find('[', at) + 1, "[0.0, 0.0, 0.0]");
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  for (int step = 0; step < 200; ++step) sim.step();
+  CHECK(sim.contacts().rebuild_count == 1);
+}
+
+TEST_CASE("history is carried by pair key across a rebuild", "[detection]") {
+  gfem::PairList previous, fresh;
+  const std::vector<std::uint64_t> old_keys{gfem::pair_key(0, 1), gfem::pair_key(0, 5), gfem::pair_key(2, 3)};
+  previous.resize(old_keys.size());
+  previous.key = old_keys;
+  for (std::size_t k = 0; k < old_keys.size(); ++k) {
+    previous.history[k].force = gfem::Vec3(1.0 + k, 0.0, 0.0);
+    previous.history[k].normal = gfem::Vec3::UnitZ();
+  }
+  const std::vector<std::uint64_t> new_keys{gfem::pair_key(0, 1), gfem::pair_key(0, 2), gfem::pair_key(2, 3),
+                                            gfem::pair_key(4, 9)};
+  fresh.resize(new_keys.size());
+  fresh.key = new_keys;
+  fresh.history[1].force = gfem::Vec3(9.0, 9.0, 9.0);  // stale slot content must not survive
+  gfem::carry_history(previous, fresh);
+  CHECK(fresh.history[0].force.x() == 1.0);
+  CHECK(fresh.history[1].force.isZero());
+  CHECK(fresh.history[1].normal.isZero());
+  CHECK(fresh.history[2].force.x() == 3.0);
+  CHECK(fresh.history[3].force.isZero());
+}
