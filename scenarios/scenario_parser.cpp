@@ -124,7 +124,12 @@ struct Parser {
       else if (normal == "winkler") law.normal = NormalModel::winkler;
       else t.fail("normal", fmt::format("unknown law '{}'; expected \"hooke\", \"hertz\" or \"winkler\"", normal));
       if (law.normal == NormalModel::hertz) {
-        if (t.has("stiffness")) t.fail("stiffness", "hertz takes its stiffness from the materials' E and nu; remove it");
+        if (t.has("stiffness")) {
+          const SourceLocation at = t.where("stiffness");
+          out.warnings.push_back(fmt::format("line {}: {}.stiffness is not used: hertz takes its stiffness from the "
+                                             "materials' young and poisson", at.line, t.name()));
+          (void)t.number("stiffness");  // still a number, and finite
+        }
       } else {
         law.stiffness = t.positive("stiffness");
       }

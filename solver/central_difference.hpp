@@ -5,6 +5,9 @@
 //   x(n+1)   = x(n) + dt v(n+1/2)
 // and the same for the spin of nodes with rotary inertia (spheres: no
 // gyroscopic term, the inertia is isotropic). Fixed DOFs keep zero velocity.
+// The first step starts from the given v(0) with a half kick,
+//   v(1/2) = (1 - alpha dt/2) v(0) + dt/2 (F(0)/m + g),
+// which keeps the scheme second order from t = 0.
 #include <cstddef>
 #include <vector>
 
@@ -16,6 +19,7 @@ struct UpdateParameters {
   double dt = 0.0;            // s
   Vec3 gravity = Vec3::Zero();  // m/s2
   double mass_damping = 0.0;  // alpha, 1/s
+  bool half_kick = false;     // the first step: velocities are v(0), not v(-1/2)
 };
 
 // Updates nodes [begin, end); returns false if any updated value is not finite.
@@ -26,8 +30,9 @@ bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin
 namespace gfem {
 
 // The state at the start of the step just taken, t(n): x(n) = x(n+1) - dt v(n+1/2)
-// and the leapfrog velocities v(n) = (v(n-1/2) + v(n+1/2)) / 2, recovered from
-// the store after update_nodes. Output and energies use these, so that
+// and v(n) = [v(n+1/2) - dt/2 a(n)] / (1 - alpha dt/2), the mean of v(n-1/2) and
+// v(n+1/2) (and v(0) itself after the half kick), recovered from the store
+// after update_nodes. Output and energies use these, so that
 // position, velocity and the contact force of step n belong to one instant.
 struct SynchronisedState {
   std::vector<Vec3> position;

@@ -13,7 +13,7 @@ Simulation::Simulation(Model model, double dt_s, double skin_m)
       graph_(model_, contacts_, update_) {}
 
 void Simulation::step() {
-  graph_.run_step();
+  graph_.run_step(steps_ == 0);
   ++steps_;
 }
 

@@ -66,7 +66,8 @@ StepGraph::StepGraph(Model& model, ContactState& contacts, const UpdateParameter
 
 StepGraph::~StepGraph() = default;
 
-void StepGraph::run_step() {
+void StepGraph::run_step(bool first) {
+  update_.half_kick = first;
   graph_->start.try_put(continue_msg{});
   graph_->graph.wait_for_all();
 }

@@ -52,8 +52,8 @@ class StepGraph {
   StepGraph(const StepGraph&) = delete;
   StepGraph& operator=(const StepGraph&) = delete;
 
-  // Moves every node from step n to n + 1.
-  void run_step();
+  // Moves every node from step n to n + 1; `first` for step 0 (half kick).
+  void run_step(bool first);
 
   const StepReport& report() const { return report_; }
   // Wall seconds spent in each stage so far.
