@@ -17,6 +17,14 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GFEM_SANITIZE)
   add_compile_options(-fsanitize=${GFEM_SANITIZE} -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${GFEM_SANITIZE})
+  if(GFEM_SANITIZE MATCHES "undefined")
+    # oneTBB's flow graph destroys each task, then frees it through its static
+    # type (_flow_graph_impl.h, destruct_and_deallocate), which the vptr check
+    # reports; runtime suppressions do not reach it. gfem itself has no
+    # polymorphic downcasts, so the check is off.
+    add_compile_options(-fno-sanitize=vptr)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

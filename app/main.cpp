@@ -21,7 +21,7 @@ constexpr int kExitRunFailed = 3;  // the run went numerically wrong
 
 gfem::Scenario load(const std::string& file) {
   gfem::Scenario s = gfem::load_scenario(file);
-  for (const auto& w : s.warnings) fmt::print(stderr, "{}: warning: {}\n", file, w);
+  for (const auto& w : s.warnings) fmt::print(stderr, "{}\n", w);
   return s;
 }
 
@@ -61,6 +61,11 @@ int run(const std::string& file, const std::string& out_dir, int threads, double
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
   const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
   progress.finish();
+  std::string stages;
+  for (std::size_t k = 0; k < gfem::kStageCount; ++k)
+    stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
+                          sim.graph().stage_seconds()[k]);
+  fmt::print(stderr, "stage wall seconds: {}\n", stages);
   if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
                            plan.output_dir->string());
   fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "

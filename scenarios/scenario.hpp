@@ -43,7 +43,7 @@ struct Scenario {
   std::vector<std::uint32_t> probed_spheres;
   std::vector<SphereSource> sphere_sources;
   TimeStepEstimate time_step;
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;  // "file:line:col: warning: ...", one each
 };
 
 // Parses and validates; throws ScenarioError naming file, line and column.

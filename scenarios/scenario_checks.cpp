@@ -111,10 +111,12 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
                                        ratio, est.rayleigh_step, est.rayleigh_sphere);
   if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
     throw ScenarioError(dt_where, what + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
-  if (ratio > 0.3) scenario.warnings.push_back(what + " (above 0.3: watch the energy)");
+  if (ratio > 0.3) scenario.warnings.push_back(located_message(dt_where, "warning", what + " (above 0.3: watch the energy)"));
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
-    scenario.warnings.push_back(fmt::format("the {} lasts about {:.3g} s, fewer than 20 steps of dt = {} s",
-                                            est.contact_time_source, est.smallest_contact_time, dt));
+    scenario.warnings.push_back(located_message(
+        dt_where, "warning",
+        fmt::format("the {} lasts about {:.3g} s, fewer than 20 steps of dt = {} s", est.contact_time_source,
+                    est.smallest_contact_time, dt)));
 }
 
 std::size_t estimated_memory_bytes(const Scenario& s) {

@@ -13,19 +13,21 @@ struct SourceLocation {
   int column = 0;  // 1-based; 0: unknown
 };
 
+// "file:line:col: <kind>: message", as compilers print it.
+inline std::string located_message(const SourceLocation& w, const char* kind, const std::string& m) {
+  if (w.line <= 0) return fmt::format("{}: {}: {}", w.file, kind, m);
+  if (w.column <= 0) return fmt::format("{}:{}: {}: {}", w.file, w.line, kind, m);
+  return fmt::format("{}:{}:{}: {}: {}", w.file, w.line, w.column, kind, m);
+}
+
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(SourceLocation where, const std::string& message)
-      : std::runtime_error(format(where, message)), where_(std::move(where)), message_(message) {}
+      : std::runtime_error(located_message(where, "error", message)), where_(std::move(where)), message_(message) {}
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }
 
  private:
-  static std::string format(const SourceLocation& w, const std::string& m) {
-    if (w.line <= 0) return fmt::format("{}: error: {}", w.file, m);
-    if (w.column <= 0) return fmt::format("{}:{}: error: {}", w.file, w.line, m);
-    return fmt::format("{}:{}:{}: error: {}", w.file, w.line, w.column, m);
-  }
   SourceLocation where_;
   std::string message_;
 };

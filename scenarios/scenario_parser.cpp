@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -62,10 +63,18 @@ struct Parser {
     run.dt = t.positive("dt");
     dt_location = t.where("dt");
     run.end_time = t.positive("end_time");
+    if (run.end_time < run.dt) t.fail("end_time", fmt::format("must be at least dt = {} s", run.dt));
     out.model.gravity = t.optional_vector("gravity").value_or(Vec3::Zero());
     run.probe_every = t.optional_positive("probe_every").value_or(run.dt);
     if (run.probe_every < run.dt * (1.0 - 1e-9))
       t.fail("probe_every", fmt::format("must be at least dt = {} s", run.dt));
+    const double steps_per_row = run.probe_every / run.dt;
+    if (std::abs(steps_per_row - std::round(steps_per_row)) > 1e-6 * steps_per_row)
+      out.warnings.push_back(located_message(
+          t.where("probe_every"), "warning",
+          fmt::format("[run].probe_every = {} s is not a whole number of steps; rows are written every {} steps ({} s)",
+                      run.probe_every, std::llround(steps_per_row),
+                      static_cast<double>(std::llround(steps_per_row)) * run.dt)));
     run.allow_unstable_dt = t.boolean("allow_unstable_dt", false);
     out.model.mass_damping = t.optional_number("mass_damping").value_or(0.0);
     if (out.model.mass_damping < 0.0 || out.model.mass_damping * run.dt >= 1.0)
@@ -125,9 +134,9 @@ struct Parser {
       else t.fail("normal", fmt::format("unknown law '{}'; expected \"hooke\", \"hertz\" or \"winkler\"", normal));
       if (law.normal == NormalModel::hertz) {
         if (t.has("stiffness")) {
-          const SourceLocation at = t.where("stiffness");
-          out.warnings.push_back(fmt::format("line {}: {}.stiffness is not used: hertz takes its stiffness from the "
-                                             "materials' young and poisson", at.line, t.name()));
+          out.warnings.push_back(located_message(t.where("stiffness"), "warning",
+                                                 fmt::format("{}.stiffness is not used: hertz takes its stiffness "
+                                                             "from the materials' young and poisson", t.name())));
           (void)t.number("stiffness");  // still a number, and finite
         }
       } else {

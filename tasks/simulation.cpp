@@ -42,7 +42,8 @@ std::string Simulation::describe_failure() const {
     if (overlap > 0.5 * s.radius[i])
       problems.push_back(fmt::format("sphere {} overlaps plane {} by {:.3g} m", i, w.second[k], overlap));
   }
-  std::string text = fmt::format("step {} (t = {:.9g} s) went wrong:", steps_, time() - dt());
+  std::string text = fmt::format("step {} (counted from 1; from t = {:.9g} s to {:.9g} s) went wrong:", steps_,
+                                 time() - dt(), time());
   for (const auto& line : problems) text += "\n  " + line;
   if (problems.size() == kMaxNamed) text += "\n  (and possibly more)";
   return text;

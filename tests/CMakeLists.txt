@@ -8,3 +8,6 @@ target_compile_definitions(gfem_tests PRIVATE GFEM_EXECUTABLE="$<TARGET_FILE:gfe
                                               GFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gfem_tests gfem)
 catch_discover_tests(gfem_tests)
+# GCC 12 warns inside libstdc++'s <regex> as Catch2's main instantiates it
+# (a false positive, seen under the sanitizers); not our code.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -10,6 +10,18 @@
 
 namespace gfem::test {
 
+// TOML for a floor at z = lower.z and four side walls on the box [lower, upper].
+inline std::string open_box_toml(const std::string& material, const Vec3& lower, const Vec3& upper) {
+  auto plane = [&](const Vec3& point, const Vec3& normal) {
+    return "[[plane]]\nmaterial = \"" + material + "\"\npoint = [" + std::to_string(point.x()) + ", " +
+           std::to_string(point.y()) + ", " + std::to_string(point.z()) + "]\nnormal = [" +
+           std::to_string(normal.x()) + ", " + std::to_string(normal.y()) + ", " + std::to_string(normal.z()) +
+           "]\n";
+  };
+  return plane(lower, Vec3::UnitZ()) + plane(lower, Vec3::UnitX()) + plane(upper, -Vec3::UnitX()) +
+         plane(lower, Vec3::UnitY()) + plane(upper, -Vec3::UnitY());
+}
+
 inline Scenario scenario_from(const std::string& toml) { return parse_scenario(toml, "test.toml"); }
 
 inline Simulation simulation_from(Scenario s) { return Simulation(std::move(s.model), s.run.dt, s.run.skin); }

@@ -43,31 +43,7 @@ radius = 0.004
 position = [0.03, 0.03, 0.08]
 velocity = [-0.5, 0.7, -1.0]
 
-[[plane]]
-material = "bead"
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-
-[[plane]]
-material = "bead"
-point = [0.0, 0.0, 0.0]
-normal = [1.0, 0.0, 0.0]
-
-[[plane]]
-material = "bead"
-point = [0.07, 0.07, 0.0]
-normal = [-1.0, 0.0, 0.0]
-
-[[plane]]
-material = "bead"
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 1.0, 0.0]
-
-[[plane]]
-material = "bead"
-point = [0.07, 0.07, 0.0]
-normal = [0.0, -1.0, 0.0]
-)";
+)" + gfem::test::open_box_toml("bead", gfem::Vec3::Zero(), gfem::Vec3(0.07, 0.07, 0.2));
 }
 
 }  // namespace
