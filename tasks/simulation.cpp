@@ -20,6 +20,9 @@ void Simulation::step() {
 std::string Simulation::describe_failure() const {
   constexpr std::size_t kMaxNamed = 8;
   std::vector<std::string> problems;
+  for (std::size_t k = 0; k < kStageCount; ++k)
+    if (!report().stage_errors[k].empty())
+      problems.push_back(fmt::format("stage '{}' failed: {}", stage_name(static_cast<Stage>(k)), report().stage_errors[k]));
   const auto& s = model_.spheres;
   const auto& x = model_.nodes.position;
   for (std::size_t v = 0; v < model_.nodes.size() && problems.size() < kMaxNamed; ++v)

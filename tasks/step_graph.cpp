@@ -1,9 +1,6 @@
 #include "tasks/step_graph.hpp"
 
-#include <tbb/blocked_range.h>
 #include <tbb/flow_graph.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 #include <tbb/tick_count.h>
 
 #include <algorithm>
@@ -11,6 +8,7 @@
 
 #include "solver/node_incidence.hpp"
 #include "solver/pair_detection.hpp"
+#include "tasks/parallel.hpp"
 
 namespace gfem {
 
@@ -34,13 +32,18 @@ struct StepGraph::Graph {
   tbb::flow::broadcast_node<continue_msg> start{graph};
   continue_node<continue_msg> bin, detect, contact, elements, gather, update;
 
+  template <void (StepGraph::*Stage)()>
+  static auto body(StepGraph& s) {
+    return [&s](continue_msg) { (s.*Stage)(); };
+  }
+
   explicit Graph(StepGraph& s)
-      : bin(graph, [&s](continue_msg) { s.bin_cells(); }),
-        detect(graph, [&s](continue_msg) { s.detect_pairs(); }),
-        contact(graph, [&s](continue_msg) { s.compute_contact_forces(); }),
-        elements(graph, [&s](continue_msg) { s.compute_element_forces(); }),
-        gather(graph, [&s](continue_msg) { s.gather(); }),
-        update(graph, [&s](continue_msg) { s.update(); }) {
+      : bin(graph, body<&StepGraph::bin_cells>(s)),
+        detect(graph, body<&StepGraph::detect_pairs>(s)),
+        contact(graph, body<&StepGraph::compute_contact_forces>(s)),
+        elements(graph, body<&StepGraph::compute_element_forces>(s)),
+        gather(graph, body<&StepGraph::gather>(s)),
+        update(graph, body<&StepGraph::update>(s)) {
     make_edge(start, bin);
     make_edge(bin, detect);
     make_edge(detect, contact);
@@ -68,6 +71,7 @@ StepGraph::~StepGraph() = default;
 
 void StepGraph::run_step(bool first) {
   update_.half_kick = first;
+  for (auto& message : report_.stage_errors) message.clear();
   graph_->start.try_put(continue_msg{});
   graph_->graph.wait_for_all();
 }
@@ -75,7 +79,13 @@ void StepGraph::run_step(bool first) {
 template <class Body>
 void StepGraph::timed(Stage stage, Body&& body) {
   const auto t0 = tbb::tick_count::now();
-  body();
+  // Nothing throws out of a graph node (DESIGN.md rule 6): an exception (in
+  // practice bad_alloc while a pair list grows) becomes the step's status.
+  try {
+    body();
+  } catch (const std::exception& e) {
+    report_.stage_errors[static_cast<std::size_t>(stage)] = e.what();
+  }
   stage_seconds_[static_cast<std::size_t>(stage)] += (tbb::tick_count::now() - t0).seconds();
 }
 
@@ -83,22 +93,21 @@ void StepGraph::bin_cells() {
   timed(Stage::bin_cells, [&] {
     const std::size_t n = model_.spheres.size();
     const double half_skin = 0.5 * contacts_.skin;
-    const double moved_sq = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, grains_.spheres), 0.0,
-        [&](const tbb::blocked_range<std::size_t>& r, double m) {
-          return std::max(m, max_displacement_squared(model_, contacts_.position_at_build, r.begin(), r.end()));
-        },
+    const double moved_sq = reduce_over(
+        n, grains_.spheres, 0.0,
+        [&](std::size_t b, std::size_t e) { return max_displacement_squared(model_, contacts_.position_at_build, b, e); },
         [](double a, double b) { return std::max(a, b); });
     report_.rebuilt = contacts_.rebuild_due || moved_sq > half_skin * half_skin;
     if (!report_.rebuilt) return;
 
     const auto& x = model_.nodes.position;
     const auto& node = model_.spheres.node;
-    const Bounds bounds = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, grains_.spheres), Bounds{},
-        [&](const tbb::blocked_range<std::size_t>& r, Bounds b) {
-          for (std::size_t i = r.begin(); i < r.end(); ++i) b.include(x[node[i]]);
-          return b;
+    const Bounds bounds = reduce_over(
+        n, grains_.spheres, Bounds{},
+        [&](std::size_t b, std::size_t e) {
+          Bounds box;
+          for (std::size_t i = b; i < e; ++i) box.include(x[node[i]]);
+          return box;
         },
         [](Bounds a, const Bounds& b) {
           a.include(b);
@@ -106,10 +115,7 @@ void StepGraph::bin_cells() {
         });
     const double range = 2.0 * max_sphere_radius(model_) + contacts_.skin;
     plan_grid(contacts_.grid, n > 0 ? bounds : Bounds{Vec3::Zero(), Vec3::Zero()}, range, n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grains_.spheres),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        assign_cells(contacts_.grid, x, node, r.begin(), r.end());
-                      });
+    parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) { assign_cells(contacts_.grid, x, node, b, e); });
     sort_into_cells(contacts_.grid);
   });
 }
@@ -122,14 +128,14 @@ void rebuild_list(PairList& pairs, PairList& previous, ContactState& c, const Mo
                   std::size_t grain, bool second_is_sphere, Count&& count, Fill&& fill) {
   const std::size_t n = model.spheres.size();
   c.counts.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) c.counts[i] = count(static_cast<std::uint32_t>(i));
+  parallel_over(n, grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) c.counts[i] = count(static_cast<std::uint32_t>(i));
   });
   counts_to_offsets(c.counts, c.offsets);
   std::swap(previous, pairs);
   pairs.resize(c.offsets[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) fill(static_cast<std::uint32_t>(i), c.offsets[i], pairs);
+  parallel_over(n, grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) fill(static_cast<std::uint32_t>(i), c.offsets[i], pairs);
   });
   carry_history(previous, pairs);
   build_incidence(second_is_sphere ? c.sphere_incidence : c.plane_incidence, pairs, model.spheres,
@@ -157,12 +163,9 @@ void StepGraph::detect_pairs() {
 void StepGraph::compute_contact_forces() {
   timed(Stage::contact_forces, [&] {
     auto run = [&](PairList& pairs, auto kernel) {
-      return tbb::parallel_reduce(
-          tbb::blocked_range<std::size_t>(0, pairs.size(), grains_.pairs), ContactTally{},
-          [&](const tbb::blocked_range<std::size_t>& r, ContactTally t) {
-            t += kernel(model_, pairs, update_.dt, r.begin(), r.end());
-            return t;
-          },
+      return reduce_over(
+          pairs.size(), grains_.pairs, ContactTally{},
+          [&](std::size_t b, std::size_t e) { return kernel(model_, pairs, update_.dt, b, e); },
           [](ContactTally a, const ContactTally& b) { return a += b; });
     };
     report_.sphere_contacts = run(contacts_.sphere_pairs, compute_sphere_contacts);
@@ -178,22 +181,18 @@ void StepGraph::compute_element_forces() {
 
 void StepGraph::gather() {
   timed(Stage::gather, [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, model_.nodes.size(), grains_.nodes),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
-                                              contacts_.plane_incidence, contacts_.plane_pairs, r.begin(),
-                                              r.end());
-                      });
+    parallel_over(model_.nodes.size(), grains_.nodes, [&](std::size_t b, std::size_t e) {
+      gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
+                            contacts_.plane_incidence, contacts_.plane_pairs, b, e);
+    });
   });
 }
 
 void StepGraph::update() {
   timed(Stage::update_nodes, [&] {
-    report_.finite = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, model_.nodes.size(), grains_.nodes), true,
-        [&](const tbb::blocked_range<std::size_t>& r, bool ok) {
-          return update_nodes(model_.nodes, update_, r.begin(), r.end()) && ok;
-        },
+    report_.finite = reduce_over(
+        model_.nodes.size(), grains_.nodes, true,
+        [&](std::size_t b, std::size_t e) { return update_nodes(model_.nodes, update_, b, e); },
         [](bool a, bool b) { return a && b; });
   });
 }

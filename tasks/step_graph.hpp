@@ -9,9 +9,11 @@
 //
 // Stages never throw: trouble is recorded in the StepReport, which the
 // driver reads after wait_for_all (DESIGN.md rule 6).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "solver/central_difference.hpp"
@@ -38,9 +40,12 @@ struct StepReport {
   ContactTally sphere_contacts;         // touching sphere-sphere pairs
   ContactTally plane_contacts;          // touching sphere-plane pairs
   bool finite = true;                   // every updated value finite
+  // Per stage: what an exception inside it said; empty when none was thrown.
+  std::array<std::string, kStageCount> stage_errors;
 
   bool failed() const {
-    return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0;
+    return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
+           std::any_of(stage_errors.begin(), stage_errors.end(), [](const std::string& m) { return !m.empty(); });
   }
 };
 
