@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GFEM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GFEM_FUZZ "Build the libFuzzer targets (clang; see bench/fuzz_parser.sh)" OFF)
 set(GFEM_SANITIZE "" CACHE STRING
     "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 
@@ -27,16 +28,28 @@ if(GFEM_SANITIZE)
   endif()
 endif()
 
+if(GFEM_FUZZ)
+  # Every library of ours, and toml++ compiled header-only into them, carries
+  # the fuzzer's coverage instrumentation and the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(solver)
 add_subdirectory(tasks)
 add_subdirectory(scenarios)
 add_subdirectory(app)
+
+if(GFEM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(GFEM_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "app/progress.hpp"
 #include "scenarios/scenario.hpp"
+#include "tasks/checkpoint.hpp"
 #include "tasks/run_driver.hpp"
 #include "tasks/simulation.hpp"
 #include "tasks/thread_limit.hpp"
@@ -47,17 +51,68 @@ int check(const std::string& file) {
   return kExitOk;
 }
 
-int run(const std::string& file, const std::string& out_dir, int threads, double until) {
+// The one piece of global state: a signal handler can only reach a global.
+// It is written by the handler and read by the run loop between steps.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void request_stop(int signal_number) { g_stop_signal = signal_number; }
+
+// Memory the machine can give a new process now (bytes), from /proc/meminfo.
+std::optional<std::size_t> available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::size_t kib = 0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return std::nullopt;
+}
+
+struct RunOptions {
+  std::string out_dir;
+  int threads = 0;
+  double until = 0.0;
+  double checkpoint_every = -1.0;  // < 0: as the scenario says
+  std::string restart;
+  bool force = false;
+};
+
+int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
-  const gfem::ThreadLimit limit(threads);
+  const std::size_t needed = gfem::estimated_memory_bytes(s);
+  if (const auto available = available_memory_bytes(); available && needed > *available && !o.force) {
+    fmt::print(stderr, "{}: error: the run needs about {:.0f} MB, the machine has {:.0f} MB available; "
+                       "use --force to run anyway\n",
+               file, needed / 1048576.0, *available / 1048576.0);
+    return kExitBadInput;
+  }
+  const gfem::ThreadLimit limit(o.threads);
   gfem::RunPlan plan;
-  plan.end_time = until > 0.0 ? until : s.run.end_time;
+  plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
   plan.probe_every = s.run.probe_every;
   plan.probed_spheres = s.probed_spheres;
-  plan.output_dir = out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
-                                    : std::filesystem::path(out_dir);
+  plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
+                                      : std::filesystem::path(o.out_dir);
+  plan.checkpoint_every = o.checkpoint_every >= 0.0 ? o.checkpoint_every : s.run.checkpoint_every;
+  plan.checkpoint_path = *plan.output_dir / "checkpoint.gfem";
+  plan.scenario_crc = s.source_crc;
+  plan.stop_requested = [] { return g_stop_signal != 0; };
+
+  std::optional<gfem::Checkpoint> resume;
+  if (!o.restart.empty()) {
+    try {
+      resume = gfem::read_checkpoint(o.restart, s.source_crc, s.model);
+    } catch (const gfem::CheckpointError& e) {
+      fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
+      return kExitBadInput;
+    }
+    plan.resume_output_bytes = resume->output_bytes;
+  }
   const std::size_t particles = s.model.spheres.size();
   gfem::Simulation sim(std::move(s.model), s.run.dt, s.run.skin);
+  if (resume) gfem::restore(sim, *resume);
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
   const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
   progress.finish();
@@ -68,11 +123,17 @@ int run(const std::string& file, const std::string& out_dir, int threads, double
   fmt::print(stderr, "stage wall seconds: {}\n", stages);
   if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
                            plan.output_dir->string());
+  if (r.interrupted)
+    fmt::print(stderr, "{}: stopped by signal {} at step {}; resume with: gfem run {} --out {} --restart {}\n", file,
+               static_cast<int>(g_stop_signal), sim.steps(), file, plan.output_dir->string(),
+               plan.checkpoint_path->string());
   fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "
              "state_hash={:016x}\n",
-             r.failed ? "failed" : "done", r.steps, r.particles, gfem::ThreadLimit::active(), r.rebuilds, r.wall_s,
-             r.particle_steps_per_s, r.state_hash);
-  return r.failed ? kExitRunFailed : kExitOk;
+             r.failed ? "failed" : r.interrupted ? "stopped" : "done", sim.steps(), r.particles,
+             gfem::ThreadLimit::active(), r.rebuilds, r.wall_s, r.particle_steps_per_s, r.state_hash);
+  if (r.failed) return kExitRunFailed;
+  if (r.interrupted) return 128 + static_cast<int>(g_stop_signal);
+  return kExitOk;
 }
 
 }  // namespace
@@ -81,14 +142,18 @@ int main(int argc, char** argv) {
   CLI::App app{"gfem: granular flows and deformable structures in one explicit finite element model"};
   app.require_subcommand(1);
 
-  std::string file, out_dir;
-  int threads = 0;
-  double until = 0.0;
+  std::string file;
+  RunOptions options;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario");
   run_cmd->add_option("file", file, "scenario file (TOML)")->required();
-  run_cmd->add_option("--out", out_dir, "output folder (default: out/<scenario name>)");
-  run_cmd->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
-  run_cmd->add_option("--until", until, "end time in s, instead of [run] end_time")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--out", options.out_dir, "output folder (default: out/<scenario name>)");
+  run_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--until", options.until, "end time in s, instead of [run] end_time")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--checkpoint-every", options.checkpoint_every,
+                      "write DIR/checkpoint.gfem every T s of simulated time, instead of [run] checkpoint_every")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--restart", options.restart, "continue from a checkpoint of this scenario");
+  run_cmd->add_flag("--force", options.force, "run even if the memory estimate exceeds the memory available");
 
   std::string check_file;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario and print its counts and estimates");
@@ -101,7 +166,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (*run_cmd) return run(file, out_dir, threads, until);
+    if (*run_cmd) return run(file, options);
     return check(check_file);
   } catch (const gfem::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());

@@ -26,6 +26,7 @@ struct RunSettings {
   double skin = 0.0;          // m, Verlet skin
   bool allow_unstable_dt = false;
   double initial_overlap_tolerance = 1e-4;  // fraction of the smaller radius
+  double checkpoint_every = 0.0;  // s of simulated time; 0: none
 };
 
 // The checks that decide whether dt is safe, and what `gfem check` prints.
@@ -38,6 +39,7 @@ struct TimeStepEstimate {
 
 struct Scenario {
   std::string file;
+  std::uint64_t source_crc = 0;  // CRC-32 of the file's text: checkpoints name it
   Model model;
   RunSettings run;
   std::vector<std::uint32_t> probed_spheres;

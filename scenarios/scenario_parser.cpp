@@ -1,6 +1,7 @@
 // Scenario files: reading and validating every table (docs/scenarios.md).
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
 #include "scenarios/sphere_lattice.hpp"
+#include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
 #include "solver/pair_detection.hpp"
 
@@ -58,7 +60,7 @@ struct Parser {
   void read_run() {
     TableReader t(*root.get("run")->as_table(), "[run]", file,
                   {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "skin",
-                   "initial_overlap_tolerance"});
+                   "initial_overlap_tolerance", "checkpoint_every"});
     RunSettings& run = out.run;
     run.dt = t.positive("dt");
     dt_location = t.where("dt");
@@ -86,6 +88,9 @@ struct Parser {
       run.skin = -1.0;  // set from the largest radius once spheres are read
     }
     run.initial_overlap_tolerance = t.optional_number_in("initial_overlap_tolerance", 0.0, 0.5).value_or(1e-4);
+    run.checkpoint_every = t.optional_positive("checkpoint_every").value_or(0.0);
+    if (run.checkpoint_every > 0.0 && run.checkpoint_every < run.dt * (1.0 - 1e-9))
+      t.fail("checkpoint_every", fmt::format("must be at least dt = {} s", run.dt));
   }
 
   void read_materials() {
@@ -244,6 +249,8 @@ struct Parser {
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::string& file_name) {
+  if (const auto stray = stray_non_ascii(text, file_name))
+    throw ScenarioError(*stray, "a non-ASCII character outside a string or comment");
   toml::table root;
   try {
     root = toml::parse(text, file_name);
@@ -252,6 +259,8 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name) {
   }
   Scenario out;
   out.file = file_name;
+  out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
+                           static_cast<uInt>(text.size()));
   Parser p{root, file_name, out, {}, {}};
   p.read_top_level();
   p.read_run();

@@ -1,9 +1,10 @@
 # The per-step flow graph, thread control, stage timers and the run loop.
 add_library(gfem_tasks
+  checkpoint.cpp
   run_driver.cpp
   run_output.cpp
   simulation.cpp
   step_graph.cpp
 )
 add_library(gfem::tasks ALIAS gfem_tasks)
-target_link_libraries(gfem_tasks PUBLIC gfem::solver TBB::tbb fmt::fmt)
+target_link_libraries(gfem_tasks PUBLIC gfem::solver TBB::tbb fmt::fmt PRIVATE ZLIB::ZLIB)

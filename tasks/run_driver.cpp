@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "solver/state_hash.hpp"
+#include "tasks/checkpoint.hpp"
 #include "tasks/run_output.hpp"
 
 namespace gfem {
@@ -17,19 +18,33 @@ std::uint64_t steps_to_reach(double end_time, double dt) {
 
 RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
                       const std::function<void(const RunProgress&)>& on_progress) {
-  const std::uint64_t total = steps_to_reach(plan.end_time, sim.dt());
-  const std::uint64_t rows_every =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(plan.probe_every / sim.dt())));
+  const std::uint64_t last_step = steps_to_reach(plan.end_time, sim.dt());
+  const std::uint64_t first = sim.steps();
+  const std::uint64_t total = last_step > first ? last_step - first : 0;
+  auto every = [&](double seconds) {
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(seconds / sim.dt())));
+  };
+  const std::uint64_t rows_every = every(plan.probe_every);
+  const std::uint64_t checkpoint_every = plan.checkpoint_every > 0.0 ? every(plan.checkpoint_every) : 0;
   std::unique_ptr<RunOutput> output;
-  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres);
+  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.resume_output_bytes);
 
   RunSummary summary;
   summary.particles = sim.model().spheres.size();
+  auto checkpoint = [&] {
+    if (!plan.checkpoint_path) return;
+    std::vector<std::uint64_t> bytes;
+    if (output) {
+      output->flush();  // the files end on a complete row, the one the checkpoint names
+      bytes = output->bytes_written();
+    }
+    write_checkpoint(*plan.checkpoint_path, sim, plan.scenario_crc, bytes);
+    ++summary.checkpoints;
+  };
   const auto start = tbb::tick_count::now();
-  const std::uint64_t first = sim.steps();
   // Report progress about every 1 % of the run.
   const std::uint64_t progress_every = std::max<std::uint64_t>(1, total / 100);
-  while (sim.steps() < first + total) {
+  while (sim.steps() < last_step) {
     sim.step();
     if (sim.report().failed()) {
       summary.failed = true;
@@ -38,8 +53,14 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     }
     const std::uint64_t n = sim.steps() - 1;  // rows describe step n
     if (output && n % rows_every == 0) output->write_rows(sim);
+    if (checkpoint_every && sim.steps() % checkpoint_every == 0) checkpoint();
     if (on_progress && (sim.steps() - first) % progress_every == 0)
       on_progress({sim.steps() - first, total, (tbb::tick_count::now() - start).seconds()});
+    if (plan.stop_requested && plan.stop_requested()) {
+      checkpoint();
+      summary.interrupted = true;
+      break;
+    }
   }
   if (output) output->flush();
   summary.wall_s = (tbb::tick_count::now() - start).seconds();

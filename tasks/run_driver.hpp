@@ -17,6 +17,15 @@ struct RunPlan {
   double probe_every = 0.0;    // s; 0: every step
   std::vector<std::uint32_t> probed_spheres;
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
+
+  // Checkpoints (tasks/checkpoint.hpp): every checkpoint_every seconds of
+  // simulated time (0: none) and when stop_requested says so, to checkpoint_path.
+  double checkpoint_every = 0.0;
+  std::optional<std::filesystem::path> checkpoint_path;
+  std::uint64_t scenario_crc = 0;
+  std::function<bool()> stop_requested;
+  // Resuming: the output files' lengths at the checkpoint.
+  std::vector<std::uint64_t> resume_output_bytes;
 };
 
 struct RunProgress {
@@ -33,10 +42,13 @@ struct RunSummary {
   std::uint64_t state_hash = 0;
   std::uint64_t rebuilds = 0;
   bool failed = false;
-  std::string failure;  // what went wrong, when failed
+  std::string failure;       // what went wrong, when failed
+  bool interrupted = false;  // stopped on request, after writing a checkpoint
+  std::uint64_t checkpoints = 0;
 };
 
 // Steps of dt that reach end_time (the last step may overshoot by < dt).
+// The run ends at that step counted from t = 0, also when it was resumed.
 std::uint64_t steps_to_reach(double end_time, double dt);
 
 RunSummary run_to_end(Simulation& sim, const RunPlan& plan,

@@ -15,15 +15,26 @@ std::FILE* open_for_writing(const std::filesystem::path& path) {
 }
 }  // namespace
 
-RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres)
+RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
+                     const std::vector<std::uint64_t>& resume_bytes)
     : probed_(std::move(probed_spheres)) {
   std::filesystem::create_directories(dir);
-  series_.reset(open_for_writing(dir / "series.csv"));
-  fmt::print(series_.get(), "t,kinetic_translational,kinetic_rotational,potential,contact_elastic,contacts\n");
-  for (const std::uint32_t id : probed_) {
-    probes_.emplace_back(open_for_writing(dir / fmt::format("probe_{}.csv", id)));
-    fmt::print(probes_.back().get(), "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n");
-  }
+  const bool resuming = resume_bytes.size() == probed_.size() + 1;
+  auto open = [&](const std::filesystem::path& path, std::size_t index, const char* header) {
+    std::error_code ec;
+    if (resuming && std::filesystem::file_size(path, ec) >= resume_bytes[index] && !ec) {
+      std::filesystem::resize_file(path, resume_bytes[index]);
+      std::FILE* f = std::fopen(path.c_str(), "a");
+      if (!f) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+      return File(f);
+    }
+    File f(open_for_writing(path));
+    fmt::print(f.get(), "{}", header);
+    return f;
+  };
+  series_ = open(dir / "series.csv", 0, "t,kinetic_translational,kinetic_rotational,potential,contact_elastic,contacts\n");
+  for (std::size_t k = 0; k < probed_.size(); ++k)
+    probes_.push_back(open(dir / fmt::format("probe_{}.csv", probed_[k]), k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
 }
 
 RunOutput::~RunOutput() = default;
@@ -47,8 +58,15 @@ void RunOutput::write_rows(const Simulation& sim) {
 }
 
 void RunOutput::flush() {
-  std::fflush(series_.get());
-  for (auto& f : probes_) std::fflush(f.get());
+  bool ok = std::fflush(series_.get()) == 0 && !std::ferror(series_.get());
+  for (auto& f : probes_) ok = std::fflush(f.get()) == 0 && !std::ferror(f.get()) && ok;
+  if (!ok) throw std::runtime_error("cannot write the output files (is the disk full?)");
+}
+
+std::vector<std::uint64_t> RunOutput::bytes_written() const {
+  std::vector<std::uint64_t> bytes{static_cast<std::uint64_t>(std::ftell(series_.get()))};
+  for (const auto& f : probes_) bytes.push_back(static_cast<std::uint64_t>(std::ftell(f.get())));
+  return bytes;
 }
 
 }  // namespace gfem

@@ -13,8 +13,11 @@ namespace gfem {
 
 class RunOutput {
  public:
-  // Creates dir (if needed) and the files with their headers.
-  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres);
+  // Creates dir (if needed) and the files with their headers. To resume a
+  // run, pass the files' lengths at its checkpoint: files at least that long
+  // are cut back to them and appended to; others start afresh.
+  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
+            const std::vector<std::uint64_t>& resume_bytes = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -22,6 +25,8 @@ class RunOutput {
   // Appends the rows for the step just taken.
   void write_rows(const Simulation& sim);
   void flush();
+  // Bytes in each file (series.csv, then the probes), after a flush.
+  std::vector<std::uint64_t> bytes_written() const;
 
  private:
   struct FileCloser {

@@ -17,6 +17,20 @@ void Simulation::step() {
   ++steps_;
 }
 
+void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& position,
+                               const std::vector<Vec3>& velocity, const std::vector<Vec3>& angular_velocity,
+                               PairList sphere_pairs, PairList plane_pairs) {
+  steps_ = steps;
+  model_.nodes.position = position;
+  model_.nodes.velocity = velocity;
+  model_.nodes.angular_velocity = angular_velocity;
+  sphere_pairs.record.assign(sphere_pairs.size(), ForceRecord{});
+  plane_pairs.record.assign(plane_pairs.size(), ForceRecord{});
+  contacts_.sphere_pairs = std::move(sphere_pairs);
+  contacts_.plane_pairs = std::move(plane_pairs);
+  contacts_.rebuild_due = true;
+}
+
 std::string Simulation::describe_failure() const {
   constexpr std::size_t kMaxNamed = 8;
   std::vector<std::string> problems;

@@ -38,6 +38,12 @@ class Simulation {
     return compute_energies(model_, state, contacts_.sphere_pairs, contacts_.plane_pairs);
   }
 
+  // Continues from a saved state (tasks/checkpoint.hpp): the step counter,
+  // node state and pair lists with their history; the Verlet lists are
+  // rebuilt on the next step, carrying the history by key.
+  void restore_state(std::uint64_t steps, const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
+                     const std::vector<Vec3>& angular_velocity, PairList sphere_pairs, PairList plane_pairs);
+
   // After a failed step: which step, and which elements went wrong.
   std::string describe_failure() const;
 

@@ -797,3 +797,18 @@ TEST_CASE("defaults of optional keys", "[input]") {
   const gfem::ContactLaw& wall = s.model.interactions.get(0, 1);
   CHECK(wall.friction == 0.0);
 }
+
+// Found by fuzzing (bench/RESULTS.md): toml++ 3.3 reaches undefined behaviour
+// on some non-ASCII characters where a value may end, so gfem refuses them
+// first (scenarios/toml_guard.hpp).
+TEST_CASE("a non-ASCII character outside strings and comments is refused at its place", "[input][fuzz]") {
+  const std::string toml = with(kValid, "density = 2800.0", "density = 2BBBB\xc4\xbd" "BBBBB");
+  require_refused(toml, spot_of(toml, "\xc4\xbd"), {"non-ASCII"});
+}
+
+TEST_CASE("non-ASCII text in comments and strings is accepted", "[input][fuzz]") {
+  std::string toml = with(kValid, "density = 2800.0", "density = 2800.0  # \xcf\x81 \xe2\x89\x88 2.8 g/cm\xc2\xb3");
+  toml = with(toml, "[[sphere]]", "[[sphere]]  # \"quoted\" 'and' \xc3\xa9");
+  const gfem::Scenario s = accepted(toml);
+  CHECK(s.model.materials[0].density == 2800.0);
+}

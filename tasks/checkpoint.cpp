@@ -1,0 +1,212 @@
+#include "tasks/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace gfem {
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'F', 'E', 'M', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t kByteOrderMark = 0x01020304u;
+constexpr char kVersion[16] = "gfem 0.1.0";
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 16 + 8 + 8 + 4;
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const char*>(&value);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  void put(const Vec3& v) {
+    for (int k = 0; k < 3; ++k) put(v[k]);
+  }
+  std::vector<char> bytes;
+};
+
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size, const std::string& file) : data_(data), size_(size), file_(file) {}
+  template <class T>
+  T get() {
+    if (size_ - at_ < sizeof(T)) throw CheckpointError(fmt::format("{}: truncated checkpoint", file_));
+    T value;
+    std::memcpy(&value, data_ + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  Vec3 vec() {
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) v[k] = get<double>();
+    return v;
+  }
+  // A count that the rest of the payload can hold, so that a corrupt count
+  // cannot ask for unbounded memory.
+  std::uint64_t count(std::size_t bytes_each) {
+    const auto n = get<std::uint64_t>();
+    if (n > (size_ - at_) / bytes_each) throw CheckpointError(fmt::format("{}: truncated checkpoint", file_));
+    return n;
+  }
+  bool done() const { return at_ == size_; }
+
+ private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+  const std::string& file_;
+};
+
+constexpr std::size_t kPairBytes = 8 + 4 + 4 + 6 * 8;
+
+void put_pairs(Writer& w, const PairList& pairs) {
+  std::uint64_t touching = 0;  // only pairs with history matter for a restart
+  for (std::size_t p = 0; p < pairs.size(); ++p) touching += !pairs.history[p].normal.isZero();
+  w.put(touching);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (pairs.history[p].normal.isZero()) continue;
+    w.put(pairs.key[p]);
+    w.put(pairs.first[p]);
+    w.put(pairs.second[p]);
+    w.put(pairs.history[p].force);
+    w.put(pairs.history[p].normal);
+  }
+}
+
+PairList get_pairs(Reader& r, std::size_t first_limit, std::size_t second_limit, const std::string& file) {
+  PairList pairs;
+  pairs.resize(r.count(kPairBytes));
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    pairs.key[p] = r.get<std::uint64_t>();
+    pairs.first[p] = r.get<std::uint32_t>();
+    pairs.second[p] = r.get<std::uint32_t>();
+    pairs.history[p].force = r.vec();
+    pairs.history[p].normal = r.vec();
+    const bool sorted = p == 0 || pairs.key[p - 1] < pairs.key[p];
+    if (pairs.first[p] >= first_limit || pairs.second[p] >= second_limit || !sorted ||
+        pairs.key[p] != pair_key(pairs.first[p], pairs.second[p]))
+      throw CheckpointError(fmt::format("{}: inconsistent contact history in the checkpoint", file));
+  }
+  return pairs;
+}
+
+void write_all(int fd, const char* data, std::size_t size, const std::string& file) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", file, std::strerror(errno)));
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+std::uint64_t crc32_of(std::string_view bytes) {
+  return ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()),
+                 static_cast<uInt>(bytes.size()));
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, std::uint64_t scenario_crc,
+                      const std::vector<std::uint64_t>& output_bytes) {
+  Writer payload;
+  const NodeStore& nodes = sim.model().nodes;
+  payload.put(sim.steps());
+  payload.put(static_cast<std::uint64_t>(nodes.size()));
+  for (std::size_t v = 0; v < nodes.size(); ++v) {
+    payload.put(nodes.position[v]);
+    payload.put(nodes.velocity[v]);
+    payload.put(nodes.angular_velocity[v]);
+  }
+  payload.put(static_cast<std::uint64_t>(output_bytes.size()));
+  for (const std::uint64_t b : output_bytes) payload.put(b);
+  put_pairs(payload, sim.contacts().sphere_pairs);
+  put_pairs(payload, sim.contacts().plane_pairs);
+
+  Writer header;
+  for (const char c : kMagic) header.put(c);
+  header.put(kCheckpointFormatVersion);
+  header.put(kByteOrderMark);
+  for (const char c : kVersion) header.put(c);
+  header.put(scenario_crc);
+  header.put(static_cast<std::uint64_t>(payload.bytes.size()));
+  header.put(static_cast<std::uint32_t>(crc32_of({payload.bytes.data(), payload.bytes.size()})));
+
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
+  try {
+    write_all(fd, header.bytes.data(), header.bytes.size(), temporary.string());
+    write_all(fd, payload.bytes.data(), payload.bytes.size(), temporary.string());
+    if (::fsync(fd) != 0)
+      throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
+  } catch (...) {
+    ::close(fd);
+    std::filesystem::remove(temporary);
+    throw;
+  }
+  ::close(fd);
+  std::filesystem::rename(temporary, path);
+  // Make the rename itself durable.
+  const int dir = ::open(path.parent_path().empty() ? "." : path.parent_path().c_str(), O_RDONLY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scenario_crc, const Model& model) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("{}: cannot open the checkpoint", file));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(fmt::format("{}: not a gfem checkpoint", file));
+  Reader header(bytes.data() + sizeof kMagic, kHeaderBytes - sizeof kMagic, file);
+  const auto format = header.get<std::uint32_t>();
+  if (format != kCheckpointFormatVersion)
+    throw CheckpointError(fmt::format("{}: checkpoint format version {}, this gfem reads version {}", file, format,
+                                      kCheckpointFormatVersion));
+  if (header.get<std::uint32_t>() != kByteOrderMark)
+    throw CheckpointError(fmt::format("{}: written on a machine of another byte order", file));
+  for (std::size_t k = 0; k < sizeof kVersion; ++k) (void)header.get<char>();
+  if (header.get<std::uint64_t>() != scenario_crc)
+    throw CheckpointError(fmt::format("{}: written for another scenario (or the scenario file has changed)", file));
+  const auto payload_size = header.get<std::uint64_t>();
+  const auto payload_crc = header.get<std::uint32_t>();
+  if (bytes.size() - kHeaderBytes != payload_size)
+    throw CheckpointError(fmt::format("{}: truncated checkpoint ({} of {} payload bytes)", file,
+                                      bytes.size() - kHeaderBytes, payload_size));
+  const std::string_view payload(bytes.data() + kHeaderBytes, payload_size);
+  if (crc32_of(payload) != payload_crc) throw CheckpointError(fmt::format("{}: checksum mismatch: the checkpoint is corrupted", file));
+
+  Reader r(payload.data(), payload.size(), file);
+  Checkpoint c;
+  c.steps = r.get<std::uint64_t>();
+  const std::uint64_t nodes = r.count(9 * sizeof(double));
+  if (nodes != model.nodes.size())
+    throw CheckpointError(fmt::format("{}: {} nodes in the checkpoint, {} in the scenario", file, nodes, model.nodes.size()));
+  for (std::uint64_t v = 0; v < nodes; ++v) {
+    c.position.push_back(r.vec());
+    c.velocity.push_back(r.vec());
+    c.angular_velocity.push_back(r.vec());
+  }
+  const std::uint64_t outputs = r.count(sizeof(std::uint64_t));
+  for (std::uint64_t k = 0; k < outputs; ++k) c.output_bytes.push_back(r.get<std::uint64_t>());
+  c.sphere_pairs = get_pairs(r, model.spheres.size(), model.spheres.size(), file);
+  c.plane_pairs = get_pairs(r, model.spheres.size(), model.planes.size(), file);
+  if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
+  return c;
+}
+
+void restore(Simulation& sim, const Checkpoint& c) {
+  sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs);
+}
+
+}  // namespace gfem

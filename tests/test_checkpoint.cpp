@@ -1,0 +1,225 @@
+// Checkpoints: a resumed run ends in the same bits as the uninterrupted one;
+// damaged or foreign checkpoints are refused with a message saying why; a
+// write that dies half way leaves the previous checkpoint loadable.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "solver/state_hash.hpp"
+#include "support.hpp"
+#include "tasks/checkpoint.hpp"
+#include "tasks/thread_limit.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A frictional pile poured into a box: contacts with tangential history.
+std::string pile() {
+  return R"([run]
+dt = 2e-5
+end_time = 0.05
+gravity = [0.0, 0.0, -9.81]
+
+[[material]]
+name = "grain"
+young = 1e8
+poisson = 0.3
+density = 2500.0
+
+[[interaction]]
+materials = ["grain", "grain"]
+normal = "hertz"
+restitution = 0.6
+friction = 0.4
+
+[[sphere_block]]
+material = "grain"
+radius = 0.005
+lattice = "hcp"
+min = [0.0, 0.0, 0.0]
+max = [0.06, 0.06, 0.08]
+gap = 1e-4
+velocity = [0.3, -0.2, -0.5]
+
+)" + gfem::test::open_box_toml("grain", gfem::Vec3::Zero(), gfem::Vec3(0.06, 0.06, 0.2));
+}
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / fmt::format("gfem_test_{}_{}", name, ::getpid())) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::uint64_t run_steps(gfem::Simulation& sim, std::uint64_t until_step) {
+  while (sim.steps() < until_step) sim.step();
+  return gfem::state_hash(sim.model().nodes);
+}
+
+std::size_t with_history(const gfem::PairList& pairs) {
+  std::size_t n = 0;
+  for (const auto& h : pairs.history) n += !h.force.isZero();
+  return n;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream out(p, std::ios::binary);
+  out << bytes;
+}
+
+constexpr std::uint64_t kLastStep = 2500;
+
+}  // namespace
+
+TEST_CASE("a run resumed from a checkpoint ends in the same bits", "[checkpoint][determinism]") {
+  const int threads = GENERATE(1, 2);
+  const std::uint64_t restart_step = GENERATE(1ull, 137ull, 1800ull);
+  CAPTURE(threads, restart_step);
+  const gfem::ThreadLimit limit(threads);
+  const TempDir dir("restart");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+
+  gfem::Simulation whole = gfem::test::simulation_from(scenario);
+  const std::uint64_t expected = run_steps(whole, kLastStep);
+
+  gfem::Simulation first_part = gfem::test::simulation_from(scenario);
+  run_steps(first_part, restart_step);
+  if (restart_step > 1000) {
+    INFO("sliding and sticking contacts carry history at the checkpoint");
+    REQUIRE(with_history(first_part.contacts().sphere_pairs) > 50);
+    REQUIRE(with_history(first_part.contacts().plane_pairs) > 10);
+  }
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, first_part, scenario.source_crc, {});
+
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, gfem::read_checkpoint(file, scenario.source_crc, scenario.model));
+  CHECK(resumed.steps() == restart_step);
+  CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
+}
+
+TEST_CASE("three runs of one scenario end in the same bits", "[determinism]") {
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  std::vector<std::uint64_t> hashes;
+  for (int run = 0; run < 3; ++run) {
+    gfem::Simulation sim = gfem::test::simulation_from(scenario);
+    hashes.push_back(run_steps(sim, 1000));
+  }
+  CHECK(hashes[0] == hashes[1]);
+  CHECK(hashes[1] == hashes[2]);
+}
+
+TEST_CASE("damaged and foreign checkpoints are refused with the reason", "[checkpoint][input]") {
+  const TempDir dir("refused");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  run_steps(sim, 1500);
+  const fs::path good = dir.path / "good.gfem";
+  gfem::write_checkpoint(good, sim, scenario.source_crc, {});
+  const std::string bytes = read_bytes(good);
+  REQUIRE(bytes.size() > 1000);
+
+  struct Case {
+    std::string name;
+    std::string bytes;
+    std::uint64_t crc;
+    std::string reason;
+  };
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
+  std::string other_version = bytes;
+  other_version[8] = static_cast<char>(other_version[8] + 1);
+  const std::vector<Case> cases{
+      {"a flipped bit", flipped, scenario.source_crc, "checksum mismatch"},
+      {"a truncated file", bytes.substr(0, bytes.size() - 100), scenario.source_crc, "truncated"},
+      {"a header only", bytes.substr(0, 30), scenario.source_crc, "not a gfem checkpoint"},
+      {"another scenario", bytes, scenario.source_crc + 1, "another scenario"},
+      {"another format version", other_version, scenario.source_crc, "format version"},
+      {"not a checkpoint", std::string("[run]\ndt = 1e-5\n"), scenario.source_crc, "not a gfem checkpoint"},
+      {"an empty file", std::string(), scenario.source_crc, "not a gfem checkpoint"},
+  };
+  for (const Case& c : cases) {
+    SECTION(c.name) {
+      const fs::path bad = dir.path / "bad.gfem";
+      write_bytes(bad, c.bytes);
+      CHECK_THROWS_WITH(gfem::read_checkpoint(bad, c.crc, scenario.model), Contains(c.reason));
+    }
+  }
+  SECTION("a model of another size") {
+    std::string toml = pile();
+    toml.replace(toml.find("max = [0.06, 0.06, 0.08]"), 24, "max = [0.06, 0.06, 0.05]");
+    const gfem::Scenario smaller = gfem::test::scenario_from(toml);
+    CHECK_THROWS_WITH(gfem::read_checkpoint(good, scenario.source_crc, smaller.model), Contains("nodes"));
+  }
+}
+
+TEST_CASE("a checkpoint write killed half way leaves the previous one loadable", "[checkpoint]") {
+  const TempDir dir("killed_write");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  run_steps(sim, 500);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, sim, scenario.source_crc, {});
+  const std::uint64_t hash_at_500 = gfem::state_hash(sim.model().nodes);
+  // What a kill during the next write leaves: a partial temporary file.
+  write_bytes(file.string() + ".tmp", read_bytes(file).substr(0, 200));
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, gfem::read_checkpoint(file, scenario.source_crc, scenario.model));
+  CHECK(gfem::state_hash(resumed.model().nodes) == hash_at_500);
+  // The next write replaces both.
+  run_steps(sim, 600);
+  gfem::write_checkpoint(file, sim, scenario.source_crc, {});
+  CHECK_FALSE(fs::exists(file.string() + ".tmp"));
+  CHECK(gfem::read_checkpoint(file, scenario.source_crc, scenario.model).steps == 600);
+}
+
+TEST_CASE("gfem stopped by SIGTERM leaves complete output and resumes to the same bits", "[checkpoint][cli]") {
+  const TempDir dir("sigterm");
+  std::string toml = pile();
+  toml.replace(toml.find("end_time = 0.05"), 15, "end_time = 1.0\nprobe_every = 1e-3");
+  write_bytes(dir.path / "pile.toml", toml);
+  const std::string gfem = GFEM_EXECUTABLE;
+  auto shell = [&](const std::string& command) {
+    const int status = std::system(("cd " + dir.path.string() + " && " + command).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(shell(gfem + " run pile.toml --out whole > whole.txt 2>/dev/null") == 0);
+  // Stop a second run part way; it checkpoints and exits 128 + SIGTERM.
+  const int stopped = shell(gfem + " run pile.toml --out part > part.txt 2>part.err & pid=$!; sleep 1.5; "
+                                   "kill -TERM $pid; wait $pid");
+  INFO("stderr: " << read_bytes(dir.path / "part.err"));
+  REQUIRE(stopped == 128 + SIGTERM);
+  const std::string series = read_bytes(dir.path / "part" / "series.csv");
+  REQUIRE(!series.empty());
+  CHECK(series.back() == '\n');  // ends on a complete row
+  REQUIRE(fs::exists(dir.path / "part" / "checkpoint.gfem"));
+  REQUIRE(shell(gfem + " run pile.toml --out part --restart part/checkpoint.gfem > resumed.txt 2>/dev/null") == 0);
+  const auto hash = [](const std::string& out) { return out.substr(out.find("state_hash=")); };
+  CHECK(hash(read_bytes(dir.path / "resumed.txt")) == hash(read_bytes(dir.path / "whole.txt")));
+  CHECK(read_bytes(dir.path / "part" / "series.csv") == read_bytes(dir.path / "whole" / "series.csv"));
+}
+
+TEST_CASE("gfem refuses a damaged checkpoint with exit 2", "[checkpoint][cli]") {
+  const TempDir dir("bad_restart");
+  write_bytes(dir.path / "pile.toml", pile());
+  write_bytes(dir.path / "junk.gfem", "GFEMCKPT but nothing else");
+  const int status =
+      std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE +
+                   " run pile.toml --out o --restart junk.gfem > /dev/null 2> err.txt").c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK_THAT(read_bytes(dir.path / "err.txt"), Contains("junk.gfem") && Contains("checkpoint"));
+}
