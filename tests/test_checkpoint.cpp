@@ -223,3 +223,32 @@ TEST_CASE("gfem refuses a damaged checkpoint with exit 2", "[checkpoint][cli]") 
   CHECK(WEXITSTATUS(status) == 2);
   CHECK_THAT(read_bytes(dir.path / "err.txt"), Contains("junk.gfem") && Contains("checkpoint"));
 }
+
+TEST_CASE("a full disk stops gfem with a message and the last checkpoint intact", "[checkpoint][cli]") {
+  const TempDir dir("full_disk");
+  const fs::path disk = dir.path / "disk";
+  fs::create_directories(disk);
+  // A 96 KiB file system: room for a checkpoint or two and a few rows.
+  if (std::system(("mount -t tmpfs -o size=96k tmpfs " + disk.string() + " 2>/dev/null").c_str()) != 0) {
+    WARN("cannot mount a small tmpfs here (needs root): full-disk case not exercised");
+    return;
+  }
+  struct Unmount {
+    fs::path at;
+    ~Unmount() { (void)std::system(("umount " + at.string()).c_str()); }
+  } unmount{disk};
+  std::string toml = pile();
+  toml.replace(toml.find("end_time = 0.05"), 15, "end_time = 0.5\ncheckpoint_every = 2e-4\nprobe_every = 2e-5");
+  write_bytes(dir.path / "pile.toml", toml);
+  const int status = std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE +
+                                  " run pile.toml --out disk/out > out.txt 2> err.txt").c_str());
+  const std::string err = read_bytes(dir.path / "err.txt");
+  INFO("stderr: " << err);
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_THAT(err, Contains("No space left on device") || Contains("disk full") || Contains("cannot write"));
+  const fs::path checkpoint = disk / "out" / "checkpoint.gfem";
+  REQUIRE(fs::exists(checkpoint));
+  CHECK_FALSE(fs::exists(checkpoint.string() + ".tmp"));
+  const gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  CHECK(gfem::read_checkpoint(checkpoint, scenario.source_crc, scenario.model).steps > 0);
+}
