@@ -48,8 +48,14 @@ struct Scenario {
   std::vector<std::string> warnings;  // "file:line:col: warning: ...", one each
 };
 
+// What a scenario may ask for at most, so that a typing slip (a block of
+// 30 m instead of 0.3 m) is refused at once instead of filling memory.
+struct ScenarioLimits {
+  std::size_t max_spheres = 50'000'000;
+};
+
 // Parses and validates; throws ScenarioError naming file, line and column.
-Scenario parse_scenario(std::string_view text, const std::string& file_name);
+Scenario parse_scenario(std::string_view text, const std::string& file_name, const ScenarioLimits& limits = {});
 Scenario load_scenario(const std::filesystem::path& file);
 
 // Bytes the run will need: node store, elements, pair lists, grid (an estimate).

@@ -23,6 +23,7 @@ struct Parser {
   const toml::table& root;
   const std::string& file;
   Scenario& out;
+  ScenarioLimits limits;
   std::map<std::string, std::uint16_t> material_index;
   SourceLocation dt_location;
 
@@ -179,6 +180,8 @@ struct Parser {
         const std::uint16_t mat = material(t, "material");
         const double radius = t.positive("radius");
         const Vec3 position = t.vector("position");
+        if (out.model.spheres.size() >= limits.max_spheres)
+          t.fail("position", fmt::format("the scenario would have more than {} spheres", limits.max_spheres));
         if (t.boolean("probe", false)) out.probed_spheres.push_back(static_cast<std::uint32_t>(out.model.spheres.size()));
         add_spheres(t, {position}, radius, mat, t.optional_vector("velocity").value_or(Vec3::Zero()),
                     t.optional_vector("spin").value_or(Vec3::Zero()));
@@ -200,9 +203,12 @@ struct Parser {
         if ((upper - lower).minCoeff() <= 0.0) t.fail("max", "expected max > min in every coordinate");
         const double gap = t.optional_number("gap").value_or(0.0);
         if (gap < 0.0) t.fail("gap", "expected a clearance >= 0 m");
+        const double count = lattice_count(lattice, radius, gap, lower, upper);
+        if (count == 0.0) t.fail("max", fmt::format("no sphere of radius {} m fits in the block", radius));
+        if (count + static_cast<double>(out.model.spheres.size()) > static_cast<double>(limits.max_spheres))
+          t.fail("max", fmt::format("the block makes {:.3g} spheres, and the scenario may have at most {}; is the "
+                                    "block's size right?", count, limits.max_spheres));
         const auto centres = lattice_centres(lattice, radius, gap, lower, upper);
-        if (centres.empty()) t.fail("max", fmt::format("no sphere of radius {} m fits in the block", radius));
-        if (out.model.spheres.size() + centres.size() > 0xffffffffull) t.fail("max", "too many spheres");
         add_spheres(t, centres, radius, mat, t.optional_vector("velocity").value_or(Vec3::Zero()),
                     t.optional_vector("spin").value_or(Vec3::Zero()));
       }
@@ -248,7 +254,7 @@ struct Parser {
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& file_name) {
+Scenario parse_scenario(std::string_view text, const std::string& file_name, const ScenarioLimits& limits) {
   if (const auto stray = stray_non_ascii(text, file_name))
     throw ScenarioError(*stray, "a non-ASCII character outside a string or comment");
   toml::table root;
@@ -261,7 +267,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name) {
   out.file = file_name;
   out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
                            static_cast<uInt>(text.size()));
-  Parser p{root, file_name, out, {}, {}};
+  Parser p{root, file_name, out, limits, {}, {}};
   p.read_top_level();
   p.read_run();
   p.read_materials();

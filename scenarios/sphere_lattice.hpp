@@ -14,4 +14,8 @@ enum class Lattice { cubic, hcp };
 std::vector<Vec3> lattice_centres(Lattice lattice, double radius_m, double gap_m, const Vec3& lower,
                                   const Vec3& upper);
 
+// How many centres lattice_centres would give, without making them (a double:
+// a mistyped block may ask for more than any integer type holds).
+double lattice_count(Lattice lattice, double radius_m, double gap_m, const Vec3& lower, const Vec3& upper);
+
 }  // namespace gfem

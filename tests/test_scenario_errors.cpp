@@ -812,3 +812,24 @@ TEST_CASE("non-ASCII text in comments and strings is accepted", "[input][fuzz]")
   const gfem::Scenario s = accepted(toml);
   CHECK(s.model.materials[0].density == 2800.0);
 }
+
+// Found by fuzzing: a block typed 100 times too large builds millions of
+// spheres before anything is said. Blocks are counted against a limit first.
+TEST_CASE("a sphere block beyond the sphere limit is refused at its max", "[input][fuzz]") {
+  const std::string toml = with(kValid, "max = [0.12, 0.12, 0.03]", "max = [1000.0, 1000.0, 1000.0]");
+  const auto refused_with = [&](const gfem::ScenarioLimits& limits) {
+    try {
+      gfem::parse_scenario(toml, "bad.toml", limits);
+    } catch (const ScenarioError& e) {
+      return std::optional<ScenarioError>(e);
+    }
+    return std::optional<ScenarioError>();
+  };
+  const auto by_default = refused_with({});
+  REQUIRE(by_default.has_value());
+  CHECK(by_default->where().line == spot_of(toml, "max = [1000.0").line);
+  CHECK_THAT(by_default->message(), Contains("at most 50000000"));
+  const auto small = refused_with(gfem::ScenarioLimits{5});
+  REQUIRE(small.has_value());
+  CHECK_THAT(small->message(), Contains("at most 5"));
+}
