@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,9 @@ int check(const std::string& file) {
                ts.smallest_contact_time / s.run.dt);
   else
     fmt::print("contact_time_s: none estimated (no hooke law, and the spheres start at rest)\n");
+  if (ts.critical_contact_step > 0.0)
+    fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
+               s.run.dt / ts.critical_contact_step);
   fmt::print("skin_m: {}\n", s.run.skin);
   fmt::print("memory_estimate_mb: {:.1f}\n", static_cast<double>(gfem::estimated_memory_bytes(s)) / 1048576.0);
   return kExitOk;
@@ -148,10 +152,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("file", file, "scenario file (TOML)")->required();
   run_cmd->add_option("--out", options.out_dir, "output folder (default: out/<scenario name>)");
   run_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
-  run_cmd->add_option("--until", options.until, "end time in s, instead of [run] end_time")->check(CLI::PositiveNumber);
+  const auto finite = CLI::Validator(
+      [](const std::string& text) { return std::isfinite(std::stod(text)) ? std::string() : "not a finite number"; },
+      "FINITE");
+  run_cmd->add_option("--until", options.until, "end time in s, instead of [run] end_time")
+      ->check(CLI::PositiveNumber & finite);
   run_cmd->add_option("--checkpoint-every", options.checkpoint_every,
                       "write DIR/checkpoint.gfem every T s of simulated time, instead of [run] checkpoint_every")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber & finite);
   run_cmd->add_option("--restart", options.restart, "continue from a checkpoint of this scenario");
   run_cmd->add_flag("--force", options.force, "run even if the memory estimate exceeds the memory available");
 

@@ -35,6 +35,7 @@ struct TimeStepEstimate {
   std::uint32_t rayleigh_sphere = 0;   // the sphere that sets it
   double smallest_contact_time = 0.0;  // s, over hooke laws and Hertz at the fastest initial speed; 0: none
   std::string contact_time_source;     // what sets it
+  double critical_contact_step = 0.0;  // s, stable step of the stiffest hooke spring; 0: none
 };
 
 struct Scenario {

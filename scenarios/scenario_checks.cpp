@@ -78,40 +78,66 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
     fastest = std::max(fastest, model.nodes.velocity[model.spheres.node[i]].norm());
   }
 
-  // Contact durations: of each hooke law for two of its smallest spheres, and
-  // of each hertz law at twice the fastest initial speed (head-on).
-  est.smallest_contact_time = 0.0;
+  // Per material: the lightest and smallest sphere, and whether a wall has it.
   const std::size_t nm = model.materials.size();
   std::vector<double> smallest_mass(nm, std::numeric_limits<double>::infinity());
   std::vector<double> smallest_radius(nm, std::numeric_limits<double>::infinity());
+  std::vector<bool> on_a_wall(nm, false);
   for (std::uint32_t i = 0; i < model.spheres.size(); ++i) {
     const auto mat = model.spheres.material[i];
     smallest_mass[mat] = std::min(smallest_mass[mat], model.nodes.mass[model.spheres.node[i]]);
     smallest_radius[mat] = std::min(smallest_radius[mat], model.spheres.radius[i]);
   }
-  for (std::size_t a = 0; a < nm; ++a)
-    for (std::size_t b = a; b < nm; ++b) {
-      if (!model.interactions.has(a, b) || !std::isfinite(smallest_mass[a]) || !std::isfinite(smallest_mass[b])) continue;
-      const ContactLaw& law = model.interactions.get(a, b);
-      const double m_eff = smallest_mass[a] * smallest_mass[b] / (smallest_mass[a] + smallest_mass[b]);
-      const double r_eff = smallest_radius[a] * smallest_radius[b] / (smallest_radius[a] + smallest_radius[b]);
-      double t = 0.0;
-      if (law.normal == NormalModel::hooke) t = linear_contact_time(m_eff, law.stiffness, linear_damping_ratio(law.restitution));
-      else if (law.normal == NormalModel::hertz && fastest > 0.0) t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
-      if (t > 0.0 && std::isfinite(t) && (est.smallest_contact_time == 0.0 || t < est.smallest_contact_time)) {
-        est.smallest_contact_time = t;
-        est.contact_time_source = fmt::format("{} contact '{}'-'{}'", law.normal == NormalModel::hooke ? "hooke" : "hertz",
-                                              model.materials[a].name, model.materials[b].name);
+  for (const Plane& p : model.planes) on_a_wall[p.material] = true;
+
+  // For each law and each kind of pair it acts on (two spheres, sphere and
+  // wall): the contact duration (hooke; hertz at twice the fastest initial
+  // speed) and, for hooke, the central difference's critical step
+  // 2/omega0 (sqrt(1 + zeta^2) - zeta) of the damped spring.
+  est.smallest_contact_time = 0.0;
+  double critical_step = std::numeric_limits<double>::infinity();
+  std::string critical_source;
+  auto consider = [&](const ContactLaw& law, double m_eff, double r_eff, const std::string& pair) {
+    double t = 0.0;
+    const double zeta = linear_damping_ratio(law.restitution);
+    if (law.normal == NormalModel::hooke) {
+      t = linear_contact_time(m_eff, law.stiffness, zeta);
+      const double step = 2.0 * std::sqrt(m_eff / law.stiffness) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+      if (step < critical_step) {
+        critical_step = step;
+        critical_source = "hooke contact " + pair;
       }
+    } else if (law.normal == NormalModel::hertz && fastest > 0.0) {
+      t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
+    }
+    if (t > 0.0 && std::isfinite(t) && (est.smallest_contact_time == 0.0 || t < est.smallest_contact_time)) {
+      est.smallest_contact_time = t;
+      est.contact_time_source = fmt::format("{} contact {}", law.normal == NormalModel::hooke ? "hooke" : "hertz", pair);
+    }
+  };
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) {
+      if (!model.interactions.has(a, b) || !std::isfinite(smallest_mass[a])) continue;
+      const ContactLaw& law = model.interactions.get(a, b);
+      const std::string names = fmt::format("'{}'-'{}'", model.materials[a].name, model.materials[b].name);
+      if (b >= a && std::isfinite(smallest_mass[b]))
+        consider(law, smallest_mass[a] * smallest_mass[b] / (smallest_mass[a] + smallest_mass[b]),
+                 smallest_radius[a] * smallest_radius[b] / (smallest_radius[a] + smallest_radius[b]), names);
+      if (on_a_wall[b]) consider(law, smallest_mass[a], smallest_radius[a], names + " (wall)");
     }
 
   const double dt = scenario.run.dt;
-  const double ratio = dt / est.rayleigh_step;
-  const std::string what = fmt::format("dt = {} s is {:.3g} times the Rayleigh time step {:.4g} s of sphere {}", dt,
-                                       ratio, est.rayleigh_step, est.rayleigh_sphere);
-  if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
-    throw ScenarioError(dt_where, what + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
-  if (ratio > 0.3) scenario.warnings.push_back(located_message(dt_where, "warning", what + " (above 0.3: watch the energy)"));
+  auto check = [&](double stable, const std::string& what) {
+    const double ratio = dt / stable;
+    const std::string text = fmt::format("dt = {} s is {:.3g} times {}", dt, ratio, what);
+    if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
+      throw ScenarioError(dt_where, text + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
+    if (ratio > 0.3) scenario.warnings.push_back(located_message(dt_where, "warning", text + " (above 0.3: watch the energy)"));
+  };
+  check(est.rayleigh_step, fmt::format("the Rayleigh time step {:.4g} s of sphere {}", est.rayleigh_step, est.rayleigh_sphere));
+  if (std::isfinite(critical_step))
+    check(critical_step, fmt::format("the critical step {:.4g} s of the {}", critical_step, critical_source));
+  est.critical_contact_step = std::isfinite(critical_step) ? critical_step : 0.0;
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
         dt_where, "warning",

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -26,6 +27,7 @@ struct Parser {
   ScenarioLimits limits;
   std::map<std::string, std::uint16_t> material_index;
   SourceLocation dt_location;
+  SourceLocation skin_location;
 
   // The array of tables under `key`, or none; [key] written as a single
   // table is refused, since users mean [[key]].
@@ -67,8 +69,11 @@ struct Parser {
     dt_location = t.where("dt");
     run.end_time = t.positive("end_time");
     if (run.end_time < run.dt) t.fail("end_time", fmt::format("must be at least dt = {} s", run.dt));
+    if (run.end_time / run.dt > 1e15) t.fail("end_time", fmt::format("asks for {:.3g} steps of dt", run.end_time / run.dt));
     out.model.gravity = t.optional_vector("gravity").value_or(Vec3::Zero());
-    run.probe_every = t.optional_positive("probe_every").value_or(run.dt);
+    // Default: about 1000 rows over the run, on whole steps.
+    run.probe_every = t.optional_positive("probe_every")
+                          .value_or(std::max(1.0, std::round(run.end_time / run.dt / 1000.0)) * run.dt);
     if (run.probe_every < run.dt * (1.0 - 1e-9))
       t.fail("probe_every", fmt::format("must be at least dt = {} s", run.dt));
     const double steps_per_row = run.probe_every / run.dt;
@@ -82,6 +87,7 @@ struct Parser {
     out.model.mass_damping = t.optional_number("mass_damping").value_or(0.0);
     if (out.model.mass_damping < 0.0 || out.model.mass_damping * run.dt >= 1.0)
       t.fail("mass_damping", fmt::format("expected 0 <= alpha < 1/dt = {} 1/s", 1.0 / run.dt));
+    skin_location = t.where("skin");
     if (auto skin = t.optional_number("skin")) {
       if (*skin < 0.0) t.fail("skin", "expected a length >= 0 m");
       run.skin = *skin;
@@ -225,8 +231,8 @@ struct Parser {
       p.material = material(t, "material");
       p.point = t.vector("point");
       const Vec3 n = t.vector("normal");
-      if (n.norm() == 0.0) t.fail("normal", "expected a non-zero vector");
-      p.normal = n.normalized();
+      if (n.cwiseAbs().maxCoeff() == 0.0) t.fail("normal", "expected a non-zero vector");
+      p.normal = n.stableNormalized();  // scaled first: no overflow or underflow in the norm
       // Every sphere material must know how to touch this wall.
       for (std::uint16_t s : out.model.spheres.material)
         if (!out.model.interactions.has(s, p.material))
@@ -267,7 +273,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   out.file = file_name;
   out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
                            static_cast<uInt>(text.size()));
-  Parser p{root, file_name, out, limits, {}, {}};
+  Parser p{root, file_name, out, limits, {}, {}, {}};
   p.read_top_level();
   p.read_run();
   p.read_materials();
@@ -276,7 +282,13 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   p.check_sphere_interactions();
   p.read_planes();
   if (out.model.spheres.size() == 0) throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres");
-  if (out.run.skin < 0.0) out.run.skin = 0.2 * max_sphere_radius(out.model);
+  const double smallest_radius = *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
+  if (out.run.skin < 0.0) out.run.skin = 0.2 * smallest_radius;
+  if (out.run.skin > 2.0 * smallest_radius)
+    out.warnings.push_back(located_message(p.skin_location, "warning",
+                                           fmt::format("[run].skin = {} m is more than the smallest sphere's diameter "
+                                                       "{} m: the pair lists and their memory grow with skin^3",
+                                                       out.run.skin, 2.0 * smallest_radius)));
   check_initial_overlaps(out);
   check_time_step(out, p.dt_location);
   return out;

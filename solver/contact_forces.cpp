@@ -68,6 +68,7 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     const double overlap = ri + rj - distance;
     if (overlap <= 0.0 || distance == 0.0) {
       clear(pairs.history[p], pairs.record[p]);
+      if (distance == 0.0) ++tally.excessive_overlaps;  // coincident centres: no normal exists
       continue;
     }
     ContactKinematics k;

@@ -42,6 +42,12 @@ std::string Simulation::describe_failure() const {
   for (std::size_t v = 0; v < model_.nodes.size() && problems.size() < kMaxNamed; ++v)
     if (!x[v].allFinite() || !model_.nodes.velocity[v].allFinite() || !model_.nodes.angular_velocity[v].allFinite())
       problems.push_back(fmt::format("node {} has a non-finite state", v));
+  // After a stage threw, the pair lists may be half-built: report that alone.
+  if (!problems.empty()) {
+    std::string text = fmt::format("step {} (counted from 1; from t = {:.9g} s) went wrong:", steps_, time() - dt());
+    for (const auto& line : problems) text += "\n  " + line;
+    return text;
+  }
   // The overlaps were measured at the step's start, as the force stage saw them.
   SynchronisedState at_start;
   synchronise(model_.nodes, update_, at_start);

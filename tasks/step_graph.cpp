@@ -80,11 +80,15 @@ template <class Body>
 void StepGraph::timed(Stage stage, Body&& body) {
   const auto t0 = tbb::tick_count::now();
   // Nothing throws out of a graph node (DESIGN.md rule 6): an exception (in
-  // practice bad_alloc while a pair list grows) becomes the step's status.
+  // practice bad_alloc while a pair list grows) becomes the step's status,
+  // and the stages after it skip their work, since the data it left may be
+  // half-built. The run stops after this step.
+  if (aborted_.load(std::memory_order_acquire)) return;
   try {
     body();
   } catch (const std::exception& e) {
     report_.stage_errors[static_cast<std::size_t>(stage)] = e.what();
+    aborted_.store(true, std::memory_order_release);
   }
   stage_seconds_[static_cast<std::size_t>(stage)] += (tbb::tick_count::now() - t0).seconds();
 }

@@ -11,6 +11,7 @@
 // driver reads after wait_for_all (DESIGN.md rule 6).
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -81,6 +82,7 @@ class StepGraph {
   GrainSizes grains_;
   StepReport report_;
   std::array<double, kStageCount> stage_seconds_{};
+  std::atomic<bool> aborted_{false};  // a stage threw: skip the rest, for good
   std::unique_ptr<Graph> graph_;
 };
 

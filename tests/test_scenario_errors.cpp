@@ -789,7 +789,7 @@ TEST_CASE("defaults of optional keys", "[input]") {
   CHECK(s.run.probe_every == s.run.dt);
   CHECK(s.run.allow_unstable_dt == false);
   CHECK(s.run.initial_overlap_tolerance == 1e-4);
-  CHECK(s.run.skin == Approx(0.2 * 0.01));  // 0.2 of the largest radius
+  CHECK(s.run.skin == Approx(0.2 * 0.005));  // 0.2 of the smallest radius
   CHECK(s.model.mass_damping == 0.0);
   const gfem::ContactLaw& law = s.model.interactions.get(0, 0);
   CHECK(law.clip_attraction == false);
@@ -832,4 +832,35 @@ TEST_CASE("a sphere block beyond the sphere limit is refused at its max", "[inpu
   const auto small = refused_with(gfem::ScenarioLimits{5});
   REQUIRE(small.has_value());
   CHECK_THAT(small->message(), Contains("at most 5"));
+}
+
+// Found in review: a stiff hooke spring is unstable long before the Rayleigh
+// step says so, on a wall as well as between spheres.
+TEST_CASE("dt above the critical step of a hooke spring on a wall is refused", "[input]") {
+  const std::string toml = with(kValid, "stiffness = 1.0e6", "stiffness = 1.0e12");
+  // Lightest sphere on the steel wall: the glass block spheres, r = 0.005 m.
+  const double mass = 4.0 / 3.0 * M_PI * std::pow(0.005, 3) * 2800.0;
+  const double log_e = std::log(0.5);
+  const double zeta = -log_e / std::sqrt(M_PI * M_PI + log_e * log_e);
+  const double critical = 2.0 * std::sqrt(mass / 1e12) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  REQUIRE(critical < 1e-6);  // the scenario's dt
+  require_refused(toml, spot_of(toml, "dt = 1e-6", "1e-6"),
+                  {"critical step", fmt::format("{:.4g}", critical), "hooke contact 'glass'-'steel' (wall)"});
+  // With a step below it the same spring is accepted.
+  const gfem::Scenario s =
+      accepted(with(with(toml, "dt = 1e-6", fmt::format("dt = {}", 0.25 * critical)), "end_time = 1e-4", "end_time = 1e-6"));
+  CHECK(s.time_step.critical_contact_step == Approx(critical).epsilon(1e-12));
+}
+
+TEST_CASE("a plane normal with huge components is normalised, not zeroed", "[input]") {
+  const std::string toml = with(kValid, "normal = [0.0, 0.0, 1.0]", "normal = [0.0, 1e200, 1e200]");
+  std::string lifted = with(toml, "point = [0.0, 0.0, 0.0]", "point = [0.0, -1.0, -1.0]");
+  const gfem::Scenario s = accepted(lifted);
+  CHECK(s.model.planes[0].normal.y() == Approx(std::sqrt(0.5)));
+  CHECK(s.model.planes[0].normal.z() == Approx(std::sqrt(0.5)));
+}
+
+TEST_CASE("an end time of more steps than can be counted is refused", "[input]") {
+  const std::string toml = with(kValid, "end_time = 1e-4", "end_time = 1e300");
+  require_refused(toml, spot_of(toml, "end_time = 1e300", "1e300"), {"end_time", "steps"});
 }
