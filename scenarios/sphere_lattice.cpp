@@ -1,6 +1,7 @@
 #include "scenarios/sphere_lattice.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace gfem {
 
@@ -26,14 +27,14 @@ void for_each_row(Lattice lattice, double r, double gap, const Vec3& lower, cons
   }
   const double row_pitch = a * std::sqrt(3.0) / 2.0;
   const double layer_pitch = a * std::sqrt(2.0 / 3.0);
-  for (int layer = 0; lo.z() + layer * layer_pitch <= hi.z(); ++layer) {
-    const double z = lo.z() + layer * layer_pitch;
+  for (std::int64_t layer = 0; lo.z() + static_cast<double>(layer) * layer_pitch <= hi.z(); ++layer) {
+    const double z = lo.z() + static_cast<double>(layer) * layer_pitch;
     const bool b_layer = layer % 2 == 1;
     // B sites sit over the centroids of A triangles.
     const double y0 = lo.y() + (b_layer ? a * std::sqrt(3.0) / 6.0 : 0.0);
-    for (int k = 0; y0 + k * row_pitch <= hi.y(); ++k) {
+    for (std::int64_t k = 0; y0 + static_cast<double>(k) * row_pitch <= hi.y(); ++k) {
       const double shift = std::fmod((k % 2 == 1 ? 0.5 * a : 0.0) + (b_layer ? 0.5 * a : 0.0), a);
-      row(y0 + k * row_pitch, z, lo.x() + shift, along_x(lo.x() + shift));
+      row(y0 + static_cast<double>(k) * row_pitch, z, lo.x() + shift, along_x(lo.x() + shift));
     }
   }
 }
@@ -41,6 +42,13 @@ void for_each_row(Lattice lattice, double r, double gap, const Vec3& lower, cons
 }  // namespace
 
 double lattice_count(Lattice lattice, double r, double gap, const Vec3& lower, const Vec3& upper) {
+  // Past about 1e9 spheres nobody needs the exact count, and counting row by
+  // row would take a while: the box over the lattice pitches bounds it above.
+  const double a = 2.0 * r + gap;
+  const Vec3 extent = (upper - lower - Vec3::Constant(2.0 * r)).cwiseMax(0.0);
+  const double bound = (extent.x() / a + 2.0) * (extent.y() / (a * std::sqrt(0.75)) + 2.0) *
+                       (extent.z() / (a * std::sqrt(2.0 / 3.0)) + 2.0);
+  if (bound > 1e9) return bound;
   double total = 0.0;
   for_each_row(lattice, r, gap, lower, upper, [&](double, double, double, double count) { total += count; });
   return total;

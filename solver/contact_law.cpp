@@ -1,5 +1,6 @@
 #include "solver/contact_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,8 +20,9 @@ ContactLaw make_contact_law(ContactLaw law, const Material& a, const Material& b
       law.damping_coefficient = tsuji_alpha(law.restitution);
       break;
     case NormalModel::winkler:
-      // V ~ pi R* delta^2 for small overlaps: a power law of exponent 2.
-      law.damping_coefficient = power_law_damping_for_restitution(2.0, law.restitution);
+      // V ~ pi R* delta^2 for small overlaps: a power law of exponent 2. Its
+      // overdamped limit has no closed form, so e below 1e-3 is taken as 1e-3.
+      law.damping_coefficient = power_law_damping_for_restitution(2.0, std::max(law.restitution, 1e-3));
       break;
   }
   return law;
@@ -61,9 +63,11 @@ NormalResponse normal_response(const ContactLaw& law, const NormalGeometry& g) {
         area = std::numbers::pi * g.delta * (2.0 * g.r1 - g.delta);
       }
       out.force = k * volume;
-      // Exact for the small-overlap limit V = pi R* delta^2, which is what the
-      // damping was calibrated for.
-      out.elastic_energy = k * std::numbers::pi * g.r_eff * g.delta * g.delta * g.delta / 3.0;
+      // The integral of k V over the overlap: exact for a cap (a wall); for a
+      // lens the small-overlap V = pi R* delta^2, off by O(delta / R).
+      const double d3 = g.delta * g.delta * g.delta;
+      out.elastic_energy = g.r2 > 0.0 ? k * std::numbers::pi * g.r_eff * d3 / 3.0
+                                      : k * std::numbers::pi * (g.r1 * d3 / 3.0 - d3 * g.delta / 12.0);
       out.stiffness = k * area;
       const double k_power = k * std::numbers::pi * g.r_eff;  // F ~ k_power delta^2
       damping = law.damping_coefficient * std::sqrt(g.m_eff * k_power * g.delta);
