@@ -89,6 +89,11 @@ int run(const std::string& file, const RunOptions& o) {
                file, needed / 1048576.0, *available / 1048576.0);
     return kExitBadInput;
   }
+  if (o.until > 0.0 && o.until / s.run.dt > 1e15) {
+    fmt::print(stderr, "gfem: error: --until {} asks for {:.3g} steps of dt = {} s\n", o.until, o.until / s.run.dt,
+               s.run.dt);
+    return kExitBadInput;
+  }
   const gfem::ThreadLimit limit(o.threads);
   gfem::RunPlan plan;
   plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
