@@ -78,15 +78,19 @@ struct RunOptions {
   double checkpoint_every = -1.0;  // < 0: as the scenario says
   std::string restart;
   bool force = false;
+  double max_memory_mb = 0.0;  // 0: what /proc/meminfo says is available
 };
 
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
   const std::size_t needed = gfem::estimated_memory_bytes(s);
-  if (const auto available = available_memory_bytes(); available && needed > *available && !o.force) {
-    fmt::print(stderr, "{}: error: the run needs about {:.0f} MB, the machine has {:.0f} MB available; "
-                       "use --force to run anyway\n",
-               file, needed / 1048576.0, *available / 1048576.0);
+  const std::optional<std::size_t> available =
+      o.max_memory_mb > 0.0 ? std::optional<std::size_t>(static_cast<std::size_t>(o.max_memory_mb * 1048576.0))
+                            : available_memory_bytes();
+  if (available && needed > *available && !o.force) {
+    fmt::print(stderr, "{}: error: the run needs about {:.1f} MB, {:.1f} MB are available{}; use --force to run "
+                       "anyway\n",
+               file, needed / 1048576.0, *available / 1048576.0, o.max_memory_mb > 0.0 ? " (--max-memory)" : "");
     return kExitBadInput;
   }
   if (o.until > 0.0 && o.until / s.run.dt > 1e15) {
@@ -167,6 +171,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber & finite);
   run_cmd->add_option("--restart", options.restart, "continue from a checkpoint of this scenario");
   run_cmd->add_flag("--force", options.force, "run even if the memory estimate exceeds the memory available");
+  run_cmd->add_option("--max-memory", options.max_memory_mb,
+                      "memory in MB the run may plan for (default: what the machine has available)")
+      ->check(CLI::PositiveNumber & finite);
 
   std::string check_file;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario and print its counts and estimates");

@@ -252,3 +252,18 @@ TEST_CASE("a full disk stops gfem with a message and the last checkpoint intact"
   const gfem::Scenario scenario = gfem::test::scenario_from(toml);
   CHECK(gfem::read_checkpoint(checkpoint, scenario.source_crc, scenario.model).steps > 0);
 }
+
+TEST_CASE("gfem refuses a run that needs more memory than allowed, unless --force", "[cli]") {
+  const TempDir dir("memory");
+  write_bytes(dir.path / "pile.toml", pile());
+  auto run = [&](const std::string& flags) {
+    const int status = std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE + " run pile.toml --out o " +
+                                    flags + " > out.txt 2> err.txt").c_str());
+    return WEXITSTATUS(status);
+  };
+  CHECK(run("--max-memory 0.01") == 2);
+  CHECK_THAT(read_bytes(dir.path / "err.txt"), Contains("needs about") && Contains("--force"));
+  CHECK_FALSE(fs::exists(dir.path / "o"));
+  CHECK(run("--max-memory 0.01 --force --until 1e-4") == 0);
+  CHECK(run("--max-memory 1000 --until 1e-4") == 0);
+}
