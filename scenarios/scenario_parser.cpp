@@ -261,8 +261,7 @@ struct Parser {
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::string& file_name, const ScenarioLimits& limits) {
-  if (const auto stray = stray_non_ascii(text, file_name))
-    throw ScenarioError(*stray, "a non-ASCII character outside a string or comment");
+  if (const auto stray = stray_character(text, file_name)) throw ScenarioError(stray->where, stray->what);
   toml::table root;
   try {
     root = toml::parse(text, file_name);

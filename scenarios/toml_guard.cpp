@@ -1,8 +1,26 @@
 #include "scenarios/toml_guard.hpp"
 
+#include <fmt/format.h>
+
 namespace gfem {
 
-std::optional<SourceLocation> stray_non_ascii(std::string_view text, const std::string& file) {
+std::optional<StrayCharacter> stray_character(std::string_view text, const std::string& file) {
+  // TOML allows no control character but tab and line endings, anywhere;
+  // refusing them first also keeps this scan and toml++ reading alike.
+  {
+    int line = 1, column = 0;
+    for (const char ch : text) {
+      const auto c = static_cast<unsigned char>(ch);
+      if ((c < 0x20u && c != '\t' && c != '\n' && c != '\r') || c == 0x7fu)
+        return StrayCharacter{{file, line, column + 1}, fmt::format("a control character (0x{:02x}) is not allowed", c)};
+      if (c == '\n') {
+        ++line;
+        column = 0;
+      } else if ((c & 0xC0u) != 0x80u) {
+        ++column;
+      }
+    }
+  }
   int line = 1, column = 0;
   std::size_t i = 0;
   auto advance = [&] {
@@ -17,7 +35,7 @@ std::optional<SourceLocation> stray_non_ascii(std::string_view text, const std::
   auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x80u) return SourceLocation{file, line, column + 1};
+    if (c >= 0x80u) return StrayCharacter{{file, line, column + 1}, "a non-ASCII character outside a string or comment"};
     if (c == '#') {
       while (i < text.size() && text[i] != '\n') advance();
     } else if (starts("\"\"\"") || starts("'''")) {

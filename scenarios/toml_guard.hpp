@@ -3,16 +3,24 @@
 // whitespace reaches TOML_UNREACHABLE, undefined behaviour, for many non-ASCII
 // characters met where a value may end (found by fuzzing; e.g. "x = 1 é").
 // TOML allows non-ASCII text only inside strings and comments, so anything
-// else non-ASCII is refused here, before toml++ sees it.
+// else non-ASCII is refused here, before toml++ sees it; so are control
+// characters, which TOML forbids and which a fuzzer used to get toml++ and
+// this scan to disagree about where a string ends.
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "scenarios/scenario_error.hpp"
 
 namespace gfem {
 
-// Where the first non-ASCII byte outside a string or comment is, if any
-// (line and column counted in characters, from 1).
-std::optional<SourceLocation> stray_non_ascii(std::string_view text, const std::string& file);
+struct StrayCharacter {
+  SourceLocation where;  // line and column counted in characters, from 1
+  std::string what;
+};
+
+// The first control character (other than tab and line endings) anywhere,
+// or else the first non-ASCII character outside a string or comment.
+std::optional<StrayCharacter> stray_character(std::string_view text, const std::string& file);
 
 }  // namespace gfem

@@ -864,3 +864,12 @@ TEST_CASE("an end time of more steps than can be counted is refused", "[input]")
   const std::string toml = with(kValid, "end_time = 1e-4", "end_time = 1e300");
   require_refused(toml, spot_of(toml, "end_time = 1e300", "1e300"), {"end_time", "steps"});
 }
+
+// Found by fuzzing: a NUL byte let toml++ and the non-ASCII guard disagree
+// about where a string starts. TOML forbids control characters anyway.
+TEST_CASE("a control character anywhere is refused at its place", "[input][fuzz]") {
+  const std::string control = GENERATE(std::string(1, '\0'), std::string("\x01"), std::string("\x1b"), std::string("\x7f"));
+  const std::string toml = with(kValid, "density = 2800.0", "density = 2800.0  # note" + control + "more");
+  CAPTURE(static_cast<int>(static_cast<unsigned char>(control[0])));
+  require_refused(toml, spot_of(toml, "note" + control, control), {"control character"});
+}
