@@ -33,6 +33,12 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
     }
   };
   auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  // At a backslash in a basic string: toml++ tests the escaped character for
+  // whitespace, which is where its bug lies. No escape is non-ASCII anyway.
+  auto escaped_non_ascii = [&]() -> std::optional<StrayCharacter> {
+    if (static_cast<unsigned char>(text[i + 1]) < 0x80u) return std::nullopt;
+    return StrayCharacter{{file, line, column + 2}, "a backslash escape of a non-ASCII character"};
+  };
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c >= 0x80u) return StrayCharacter{{file, line, column + 1}, "a non-ASCII character outside a string or comment"};
@@ -43,7 +49,10 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
       const bool escapes = close[0] == '"';
       for (int k = 0; k < 3; ++k) advance();
       while (i < text.size() && !starts(close)) {
-        if (escapes && text[i] == '\\' && i + 1 < text.size()) advance();
+        if (escapes && text[i] == '\\' && i + 1 < text.size()) {
+          if (const auto bad = escaped_non_ascii()) return bad;
+          advance();
+        }
         advance();
       }
       for (int k = 0; k < 3 && i < text.size(); ++k) advance();
@@ -51,7 +60,10 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
       const char close = static_cast<char>(c);
       advance();
       while (i < text.size() && text[i] != close && text[i] != '\n') {
-        if (close == '"' && text[i] == '\\' && i + 1 < text.size()) advance();
+        if (close == '"' && text[i] == '\\' && i + 1 < text.size()) {
+          if (const auto bad = escaped_non_ascii()) return bad;
+          advance();
+        }
         advance();
       }
       if (i < text.size() && text[i] == close) advance();

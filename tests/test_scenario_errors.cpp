@@ -873,3 +873,12 @@ TEST_CASE("a control character anywhere is refused at its place", "[input][fuzz]
   CAPTURE(static_cast<int>(static_cast<unsigned char>(control[0])));
   require_refused(toml, spot_of(toml, "note" + control, control), {"control character"});
 }
+
+// Found by fuzzing: toml++ 3.3 also reaches its unreachable for a backslash
+// before a non-ASCII character inside a basic string.
+TEST_CASE("a backslash escape of a non-ASCII character is refused", "[input][fuzz]") {
+  const std::string quote = GENERATE(std::string("\""), std::string("\"\"\""));
+  const std::string toml = with(kValid, "name = \"glass\"", "name = " + quote + "gla\\\xc3\xa9ss" + quote);
+  CAPTURE(quote);
+  require_refused(toml, spot_of(toml, "gla\\\xc3\xa9", "\xc3\xa9"), {"backslash escape"});
+}
