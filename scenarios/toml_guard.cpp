@@ -33,6 +33,8 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
     }
   };
   auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  constexpr std::string_view opens_string = "\n=[,{.";
+  char last_significant = '\n';  // outside strings and comments; '\n' at a line start
   // At a backslash in a basic string: toml++ tests the escaped character for
   // whitespace, which is where its bug lies. No escape is non-ASCII anyway.
   auto escaped_non_ascii = [&]() -> std::optional<StrayCharacter> {
@@ -42,7 +44,27 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c >= 0x80u) return StrayCharacter{{file, line, column + 1}, "a non-ASCII character outside a string or comment"};
+    // A quote opens a string only where TOML expects a key or a value; a
+    // quote elsewhere (say after "0") is an ordinary character to toml++,
+    // which then scans past it, so it must be to this scan too.
+    const bool string_may_start = opens_string.find(last_significant) != std::string_view::npos;
+    if (c == ' ' || c == '\t' || c == '\r') {
+      advance();
+      continue;
+    }
+    if (c == '\n') {
+      last_significant = '\n';
+      advance();
+      continue;
+    }
+    if ((c == '"' || c == '\'') && !string_may_start) {
+      last_significant = static_cast<char>(c);
+      advance();
+      continue;
+    }
+    last_significant = static_cast<char>(c);
     if (c == '#') {
+      last_significant = '\n';
       while (i < text.size() && text[i] != '\n') advance();
     } else if (starts("\"\"\"") || starts("'''")) {
       const std::string_view close = text.substr(i, 3);

@@ -882,3 +882,10 @@ TEST_CASE("a backslash escape of a non-ASCII character is refused", "[input][fuz
   CAPTURE(quote);
   require_refused(toml, spot_of(toml, "gla\\\xc3\xa9", "\xc3\xa9"), {"backslash escape"});
 }
+
+// Found by fuzzing: a quote in the middle of a value is no string to toml++,
+// which scans on past it into the non-ASCII character.
+TEST_CASE("a quote inside a value does not hide a non-ASCII character", "[input][fuzz]") {
+  const std::string toml = with(kValid, "density = 2800.0", "density = 0\"=o\xc3\xa9r");
+  require_refused(toml, spot_of(toml, "=o\xc3\xa9", "\xc3\xa9"), {"non-ASCII"});
+}
