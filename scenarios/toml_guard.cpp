@@ -71,10 +71,13 @@ std::optional<StrayCharacter> stray_character(std::string_view text, const std::
       const bool escapes = close[0] == '"';
       for (int k = 0; k < 3; ++k) advance();
       while (i < text.size() && !starts(close)) {
-        if (escapes && text[i] == '\\' && i + 1 < text.size()) {
-          if (const auto bad = escaped_non_ascii()) return bad;
-          advance();
-        }
+        // toml++ 3.3 tests the text after a line-ending backslash for
+        // whitespace too: non-ASCII text stays out of multi-line basic strings.
+        if (escapes && static_cast<unsigned char>(text[i]) >= 0x80u)
+          return StrayCharacter{{file, line, column + 1},
+                                "non-ASCII text in a multi-line basic string (\"\"\"); use a single-line or a "
+                                "literal (\'\'\') string"};
+        if (escapes && text[i] == '\\' && i + 1 < text.size()) advance();
         advance();
       }
       for (int k = 0; k < 3 && i < text.size(); ++k) advance();

@@ -3,7 +3,8 @@
 // whitespace reaches TOML_UNREACHABLE, undefined behaviour, for many non-ASCII
 // characters met where a value may end (found by fuzzing; e.g. "x = 1 é").
 // TOML allows non-ASCII text only inside strings and comments, so anything
-// else non-ASCII is refused here, before toml++ sees it; so are control
+// else non-ASCII is refused here, before toml++ sees it, and so is non-ASCII
+// text in a multi-line basic string, where toml++ trips on it too; so are control
 // characters, which TOML forbids and which a fuzzer used to get toml++ and
 // this scan to disagree about where a string ends.
 #include <optional>

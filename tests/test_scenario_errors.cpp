@@ -877,10 +877,17 @@ TEST_CASE("a control character anywhere is refused at its place", "[input][fuzz]
 // Found by fuzzing: toml++ 3.3 also reaches its unreachable for a backslash
 // before a non-ASCII character inside a basic string.
 TEST_CASE("a backslash escape of a non-ASCII character is refused", "[input][fuzz]") {
-  const std::string quote = GENERATE(std::string("\""), std::string("\"\"\""));
-  const std::string toml = with(kValid, "name = \"glass\"", "name = " + quote + "gla\\\xc3\xa9ss" + quote);
-  CAPTURE(quote);
+  const std::string toml = with(kValid, "name = \"glass\"", "name = \"gla\\\xc3\xa9ss\"");
   require_refused(toml, spot_of(toml, "gla\\\xc3\xa9", "\xc3\xa9"), {"backslash escape"});
+}
+
+// Found by fuzzing: after a line-ending backslash toml++ 3.3 tests the next
+// line's text for whitespace, so non-ASCII text is kept out of """ strings.
+TEST_CASE("non-ASCII text in a multi-line basic string is refused", "[input][fuzz]") {
+  const std::string toml = with(kValid, "[[sphere]]", "[[sphere]]\n# \"\"\" in a comment is fine: \xc3\xa9");
+  const std::string bad = toml + "note = \"\"\"a \\\n  \xc3\xa9\"\"\"\n";
+  require_refused(bad, spot_of(bad, "  \xc3\xa9", "\xc3\xa9"), {"multi-line basic string"});
+  CHECK_NOTHROW(gfem::parse_scenario(toml, "good.toml"));
 }
 
 // Found by fuzzing: a quote in the middle of a value is no string to toml++,
