@@ -22,6 +22,37 @@ inline std::string open_box_toml(const std::string& material, const Vec3& lower,
          plane(lower, Vec3::UnitY()) + plane(upper, -Vec3::UnitY());
 }
 
+// Frictional Hertz grains (radius 5 mm, e 0.6, mu 0.4) released from an hcp
+// block over [0, block_max], thrown down and sideways, under gravity; walls
+// are the caller's. end_time and block_max are written as given.
+inline std::string frictional_grains_toml(const std::string& end_time, const std::string& block_max) {
+  return "[run]\ndt = 2e-5\nend_time = " + end_time + R"(
+gravity = [0.0, 0.0, -9.81]
+
+[[material]]
+name = "grain"
+young = 1e8
+poisson = 0.3
+density = 2500.0
+
+[[interaction]]
+materials = ["grain", "grain"]
+normal = "hertz"
+restitution = 0.6
+friction = 0.4
+
+[[sphere_block]]
+material = "grain"
+radius = 0.005
+lattice = "hcp"
+min = [0.0, 0.0, 0.0]
+max = )" + block_max + R"(
+gap = 1e-4
+velocity = [0.3, -0.2, -0.5]
+
+)";
+}
+
 inline Scenario scenario_from(const std::string& toml) { return parse_scenario(toml, "test.toml"); }
 
 inline Simulation simulation_from(Scenario s) { return Simulation(std::move(s.model), s.run.dt, s.run.skin); }

@@ -21,33 +21,8 @@ namespace {
 
 // A frictional pile poured into a box: contacts with tangential history.
 std::string pile() {
-  return R"([run]
-dt = 2e-5
-end_time = 0.05
-gravity = [0.0, 0.0, -9.81]
-
-[[material]]
-name = "grain"
-young = 1e8
-poisson = 0.3
-density = 2500.0
-
-[[interaction]]
-materials = ["grain", "grain"]
-normal = "hertz"
-restitution = 0.6
-friction = 0.4
-
-[[sphere_block]]
-material = "grain"
-radius = 0.005
-lattice = "hcp"
-min = [0.0, 0.0, 0.0]
-max = [0.06, 0.06, 0.08]
-gap = 1e-4
-velocity = [0.3, -0.2, -0.5]
-
-)" + gfem::test::open_box_toml("grain", gfem::Vec3::Zero(), gfem::Vec3(0.06, 0.06, 0.2));
+  return gfem::test::frictional_grains_toml("0.05", "[0.06, 0.06, 0.08]") +
+         gfem::test::open_box_toml("grain", gfem::Vec3::Zero(), gfem::Vec3(0.06, 0.06, 0.2));
 }
 
 struct TempDir {

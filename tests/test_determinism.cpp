@@ -11,34 +11,7 @@ namespace {
 
 // A dense, frictional pile in a box: many contacts, rebuilds and history.
 std::string pile_scenario() {
-  return R"(
-[run]
-dt = 2e-5
-end_time = 0.06
-gravity = [0.0, 0.0, -9.81]
-
-[[material]]
-name = "grain"
-young = 1e8
-poisson = 0.3
-density = 2500.0
-
-[[interaction]]
-materials = ["grain", "grain"]
-normal = "hertz"
-restitution = 0.6
-friction = 0.4
-
-[[sphere_block]]
-material = "grain"
-radius = 0.005
-lattice = "hcp"
-min = [0.0, 0.0, 0.0]
-max = [0.1, 0.1, 0.1]
-gap = 1e-4
-velocity = [0.3, -0.2, -0.5]
-
-[[plane]]
+  return gfem::test::frictional_grains_toml("0.06", "[0.1, 0.1, 0.1]") + R"([[plane]]
 material = "grain"
 point = [0.0, 0.0, 0.0]
 normal = [0.0, 0.0, 1.0]
