@@ -171,6 +171,21 @@ gfem::Simulation simulation(const std::string& toml) {
 
 }  // namespace
 
+namespace {
+
+// delta_max, F_max and t_contact of an impact within 1 % of the Hertz closed
+// form and of the published values.
+void check_within_one_percent(const Impact& impact, const HertzImpact& expected, const HertzImpact& published) {
+  CHECK(relative_error(impact.max_overlap, expected.max_overlap) < 0.01);
+  CHECK(relative_error(impact.max_force, expected.max_force) < 0.01);
+  CHECK(relative_error(impact.contact_time, expected.contact_time) < 0.01);
+  CHECK(relative_error(impact.max_overlap, published.max_overlap) < 0.01);
+  CHECK(relative_error(impact.max_force, published.max_force) < 0.01);
+  CHECK(relative_error(impact.contact_time, published.contact_time) < 0.01);
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------
 // Test 1: two identical glass spheres head on at +-10 m/s, e = 1, mu = 0
 
@@ -190,14 +205,8 @@ TEST_CASE("Chung-Ooi 1: two glass spheres meeting at +-10 m/s follow the Hertz i
           expected.contact_time, impact.contact_time);
   REQUIRE(impact.separated);
 
-  // Against the closed form.
-  CHECK(relative_error(impact.max_overlap, expected.max_overlap) < 0.01);
-  CHECK(relative_error(impact.max_force, expected.max_force) < 0.01);
-  CHECK(relative_error(impact.contact_time, expected.contact_time) < 0.01);
-  // Against the published numbers: 274.1 um, 10.70 kN, 40.3 us.
-  CHECK(relative_error(impact.max_overlap, 274.1e-6) < 0.01);
-  CHECK(relative_error(impact.max_force, 10.70e3) < 0.01);
-  CHECK(relative_error(impact.contact_time, 40.3e-6) < 0.01);
+  // Against the closed form and the published 274.1 um, 10.70 kN, 40.3 us.
+  check_within_one_percent(impact, expected, {274.1e-6, 10.70e3, 40.3e-6});
   // Elastic: both come back at 10 m/s.
   CHECK(impact.v[0].x() == Approx(-v).epsilon(1e-3));
   CHECK(impact.v[1].x() == Approx(v).epsilon(1e-3));
@@ -221,13 +230,8 @@ TEST_CASE("Chung-Ooi 2: an aluminium sphere hitting a rigid plane at 0.2 m/s fol
           expected.contact_time, impact.contact_time);
   REQUIRE(impact.separated);
 
-  CHECK(relative_error(impact.max_overlap, expected.max_overlap) < 0.01);
-  CHECK(relative_error(impact.max_force, expected.max_force) < 0.01);
-  CHECK(relative_error(impact.contact_time, expected.contact_time) < 0.01);
-  // Published: 49.7 um, 11.37 kN, 732 us.
-  CHECK(relative_error(impact.max_overlap, 49.7e-6) < 0.01);
-  CHECK(relative_error(impact.max_force, 11.37e3) < 0.01);
-  CHECK(relative_error(impact.contact_time, 732e-6) < 0.01);
+  // Against the closed form and the published 49.7 um, 11.37 kN, 732 us.
+  check_within_one_percent(impact, expected, {49.7e-6, 11.37e3, 732e-6});
   CHECK(impact.v[0].z() == Approx(v).epsilon(1e-3));
 }
 
