@@ -1,11 +1,7 @@
 # Scenario files (TOML) and the code that turns one into a model.
-add_library(gfem_scenarios
-  scenario_checks.cpp
-  scenario_parser.cpp
-  sphere_lattice.cpp
-  toml_guard.cpp
-  toml_reader.cpp
-)
+# Every .cpp of the folder (one concept per file; new files join by being there).
+file(GLOB scenarios_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(gfem_scenarios ${scenarios_sources})
 add_library(gfem::scenarios ALIAS gfem_scenarios)
 if(GFEM_FUZZ)
   # Header-only toml++ (its default without TOML_HEADER_ONLY=0), so that the
