@@ -896,3 +896,21 @@ TEST_CASE("a quote inside a value does not hide a non-ASCII character", "[input]
   const std::string toml = with(kValid, "density = 2800.0", "density = 0\"=o\xc3\xa9r");
   require_refused(toml, spot_of(toml, "=o\xc3\xa9", "\xc3\xa9"), {"non-ASCII"});
 }
+
+// Found by fuzzing (bench/RESULTS.md, run 6): toml++ looks ahead over a bare
+// value up to whitespace , ] } or #, braces and quotes included, and so
+// reaches the non-ASCII character behind what looks like an inline table.
+TEST_CASE("a bare value hides no non-ASCII character behind braces and quotes", "[input][fuzz]") {
+  const std::string toml = with(kValid, "density = 2800.0", "density =2{1{2{\"ht\xef\xbb\xbd\"}}}");
+  require_refused(toml, spot_of(toml, "ht\xef\xbb\xbd", "\xef\xbb\xbd"), {"non-ASCII"});
+}
+
+TEST_CASE("non-ASCII strings in arrays and after unspaced keys are accepted", "[input][fuzz]") {
+  std::string toml = kValid;
+  for (std::size_t at = toml.find("\"glass\""); at != std::string::npos; at = toml.find("\"glass\"", at))
+    toml.replace(at, 7, "\"gl\xc3\xa4ss\"");
+  toml = with(toml, "name = \"gl\xc3\xa4ss\"", "name=\"gl\xc3\xa4ss\"");
+  const gfem::Scenario s = accepted(toml);
+  CHECK(s.model.materials[0].name == "gl\xc3\xa4ss");
+  CHECK(s.model.spheres.size() > 1);
+}
