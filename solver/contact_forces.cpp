@@ -1,5 +1,7 @@
 #include "solver/contact_forces.hpp"
 
+#include "solver/contact_response.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,17 +9,12 @@ namespace gfem {
 
 namespace {
 
-// Geometry and motion of one contact, from the first body's point of view.
-struct ContactKinematics {
-  Vec3 normal;              // unit, from the first body towards the second
-  double overlap;           // m
-  double lever_first;       // m, centre of the first body to the contact point
-  double lever_second;      // m; 0 for a wall
-  Vec3 relative_velocity;   // m/s, contact point of the first relative to the second
-  double twist_rate;        // rad/s, mean spin of the pair about the normal
-  double r_eff, m_eff;      // R*, m*
-  double r1, r2;            // radii; r2 = 0 for a wall
-};
+void clear(TangentialHistory& history, ForceRecord& record) {
+  history = TangentialHistory{};
+  record = ForceRecord{};
+}
+
+}  // namespace
 
 // Evaluates the law for one touching pair and updates its history.
 double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
@@ -46,13 +43,6 @@ double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
   record.touching = true;
   return normal.force;
 }
-
-void clear(TangentialHistory& history, ForceRecord& record) {
-  history = TangentialHistory{};
-  record = ForceRecord{};
-}
-
-}  // namespace
 
 ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double dt,
                                      std::size_t begin, std::size_t end) {

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "solver/cell_grid.hpp"
+#include "solver/facet_contacts.hpp"
+#include "solver/facet_detection.hpp"
 #include "solver/node_incidence.hpp"
 #include "solver/pair_list.hpp"
 
@@ -18,7 +20,13 @@ struct ContactState {
   PairList previous_pairs;  // scratch for the history merge
   NodeIncidence sphere_incidence;
   NodeIncidence plane_incidence;
-  std::vector<Vec3> position_at_build;  // per sphere
+  FacetBins facet_bins;
+  FacetContactList facet_contacts;
+  FacetContactList previous_facet_contacts;  // scratch for the history merge
+  FacetIncidence facet_incidence;
+  // Per node (spheres' and walls' alike): the lists hold while no node has
+  // moved more than half the skin since they were built.
+  std::vector<Vec3> position_at_build;
   bool rebuild_due = true;
   std::uint64_t rebuild_count = 0;
 

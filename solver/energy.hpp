@@ -2,6 +2,7 @@
 // Energies of the system for the series output and conservation checks.
 #include "solver/central_difference.hpp"
 #include "solver/model.hpp"
+#include "solver/facet_contacts.hpp"
 #include "solver/pair_list.hpp"
 
 namespace gfem {
@@ -18,6 +19,7 @@ struct Energies {
 // The state is the synchronised one of step n, whose force records the pairs
 // hold (central_difference.hpp).
 Energies compute_energies(const Model& model, const SynchronisedState& state,
-                          const PairList& sphere_pairs, const PairList& plane_pairs);
+                          const PairList& sphere_pairs, const PairList& plane_pairs,
+                          const PairList& facet_pairs);
 
 }  // namespace gfem

@@ -3,6 +3,7 @@
 // element arrays, rigid walls, materials and their contact laws.
 #include <vector>
 
+#include "solver/facets.hpp"
 #include "solver/interaction_table.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
@@ -15,6 +16,7 @@ struct Model {
   NodeStore nodes;
   SphereElements spheres;
   std::vector<Plane> planes;
+  Facets facets;  // wall surfaces spheres touch
   std::vector<Material> materials;
   InteractionTable interactions;
   Vec3 gravity = Vec3::Zero();  // m/s2

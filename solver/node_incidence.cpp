@@ -39,11 +39,13 @@ void add_records(const NodeIncidence& incidence, const PairList& pairs, std::siz
 
 void gather_contact_forces(NodeStore& nodes, const NodeIncidence& sphere_incidence,
                            const PairList& sphere_pairs, const NodeIncidence& plane_incidence,
-                           const PairList& plane_pairs, std::size_t begin, std::size_t end) {
+                           const PairList& plane_pairs, const FacetIncidence& facet_incidence,
+                           const FacetContactList& facet_contacts, std::size_t begin, std::size_t end) {
   for (std::size_t v = begin; v < end; ++v) {
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     add_records(sphere_incidence, sphere_pairs, v, force, torque);
     add_records(plane_incidence, plane_pairs, v, force, torque);
+    if (!facet_incidence.start.empty()) add_facet_records(facet_incidence, facet_contacts, v, force, torque);
     nodes.contact_force[v] = force;
     nodes.force[v] = force;
     nodes.torque[v] = torque;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/facet_contacts.hpp"
 #include "solver/model.hpp"
 #include "solver/pair_list.hpp"
 
@@ -25,6 +26,7 @@ void build_incidence(NodeIncidence& incidence, const PairList& pairs, const Sphe
 // force and torque, which it overwrites (internal forces are added after).
 void gather_contact_forces(NodeStore& nodes, const NodeIncidence& sphere_incidence,
                            const PairList& sphere_pairs, const NodeIncidence& plane_incidence,
-                           const PairList& plane_pairs, std::size_t begin, std::size_t end);
+                           const PairList& plane_pairs, const FacetIncidence& facet_incidence,
+                           const FacetContactList& facet_contacts, std::size_t begin, std::size_t end);
 
 }  // namespace gfem

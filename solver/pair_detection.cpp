@@ -86,11 +86,10 @@ void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std
   for (std::size_t i = 0; i < counts.size(); ++i) offsets[i + 1] = offsets[i] + counts[i];
 }
 
-double max_displacement_squared(const Model& model, const std::vector<Vec3>& reference,
+double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
                                 std::size_t begin, std::size_t end) {
   double largest = 0.0;
-  for (std::size_t i = begin; i < end; ++i)
-    largest = std::max(largest, (model.nodes.position[model.spheres.node[i]] - reference[i]).squaredNorm());
+  for (std::size_t v = begin; v < end; ++v) largest = std::max(largest, (nodes.position[v] - reference[v]).squaredNorm());
   return largest;
 }
 

@@ -34,9 +34,10 @@ void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_
 // Exclusive prefix sum of per-sphere counts into offsets (size n + 1).
 void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets);
 
-// Largest squared distance any sphere has moved from `reference` (m2), over
-// spheres [begin, end). Max is exact, so splitting the range changes nothing.
-double max_displacement_squared(const Model& model, const std::vector<Vec3>& reference,
+// Largest squared distance any node has moved from `reference` (m2), over
+// nodes [begin, end): spheres and the walls' facets alike. Max is exact, so
+// splitting the range changes nothing.
+double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
                                 std::size_t begin, std::size_t end);
 
 // Largest sphere radius (m).

@@ -106,6 +106,52 @@ void write_all(int fd, const char* data, std::size_t size, const std::string& fi
   }
 }
 
+constexpr std::size_t kFacetContactBytes = kPairBytes + 1 + 4 * 4 + 3 * 8;
+
+void put_facet_contacts(Writer& w, const FacetContactList& list) {
+  const PairList& pairs = list.pairs;
+  std::uint64_t touching = 0;
+  for (std::size_t p = 0; p < pairs.size(); ++p) touching += !pairs.history[p].normal.isZero();
+  w.put(touching);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (pairs.history[p].normal.isZero()) continue;
+    w.put(pairs.key[p]);
+    w.put(pairs.first[p]);
+    w.put(pairs.second[p]);
+    w.put(pairs.history[p].force);
+    w.put(pairs.history[p].normal);
+    w.put(static_cast<std::uint8_t>(list.feature[p].kind));
+    for (const std::uint32_t node : list.feature[p].nodes) w.put(node);
+    w.put(list.point[p]);
+  }
+}
+
+FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::string& file) {
+  FacetContactList list;
+  list.resize(r.count(kFacetContactBytes));
+  PairList& pairs = list.pairs;
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    pairs.key[p] = r.get<std::uint64_t>();
+    pairs.first[p] = r.get<std::uint32_t>();
+    pairs.second[p] = r.get<std::uint32_t>();
+    pairs.history[p].force = r.vec();
+    pairs.history[p].normal = r.vec();
+    const auto kind = r.get<std::uint8_t>();
+    list.feature[p].kind = static_cast<FacetFeature>(kind);
+    bool nodes_known = kind <= static_cast<std::uint8_t>(FacetFeature::vertex);
+    for (std::uint32_t& node : list.feature[p].nodes) {
+      node = r.get<std::uint32_t>();
+      nodes_known = nodes_known && (node == kNoNode || node < model.nodes.size());
+    }
+    list.point[p] = r.vec();
+    const bool sorted = p == 0 || pairs.key[p - 1] < pairs.key[p];
+    if (pairs.first[p] >= model.spheres.size() || pairs.second[p] >= model.facets.size() || !sorted || !nodes_known ||
+        pairs.key[p] != pair_key(pairs.first[p], pairs.second[p]))
+      throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
+  }
+  return list;
+}
+
 }  // namespace
 
 std::uint64_t crc32_of(std::string_view bytes) {
@@ -128,6 +174,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   for (const std::uint64_t b : output_bytes) payload.put(b);
   put_pairs(payload, sim.contacts().sphere_pairs);
   put_pairs(payload, sim.contacts().plane_pairs);
+  put_facet_contacts(payload, sim.contacts().facet_contacts);
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -201,12 +248,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scen
   for (std::uint64_t k = 0; k < outputs; ++k) c.output_bytes.push_back(r.get<std::uint64_t>());
   c.sphere_pairs = get_pairs(r, model.spheres.size(), model.spheres.size(), file);
   c.plane_pairs = get_pairs(r, model.spheres.size(), model.planes.size(), file);
+  c.facet_contacts = get_facet_contacts(r, model, file);
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }
 
 void restore(Simulation& sim, const Checkpoint& c) {
-  sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs);
+  sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs,
+                    c.facet_contacts);
 }
 
 }  // namespace gfem

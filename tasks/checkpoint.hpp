@@ -6,8 +6,9 @@
 //            gfem version (16 chars), CRC-32 of the scenario file (u64),
 //            payload size (u64), CRC-32 of the payload (u32, zlib)
 //   payload  step counter, per node x / v / omega, the length of each output
-//            file at the checkpoint, and both pair lists (key, ids,
-//            tangential history).
+//            file at the checkpoint, the sphere and plane pair lists (key,
+//            ids, tangential history) and the touching sphere-facet
+//            contacts (the same, with the feature and point they lie on).
 // The Verlet lists themselves are not needed: the list is rebuilt on the
 // first step after a restart and the history is carried by pair key, which
 // gives the same forces (only touching pairs add, in key order).
@@ -20,7 +21,8 @@
 
 namespace gfem {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+// 2: adds the sphere-facet contacts.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
 // truncated, or corrupted. The message says which.
@@ -34,6 +36,7 @@ struct Checkpoint {
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<std::uint64_t> output_bytes;  // series.csv, then each probe file
   PairList sphere_pairs, plane_pairs;       // keys, ids and history only
+  FacetContactList facet_contacts;          // keys, ids, history, feature and point
 };
 
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,

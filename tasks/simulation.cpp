@@ -19,7 +19,7 @@ void Simulation::step() {
 
 void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& position,
                                const std::vector<Vec3>& velocity, const std::vector<Vec3>& angular_velocity,
-                               PairList sphere_pairs, PairList plane_pairs) {
+                               PairList sphere_pairs, PairList plane_pairs, FacetContactList facet_contacts) {
   steps_ = steps;
   model_.nodes.position = position;
   model_.nodes.velocity = velocity;
@@ -28,6 +28,8 @@ void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& pos
   plane_pairs.record.assign(plane_pairs.size(), ForceRecord{});
   contacts_.sphere_pairs = std::move(sphere_pairs);
   contacts_.plane_pairs = std::move(plane_pairs);
+  facet_contacts.pairs.record.assign(facet_contacts.size(), ForceRecord{});
+  contacts_.facet_contacts = std::move(facet_contacts);
   contacts_.rebuild_due = true;
 }
 

@@ -30,19 +30,21 @@ class Simulation {
 
   // Contacts touching after the last step's force stage.
   std::uint32_t touching_contacts() const {
-    return report().sphere_contacts.touching + report().plane_contacts.touching;
+    return report().sphere_contacts.touching + report().plane_contacts.touching + report().facet_contacts.touching;
   }
   // State of the step just taken (see synchronise) and its energies.
   void synchronised(SynchronisedState& out) const { synchronise(model_.nodes, update_, out); }
   Energies energies(const SynchronisedState& state) const {
-    return compute_energies(model_, state, contacts_.sphere_pairs, contacts_.plane_pairs);
+    return compute_energies(model_, state, contacts_.sphere_pairs, contacts_.plane_pairs,
+                            contacts_.facet_contacts.pairs);
   }
 
   // Continues from a saved state (tasks/checkpoint.hpp): the step counter,
   // node state and pair lists with their history; the Verlet lists are
   // rebuilt on the next step, carrying the history by key.
   void restore_state(std::uint64_t steps, const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
-                     const std::vector<Vec3>& angular_velocity, PairList sphere_pairs, PairList plane_pairs);
+                     const std::vector<Vec3>& angular_velocity, PairList sphere_pairs, PairList plane_pairs,
+                     FacetContactList facet_contacts);
 
   // After a failed step: which step, and which elements went wrong.
   std::string describe_failure() const;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "solver/facet_detection.hpp"
 #include "solver/node_incidence.hpp"
 #include "solver/pair_detection.hpp"
 #include "tasks/parallel.hpp"
@@ -57,7 +58,7 @@ struct StepGraph::Graph {
 ContactState make_contact_state(const Model& model, double skin_m) {
   ContactState c;
   c.skin = skin_m;
-  c.position_at_build.resize(model.spheres.size());
+  c.position_at_build.resize(model.nodes.size());
   c.rebuild_due = true;
   return c;
 }
@@ -97,9 +98,10 @@ void StepGraph::bin_cells() {
   timed(Stage::bin_cells, [&] {
     const std::size_t n = model_.spheres.size();
     const double half_skin = 0.5 * contacts_.skin;
+    const auto& at_build = contacts_.position_at_build;
     const double moved_sq = reduce_over(
-        n, grains_.spheres, 0.0,
-        [&](std::size_t b, std::size_t e) { return max_displacement_squared(model_, contacts_.position_at_build, b, e); },
+        model_.nodes.size(), grains_.nodes, 0.0,
+        [&](std::size_t b, std::size_t e) { return max_displacement_squared(model_.nodes, at_build, b, e); },
         [](double a, double b) { return std::max(a, b); });
     report_.rebuilt = contacts_.rebuild_due || moved_sq > half_skin * half_skin;
     if (!report_.rebuilt) return;
@@ -157,11 +159,32 @@ void StepGraph::detect_pairs() {
     rebuild_list(contacts_.plane_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, false,
                  [&](std::uint32_t i) { return count_plane_candidates(in, i); },
                  [&](std::uint32_t i, std::size_t o, PairList& p) { fill_plane_candidates(in, i, o, p); });
-    const auto& x = model_.nodes.position;
-    for (std::size_t i = 0; i < model_.spheres.size(); ++i) contacts_.position_at_build[i] = x[model_.spheres.node[i]];
+    if (model_.facets.size() > 0) rebuild_facet_list(in);
+    contacts_.position_at_build = model_.nodes.position;
     contacts_.rebuild_due = false;
     ++contacts_.rebuild_count;
   });
+}
+
+void StepGraph::rebuild_facet_list(const DetectionInput& in) {
+  ContactState& c = contacts_;
+  bin_facets(c.facet_bins, c.grid, model_, max_sphere_radius(model_) + c.skin);
+  const std::size_t n = model_.spheres.size();
+  c.counts.resize(n);
+  parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) c.counts[i] = count_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i));
+  });
+  counts_to_offsets(c.counts, c.offsets);
+  std::swap(c.previous_facet_contacts, c.facet_contacts);
+  FacetContactList& list = c.facet_contacts;
+  list.resize(c.offsets[n]);
+  list.sphere_start = c.offsets;
+  parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
+      fill_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i), c.offsets[i], list.pairs);
+  });
+  carry_facet_history(c.previous_facet_contacts, list);
+  build_facet_incidence(c.facet_incidence, list, model_);
 }
 
 void StepGraph::compute_contact_forces() {
@@ -174,6 +197,13 @@ void StepGraph::compute_contact_forces() {
     };
     report_.sphere_contacts = run(contacts_.sphere_pairs, compute_sphere_contacts);
     report_.plane_contacts = run(contacts_.plane_pairs, compute_plane_contacts);
+    // Facet contacts go sphere by sphere: one sphere's slots are its own.
+    report_.facet_contacts = reduce_over(
+        contacts_.facet_contacts.sphere_start.empty() ? 0 : model_.spheres.size(), grains_.spheres, ContactTally{},
+        [&](std::size_t b, std::size_t e) {
+          return compute_facet_contacts(model_, contacts_.facet_contacts, update_.dt, b, e);
+        },
+        [](ContactTally a, const ContactTally& b) { return a += b; });
   });
 }
 
@@ -187,7 +217,8 @@ void StepGraph::gather() {
   timed(Stage::gather, [&] {
     parallel_over(model_.nodes.size(), grains_.nodes, [&](std::size_t b, std::size_t e) {
       gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
-                            contacts_.plane_incidence, contacts_.plane_pairs, b, e);
+                            contacts_.plane_incidence, contacts_.plane_pairs, contacts_.facet_incidence,
+                            contacts_.facet_contacts, b, e);
     });
   });
 }

@@ -21,6 +21,7 @@
 #include "solver/contact_forces.hpp"
 #include "solver/contact_state.hpp"
 #include "solver/model.hpp"
+#include "solver/pair_detection.hpp"
 
 namespace gfem {
 
@@ -40,12 +41,14 @@ struct StepReport {
   bool rebuilt = false;                 // the Verlet lists were rebuilt this step
   ContactTally sphere_contacts;         // touching sphere-sphere pairs
   ContactTally plane_contacts;          // touching sphere-plane pairs
+  ContactTally facet_contacts;          // sphere-facet contacts (one per touched feature)
   bool finite = true;                   // every updated value finite
   // Per stage: what an exception inside it said; empty when none was thrown.
   std::array<std::string, kStageCount> stage_errors;
 
   bool failed() const {
     return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
+           facet_contacts.excessive_overlaps > 0 ||
            std::any_of(stage_errors.begin(), stage_errors.end(), [](const std::string& m) { return !m.empty(); });
   }
 };
@@ -69,6 +72,7 @@ class StepGraph {
   struct Graph;  // the tbb graph and its nodes
   void bin_cells();
   void detect_pairs();
+  void rebuild_facet_list(const DetectionInput& in);
   void compute_contact_forces();
   void compute_element_forces();
   void gather();

@@ -1,0 +1,32 @@
+#pragma once
+// The contact surfaces of walls: facets, each a shell quad's mid-surface or a
+// rigid triangle, by the node-store ids of its corners. Shell facets move
+// with their element's nodes; rigid triangles hang on fully fixed nodes.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "solver/facet_contact_selection.hpp"
+
+namespace gfem {
+
+struct Facets {
+  std::vector<std::array<std::uint32_t, 4>> nodes;  // corners; a triangle's nodes[3] is kNoNode
+  // m: the contact surface lies this far off the facet on either side (half
+  // a shell's thickness; 0 for a rigid triangle), so spheres touch the shell's
+  // faces, not its mid-surface.
+  std::vector<double> half_thickness;
+  std::vector<std::uint16_t> material;
+
+  std::size_t size() const { return nodes.size(); }
+  bool is_triangle(std::size_t f) const { return nodes[f][3] == kNoNode; }
+  std::size_t corner_count(std::size_t f) const { return is_triangle(f) ? 3 : 4; }
+  std::size_t add(const std::array<std::uint32_t, 4>& corners, double half_thickness_m, std::uint16_t material_index) {
+    nodes.push_back(corners);
+    half_thickness.push_back(half_thickness_m);
+    material.push_back(material_index);
+    return nodes.size() - 1;
+  }
+};
+
+}  // namespace gfem
