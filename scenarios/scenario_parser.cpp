@@ -9,11 +9,14 @@
 #include <map>
 #include <sstream>
 
+#include "scenarios/parse_helpers.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
 #include "scenarios/sphere_lattice.hpp"
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
+#include "scenarios/wall_input.hpp"
+#include "solver/shell_quad.hpp"
 #include "solver/pair_detection.hpp"
 
 namespace gfem {
@@ -29,32 +32,12 @@ struct Parser {
   SourceLocation dt_location;
   SourceLocation skin_location;
 
-  // The array of tables under `key`, or none; [key] written as a single
-  // table is refused, since users mean [[key]].
-  const toml::array* tables(std::string_view key) {
-    const toml::node* node = root.get(key);
-    if (!node) return nullptr;
-    const toml::array* array = node->as_array();
-    if (!array || !array->is_array_of_tables())
-      throw ScenarioError(location_of(node->source(), file),
-                          fmt::format("'{}' must be an array of tables, written [[{}]]", key, key));
-    return array;
-  }
+  const toml::array* tables(std::string_view key) { return array_of_tables(root, key, file); }
 
-  std::uint16_t material(const TableReader& t, std::string_view key) {
-    const std::string name = t.string(key);
-    const auto it = material_index.find(name);
-    if (it == material_index.end()) {
-      std::string known;
-      for (const auto& [n, i] : material_index) known += (known.empty() ? "'" : ", '") + n + "'";
-      t.fail(key, fmt::format("unknown material '{}'{}", name,
-                              known.empty() ? " (no [[material]] is defined)" : "; defined: " + known));
-    }
-    return it->second;
-  }
+  std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "material", "interaction", "sphere", "sphere_block", "plane"});
+    TableReader top(root, "the scenario", file, {"run", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "region"});
     if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
@@ -63,7 +46,7 @@ struct Parser {
   void read_run() {
     TableReader t(*root.get("run")->as_table(), "[run]", file,
                   {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "skin",
-                   "initial_overlap_tolerance", "checkpoint_every"});
+                   "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max"});
     RunSettings& run = out.run;
     run.dt = t.positive("dt");
     dt_location = t.where("dt");
@@ -95,6 +78,13 @@ struct Parser {
       run.skin = -1.0;  // set from the largest radius once spheres are read
     }
     run.initial_overlap_tolerance = t.optional_number_in("initial_overlap_tolerance", 0.0, 0.5).value_or(1e-4);
+    if (t.has("domain_min") || t.has("domain_max")) {
+      out.has_domain = true;
+      out.domain_lower = t.vector("domain_min");
+      out.domain_upper = t.vector("domain_max");
+      if ((out.domain_upper.array() <= out.domain_lower.array()).any())
+        t.fail("domain_max", "must lie above domain_min in every coordinate");
+    }
     run.checkpoint_every = t.optional_positive("checkpoint_every").value_or(0.0);
     if (run.checkpoint_every > 0.0 && run.checkpoint_every < run.dt * (1.0 - 1e-9))
       t.fail("checkpoint_every", fmt::format("must be at least dt = {} s", run.dt));
@@ -280,6 +270,9 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   p.read_spheres();
   p.check_sphere_interactions();
   p.read_planes();
+  read_shell_meshes(root, file_name, p.material_index, out);
+  add_shell_lumped_mass(out.model.shells, out.model.materials, out.model.nodes);
+  read_regions(root, file_name, out);
   if (out.model.spheres.size() == 0) throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres");
   const double smallest_radius = *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
   if (out.run.skin < 0.0) out.run.skin = 0.2 * smallest_radius;

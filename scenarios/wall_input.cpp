@@ -1,0 +1,195 @@
+#include "scenarios/wall_input.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "scenarios/parse_helpers.hpp"
+#include "scenarios/shell_mesh.hpp"
+#include "scenarios/toml_reader.hpp"
+
+namespace gfem {
+
+namespace {
+
+// "clamped", "pinned", or DOF names among x y z rx ry rz.
+DofMask parse_fixity(const TableReader& t, std::string_view key) {
+  const std::string text = t.string(key);
+  if (text == "clamped") return kAllDofsFixed;
+  if (text == "pinned") return 0x07;
+  std::istringstream words(text);
+  DofMask mask = 0;
+  std::string word;
+  constexpr std::string_view names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  while (std::getline(words, word, ' ')) {
+    if (word.empty()) continue;
+    const auto* it = std::find(std::begin(names), std::end(names), word);
+    if (it == std::end(names))
+      t.fail(key, fmt::format("unknown degree of freedom '{}': expected \"clamped\", \"pinned\" or names among "
+                              "x y z rx ry rz, separated by spaces", word));
+    mask |= static_cast<DofMask>(1u << (it - std::begin(names)));
+  }
+  if (mask == 0) t.fail(key, "names no degree of freedom");
+  return mask;
+}
+
+ShellMesh generate(const TableReader& t, const std::string& shape, double size) {
+  if (shape == "plate") return rectangular_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"), size);
+  if (shape == "open_box")
+    return open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"), t.positive("height"), size);
+  const double top = t.positive("top_width"), outlet = t.positive("outlet_width");
+  if (outlet >= top) t.fail("outlet_width", fmt::format("must be smaller than top_width = {} m", top));
+  return hopper(t.vector("outlet_centre"), top, outlet, t.positive("height"), size);
+}
+
+void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
+                   const ShellMesh& mesh, std::uint32_t first_node, Model& model) {
+  const toml::array* supports = array_of_tables(table, "support", file);
+  if (!supports) return;
+  int number = 0;
+  for (const auto& node : *supports) {
+    TableReader t(*node.as_table(), fmt::format("{}.support #{}", mesh_reader.name(), ++number), file,
+                  {"node_set", "min", "max", "fix"});
+    const DofMask mask = parse_fixity(t, "fix");
+    std::vector<std::uint32_t> chosen;
+    if (t.has("node_set")) {
+      if (t.has("min") || t.has("max")) t.fail("node_set", "give either node_set or min and max, not both");
+      const std::string name = t.string("node_set");
+      const auto it = mesh.node_sets.find(name);
+      if (it == mesh.node_sets.end()) {
+        std::string known;
+        for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
+        t.fail("node_set", fmt::format("this mesh has no node set '{}'; it has {}", name, known));
+      }
+      chosen = it->second;
+    } else {
+      const Vec3 lower = t.vector("min"), upper = t.vector("max");
+      if ((upper.array() < lower.array()).any()) t.fail("max", "must not be below min in any coordinate");
+      chosen = nodes_inside_box(mesh, lower, upper);
+      if (chosen.empty()) t.fail("min", "the box [min, max] holds no node of this mesh");
+    }
+    for (const std::uint32_t p : chosen) model.nodes.fixed[first_node + p] |= mask;
+  }
+}
+
+}  // namespace
+
+void read_shell_meshes(const toml::table& root, const std::string& file,
+                       const std::map<std::string, std::uint16_t>& material_index, Scenario& out) {
+  const toml::array* array = array_of_tables(root, "shell_mesh", file);
+  if (!array) return;
+  Model& model = out.model;
+  int number = 0;
+  for (const auto& node : *array) {
+    const toml::table& table = *node.as_table();
+    const std::string entry = fmt::format("[[shell_mesh]] #{}", ++number);
+    std::string shape;
+    {
+      TableReader probe(table, entry, file,
+                        {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "corner",
+                         "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height", "outlet_centre",
+                         "top_width", "outlet_width"});
+      shape = probe.string("shape");
+      if (shape != "plate" && shape != "open_box" && shape != "hopper")
+        probe.fail("shape", fmt::format("unknown shape '{}': expected \"plate\", \"open_box\" or \"hopper\"", shape));
+    }
+    std::initializer_list<std::string_view> common = {"name", "shape", "material", "thickness", "element_size",
+                                                      "rigid", "support"};
+    std::vector<std::string_view> keys(common);
+    if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
+    if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
+    if (shape == "hopper") keys.insert(keys.end(), {"outlet_centre", "top_width", "outlet_width", "height"});
+    const TableReader t(table, entry, file, keys);
+
+    WallSource wall;
+    wall.name = t.string("name");
+    wall.entry = entry;
+    wall.where = t.where();
+    for (const WallSource& other : out.walls)
+      if (other.name == wall.name) t.fail("name", fmt::format("'{}' names {} already", wall.name, other.entry));
+    const std::uint16_t material = material_named(t, "material", material_index);
+    for (const std::uint16_t s : model.spheres.material)
+      if (!model.interactions.has(s, material))
+        t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
+                                       model.materials[material].name));
+    const double thickness = t.positive("thickness");
+    const double size = t.positive("element_size");
+    wall.rigid = t.boolean("rigid", false);
+    const ShellMesh mesh = generate(t, shape, size);
+    constexpr std::size_t kMaxMeshNodes = 20'000'000;
+    if (mesh.points.size() > kMaxMeshNodes)
+      t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));
+
+    wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
+    wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
+    wall.first_element = static_cast<std::uint32_t>(model.shells.size());
+    wall.first_facet = static_cast<std::uint32_t>(model.facets.size());
+    for (const Vec3& x : mesh.points) model.nodes.add(x, 0.0, 0.0);
+    const Material& m = model.materials[material];
+    for (const auto& q : mesh.quads) {
+      const std::array<std::uint32_t, 4> corners{wall.first_node + q[0], wall.first_node + q[1],
+                                                 wall.first_node + q[2], wall.first_node + q[3]};
+      model.facets.add(corners, 0.5 * thickness, material);
+      if (!wall.rigid) {
+        model.shells.add(corners, thickness, material);
+        continue;
+      }
+      // A rigid wall keeps the mass its plate would have, for the energies'
+      // sake only: its nodes never move.
+      const auto& x = model.nodes.position;
+      const double area = 0.5 * ((x[corners[2]] - x[corners[0]]).cross(x[corners[3]] - x[corners[1]])).norm();
+      for (const std::uint32_t c : corners) model.nodes.mass[c] += 0.25 * m.density * thickness * area;
+    }
+    if (wall.rigid)
+      for (std::uint32_t v = wall.first_node; v < wall.first_node + wall.node_count; ++v)
+        model.nodes.fixed[v] = kAllDofsFixed;
+    wall.element_count = static_cast<std::uint32_t>(model.shells.size()) - wall.first_element;
+    wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
+    read_supports(table, t, file, mesh, wall.first_node, model);
+    out.walls.push_back(std::move(wall));
+  }
+}
+
+void read_regions(const toml::table& root, const std::string& file, Scenario& out) {
+  const toml::array* array = array_of_tables(root, "region", file);
+  if (!array) return;
+  int number = 0;
+  for (const auto& node : *array) {
+    const toml::table& table = *node.as_table();
+    const std::string entry = fmt::format("[[region]] #{}", ++number);
+    std::string shape;
+    {
+      TableReader probe(table, entry, file,
+                        {"name", "shape", "min", "max", "bottom_centre", "bottom_width", "top_width", "height"});
+      shape = probe.has("shape") ? probe.string("shape") : "box";
+      if (shape != "box" && shape != "square_frustum")
+        probe.fail("shape", fmt::format("unknown shape '{}': expected \"box\" or \"square_frustum\"", shape));
+    }
+    const TableReader t = shape == "box"
+                              ? TableReader(table, entry, file, {"name", "shape", "min", "max"})
+                              : TableReader(table, entry, file,
+                                            {"name", "shape", "bottom_centre", "bottom_width", "top_width", "height"});
+    Region r;
+    r.name = t.string("name");
+    for (const Region& other : out.regions)
+      if (other.name == r.name) t.fail("name", fmt::format("region '{}' is defined already", r.name));
+    if (r.name.empty() || r.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      t.fail("name", "expected lower-case letters, digits and _ (it names a column of series.csv)");
+    if (shape == "box") {
+      r.shape = Region::Shape::box;
+      r.lower = t.vector("min");
+      r.upper = t.vector("max");
+      if ((r.upper.array() < r.lower.array()).any()) t.fail("max", "must not be below min in any coordinate");
+    } else {
+      r.shape = Region::Shape::square_frustum;
+      r.bottom_centre = t.vector("bottom_centre");
+      r.bottom_width = t.positive("bottom_width");
+      r.top_width = t.positive("top_width");
+      r.height = t.positive("height");
+    }
+    out.regions.push_back(std::move(r));
+  }
+}
+
+}  // namespace gfem
