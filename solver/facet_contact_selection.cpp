@@ -1,0 +1,171 @@
+// One contact per touched feature, and history hand-over between features.
+// The rule and why it is what it is: see facet_contact_selection.hpp.
+#include "solver/facet_contact_selection.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace gfem {
+namespace {
+
+int corner_count(const std::array<std::uint32_t, 4>& nodes) { return nodes[3] == kNoNode ? 3 : 4; }
+
+int dimension(FacetFeature kind) {
+  switch (kind) {
+    case FacetFeature::face:
+      return 2;
+    case FacetFeature::edge:
+      return 1;
+    case FacetFeature::vertex:
+      return 0;
+  }
+  return 0;
+}
+
+// Whether `feature` is the facet's face, one of its edges (two consecutive
+// corners: a quad's diagonal is not an edge) or one of its corners.
+bool facet_has(const std::array<std::uint32_t, 4>& nodes, const FeatureId& feature) {
+  const int n = corner_count(nodes);
+  switch (feature.kind) {
+    case FacetFeature::face: {
+      std::array<std::uint32_t, 4> sorted = nodes;
+      std::sort(sorted.begin(), sorted.end());
+      return sorted == feature.nodes;
+    }
+    case FacetFeature::edge:
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t u = nodes[static_cast<std::size_t>(i)];
+        const std::uint32_t v = nodes[static_cast<std::size_t>((i + 1) % n)];
+        if (std::min(u, v) == feature.nodes[0] && std::max(u, v) == feature.nodes[1]) return true;
+      }
+      return false;
+    case FacetFeature::vertex:
+      for (int i = 0; i < n; ++i)
+        if (nodes[static_cast<std::size_t>(i)] == feature.nodes[0]) return true;
+      return false;
+  }
+  return false;
+}
+
+// Contact points closer than this fraction of the radius are one point.
+constexpr double kSamePoint = 1e-6;
+
+bool shares_node(const FeatureId& a, const FeatureId& b) {
+  for (std::uint32_t u : a.nodes)
+    if (u != kNoNode && std::find(b.nodes.begin(), b.nodes.end(), u) != b.nodes.end()) return true;
+  return false;
+}
+
+}  // namespace
+
+FeatureId feature_of(const FacetCandidate& candidate) {
+  const auto& nodes = candidate.nodes;
+  const int n = corner_count(nodes);
+  const std::size_t i = candidate.closest.index;
+  FeatureId id;
+  id.kind = candidate.closest.feature;
+  switch (id.kind) {
+    case FacetFeature::face:
+      id.nodes = nodes;
+      break;
+    case FacetFeature::edge:
+      id.nodes[0] = nodes[i];
+      id.nodes[1] = nodes[(i + 1) % static_cast<std::size_t>(n)];
+      break;
+    case FacetFeature::vertex:
+      id.nodes[0] = nodes[i];
+      break;
+  }
+  std::sort(id.nodes.begin(), id.nodes.end());  // kNoNode, the largest, stays last
+  return id;
+}
+
+void select_facet_contacts(std::span<const FacetCandidate> candidates, double radius_m,
+                           std::vector<std::uint32_t>& selected) {
+  selected.clear();
+  // A sphere has a handful of candidate facets: quadratic work is the cheap
+  // way here, and it keeps the result independent of any container order.
+  const std::size_t n = candidates.size();
+  std::vector<FeatureId> feature(n);
+  std::vector<bool> touching(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    touching[k] = candidates[k].distance < radius_m;
+    if (touching[k]) feature[k] = feature_of(candidates[k]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!touching[k]) continue;
+    bool keep = true;
+    for (std::size_t m = 0; m < n && keep; ++m) {
+      if (m == k || !touching[m]) continue;
+      if (feature[m] == feature[k]) {
+        keep = m > k;  // found by several facets: the first of them counts
+        continue;
+      }
+      if (!facet_has(candidates[m].nodes, feature[k])) continue;
+      // Facet m holds feature k but is closest elsewhere: the sphere is not
+      // in feature k's region as seen from m, so feature k is not where the
+      // surface is closest (shadowed). Among equally close features of one
+      // dimension m's own choice stands (facets tie only by rounding).
+      const int dm = dimension(feature[m].kind), dk = dimension(feature[k].kind);
+      const double gap_m = candidates[m].distance, gap_k = candidates[k].distance;
+      if (dm > dk || (dm == dk && gap_m <= gap_k) || gap_m < gap_k) keep = false;
+    }
+    if (!keep) continue;
+    // A contact point that another kept contact of a neighbouring feature
+    // (one node in common) already has, to within rounding, is that contact:
+    // near a vertex the distances to its edges and facets differ by less than
+    // the rounding of the distance once the point is closer to the vertex
+    // than about 3e-8 of the distance, and rounding can then leave two
+    // features unshadowed.
+    for (std::uint32_t j : selected)
+      if (shares_node(feature[j], feature[k]) &&
+          (candidates[j].closest.point - candidates[k].closest.point).norm() <= kSamePoint * radius_m) {
+        keep = false;
+        break;
+      }
+    if (keep) selected.push_back(static_cast<std::uint32_t>(k));
+  }
+  // Safety net for meshes the argument in the header does not cover (non-
+  // conforming or duplicated facets): a sphere that touches keeps at least
+  // its closest candidate.
+  if (selected.empty()) {
+    std::size_t best = n;
+    for (std::size_t k = 0; k < n; ++k)
+      if (touching[k] && (best == n || candidates[k].distance < candidates[best].distance)) best = k;
+    if (best < n) selected.push_back(static_cast<std::uint32_t>(best));
+  }
+}
+
+void match_facet_history(std::span<const FeatureId> previous, std::span<const Vec3> previous_points,
+                         std::span<const FeatureId> current, std::span<const Vec3> current_points,
+                         std::vector<int>& continues) {
+  continues.assign(current.size(), -1);
+  std::vector<bool> claimed(previous.size(), false);
+  // The same feature, still touched.
+  for (std::size_t i = 0; i < current.size(); ++i)
+    for (std::size_t j = 0; j < previous.size(); ++j)
+      if (!claimed[j] && previous[j] == current[i]) {
+        continues[i] = static_cast<int>(j);
+        claimed[j] = true;
+        break;
+      }
+  // A neighbouring feature (one node or more in common): the sphere moved
+  // from one to the other. Pairs are taken closest contact points first, over
+  // all pairs at once, so that two contacts moving side by side (a corner)
+  // each keep their own history; ties go to the lower indices.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    if (continues[i] >= 0) continue;
+    for (std::size_t j = 0; j < previous.size(); ++j)
+      if (!claimed[j] && shares_node(current[i], previous[j]))
+        pairs.emplace_back((current_points[i] - previous_points[j]).squaredNorm(), i, j);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [distance2, i, j] : pairs) {
+    if (continues[i] >= 0 || claimed[j]) continue;
+    continues[i] = static_cast<int>(j);
+    claimed[j] = true;
+  }
+}
+
+}  // namespace gfem
