@@ -1,0 +1,164 @@
+// Spheres against walls made of facets, in the running step: a flat mesh
+// must act exactly as the plane it lies in, wherever the sphere touches it
+// and whichever edges and vertices it crosses, and every contact force on a
+// sphere must come back, equal and opposite, on the wall's nodes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "support.hpp"
+
+namespace {
+
+// An ore sphere (r 10 mm) thrown at the floor z = 0 with a sideways speed
+// and spin, so that it slides, then rolls, over several facet edges and a
+// vertex. The floor is a [[plane]] or a rigid plate of 25 mm facets whose
+// upper face lies at z = 0.
+std::string sphere_on_floor(bool facet_floor, const std::string& velocity, const std::string& spin) {
+  const std::string floor =
+      facet_floor ? R"(
+[[shell_mesh]]
+name = "floor"
+shape = "plate"
+material = "steel"
+rigid = true
+thickness = 0.004       # m: the upper face at z = 0
+element_size = 0.025    # m
+corner = [-0.1, -0.1, -0.002]
+edge_a = [0.2, 0.0, 0.0]
+edge_b = [0.0, 0.2, 0.0]
+)"
+                  : R"(
+[[plane]]
+material = "steel"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+)";
+  return R"(
+[run]
+dt = 2e-6
+end_time = 0.06
+gravity = [0.0, 0.0, -9.81]
+
+[[material]]
+name = "ore"
+young = 6.25e10
+poisson = 0.2
+density = 2367.0
+
+[[material]]
+name = "steel"
+young = 2.1e11
+poisson = 0.29
+density = 7860.0
+
+[[interaction]]
+materials = ["ore", "steel"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+
+[[sphere]]
+material = "ore"
+radius = 0.01
+position = [-0.0374, -0.0251, 0.0102]
+velocity = )" + velocity + R"(
+spin = )" + spin + "\n" + floor;
+}
+
+}  // namespace
+
+TEST_CASE("a sphere bouncing and rolling over a flat facet mesh moves as it does on the plane", "[facet][validation]") {
+  // Oblique impacts (sliding), and a sphere set down rolling across edges.
+  const auto [velocity, spin] = GENERATE(table<std::string, std::string>({
+      {"[2.0, 1.0, -1.0]", "[0.0, 0.0, 30.0]"},
+      {"[0.5, 0.5, -0.3]", "[-50.0, 50.0, 0.0]"},
+      {"[1.2, 0.7, 0.0]", "[-70.0, 120.0, 0.0]"},
+  }));
+  CAPTURE(velocity, spin);
+  gfem::Simulation on_plane = gfem::test::simulation_from(gfem::test::scenario_from(sphere_on_floor(false, velocity, spin)));
+  gfem::Simulation on_mesh = gfem::test::simulation_from(gfem::test::scenario_from(sphere_on_floor(true, velocity, spin)));
+  REQUIRE(on_mesh.model().facets.size() == 64);
+  const auto plane = gfem::test::track_sphere(on_plane, 0, 0.06);
+  const auto mesh = gfem::test::track_sphere(on_mesh, 0, 0.06);
+  REQUIRE(plane.t.size() == mesh.t.size());
+  double largest_force = 0.0;
+  for (const auto& f : plane.f) largest_force = std::max(largest_force, f.norm());
+  REQUIRE(largest_force > 0.0);
+  // The sphere crosses edges of the 25 mm facets (and, on the diagonal
+  // paths, passes near vertices): the position varies continuously.
+  const gfem::Vec3 travel = plane.x.back() - plane.x.front();
+  CHECK(std::max(std::abs(travel.x()), std::abs(travel.y())) > 0.025);
+  double worst_force = 0.0, worst_position = 0.0, worst_spin = 0.0;
+  for (std::size_t n = 0; n < plane.t.size(); ++n) {
+    worst_force = std::max(worst_force, (mesh.f[n] - plane.f[n]).norm());
+    worst_position = std::max(worst_position, (mesh.x[n] - plane.x[n]).norm());
+    worst_spin = std::max(worst_spin, (mesh.w[n] - plane.w[n]).norm());
+  }
+  CAPTURE(largest_force, worst_force, worst_position, worst_spin);
+  // The closest point on a facet is computed differently from a plane's
+  // signed distance, so the two agree to round-off, not to the bit.
+  CHECK(worst_force < 1e-7 * largest_force);
+  CHECK(worst_position < 1e-10);
+  CHECK(worst_spin < 1e-6);
+}
+
+TEST_CASE("the contact force on a sphere rolling across facet edges has no jump", "[facet]") {
+  // Set down rolling without slip in x: v = w r.
+  gfem::Simulation sim = gfem::test::simulation_from(
+      gfem::test::scenario_from(sphere_on_floor(true, "[1.0, 0.0, 0.0]", "[0.0, 100.0, 0.0]")));
+  // Start exactly at rest on the floor: the static overlap of Hertz contact.
+  const auto track = gfem::test::track_sphere(sim, 0, 0.06);
+  const double weight = sim.model().nodes.mass[0] * 9.81;
+  // After the first bounce-free settling, the normal force oscillates about
+  // the weight; an edge crossing that doubled or dropped the contact would
+  // show as a step of the order of the weight between two steps.
+  double largest_step = 0.0;
+  for (std::size_t n = 1; n < track.t.size(); ++n)
+    largest_step = std::max(largest_step, (track.f[n] - track.f[n - 1]).norm());
+  const double crossed = track.x.back().x() - track.x.front().x();
+  CAPTURE(weight, largest_step, crossed);
+  CHECK(crossed > 0.05);  // two facet edges at least
+  CHECK(largest_step < 0.05 * weight);
+}
+
+TEST_CASE("the forces on the wall's nodes balance the contact forces on the spheres at every step", "[facet]") {
+  // A handful of spheres rain onto a rigid plate; the wall nodes are fixed,
+  // but the gather still writes the contact force each of them receives.
+  std::string toml = sphere_on_floor(true, "[0.5, 0.3, -1.0]", "[0.0, 0.0, 0.0]");
+  toml += R"(
+[[sphere_block]]
+material = "ore"
+radius = 0.008
+lattice = "cubic"
+min = [-0.06, -0.06, 0.03]
+max = [0.06, 0.06, 0.07]
+gap = 1e-3
+velocity = [0.2, -0.1, -1.5]
+
+[[interaction]]
+materials = ["ore", "ore"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+)";
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  const auto& nodes = sim.model().nodes;
+  std::uint64_t contact_steps = 0;
+  for (int n = 0; n < 15000; ++n) {
+    sim.step();
+    gfem::Vec3 total = gfem::Vec3::Zero();
+    double scale = 0.0;
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      total += nodes.contact_force[v];
+      scale += nodes.contact_force[v].norm();
+    }
+    if (sim.report().facet_contacts.touching > 0) ++contact_steps;
+    if (total.norm() > 1e-12 * std::max(scale, 1.0)) {
+      CAPTURE(n, total.norm(), scale);
+      FAIL_CHECK("momentum is not balanced");
+      break;
+    }
+  }
+  CHECK(contact_steps > 1000);
+}
