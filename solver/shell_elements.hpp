@@ -1,0 +1,48 @@
+#pragma once
+// Four-node shell quads (Belytschko-Lin-Tsay, docs/shells.md): four nodes of
+// the NodeStore, a thickness, a material and the per-element state of the
+// rate-form constitutive update.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gfem {
+
+// Layout of ShellState::resultant: generalised stresses in the element's
+// corotational local frame (e1, e2 in the plane, e3 the normal), conjugate to
+// the generalised strains of the same index (shell_quad.hpp).
+enum ShellResultant : std::size_t {
+  kShellMembrane = 0,            // 3: Nxx, Nyy, Nxy            N/m
+  kShellBending = 3,             // 3: Mxx, Myy, Mxy            N m/m
+  kShellShear = 6,               // 2: Qx, Qy                   N/m
+  kShellMembraneHourglass = 8,   // 2: local x, y               N
+  kShellBendingHourglass = 10,   // 2: conjugate to (theta_y, -theta_x) hourglass   N m
+  kShellShearHourglass = 12,     // 2: conjugate to the xi, eta shear gradients     N
+  kShellResultantCount = 14,
+};
+
+struct ShellState {
+  // stress(n) = stress(n-1) + dt * rate, see ShellResultant for the layout.
+  std::array<double, kShellResultantCount> resultant{};
+};
+
+struct ShellElements {
+  std::vector<std::array<std::uint32_t, 4>> nodes;  // NodeStore indices, counter-clockwise seen from +normal
+  std::vector<double> thickness;                     // m
+  std::vector<std::uint16_t> material;               // index into std::vector<Material>
+  std::vector<ShellState> state;                     // one per element
+
+  std::size_t size() const { return nodes.size(); }
+
+  // Appends an unstressed element and returns its index.
+  std::size_t add(const std::array<std::uint32_t, 4>& corner_nodes, double thickness_m, std::uint16_t material_id) {
+    nodes.push_back(corner_nodes);
+    thickness.push_back(thickness_m);
+    material.push_back(material_id);
+    state.emplace_back();
+    return nodes.size() - 1;
+  }
+};
+
+}  // namespace gfem

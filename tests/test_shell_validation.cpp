@@ -1,0 +1,128 @@
+// The shell against published numbers (VALIDATION.md, "Shells"): Timoshenko's
+// square plates, the MacNeal-Harder straight cantilever, the Scordelis-Lo roof.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "shell_support.hpp"
+
+namespace {
+
+constexpr gfem::DofMask bit(int k) { return static_cast<gfem::DofMask>(1u << k); }
+enum : int { kUx = 0, kUy = 1, kUz = 2, kRx = 3, kRy = 4, kRz = 5 };
+
+// Quarter of a square plate of side a (8 x 8 elements: the 16 x 16 mesh of the
+// whole plate), supported edges x = 0 and y = 0, symmetry at x = y = a/2.
+gfem::test::ShellMesh quarter_plate(double a, double t, bool clamped, const gfem::Material& material) {
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(a / 2, a / 2, 8, 8, t, material);
+  for (std::size_t j = 0; j <= 8; ++j)
+    for (std::size_t i = 0; i <= 8; ++i) {
+      gfem::DofMask& f = m.nodes.fixed[m.node(i, j)];
+      // Simple support: w and the rotation about the edge normal (the slope
+      // along the edge, zero since w is); clamped: both rotations.
+      if (i == 0) f |= bit(kUz) | bit(kRx) | (clamped ? bit(kRy) : 0);
+      if (j == 0) f |= bit(kUz) | bit(kRy) | (clamped ? bit(kRx) : 0);
+      if (i == 8) f |= bit(kUx) | bit(kRy);  // symmetry plane x = a/2
+      if (j == 8) f |= bit(kUy) | bit(kRx);  // symmetry plane y = a/2
+      f |= bit(kRz);  // flat plate: drilling only
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("square plate under uniform pressure: centre deflection alpha q a^4 / D", "[shell][validation]") {
+  const bool clamped = GENERATE(false, true);
+  const double alpha = clamped ? 0.00126 : 0.00406;  // Timoshenko & Woinowsky-Krieger
+  CAPTURE(clamped);
+  const gfem::Material steel{"steel", 2.0e11, 0.3, 7800.0};
+  const double a = 1.0, t = 0.01, q = 1000.0;  // m, m, Pa
+  gfem::test::ShellMesh m = quarter_plate(a, t, clamped, steel);
+  const double expected = alpha * q * std::pow(a, 4) / gfem::test::plate_rigidity(steel, t);
+  const std::uint32_t centre = m.node(8, 8);
+
+  const Eigen::VectorXd u = gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes,
+                                                     gfem::test::pressure_load_vector(m, q));
+  const double w_static = u[6 * centre + 2];
+  INFO("static w " << w_static << " expected " << expected << " deviation " << (w_static / expected - 1.0) * 100
+                   << " %");
+  CHECK(w_static == Approx(expected).epsilon(0.03));
+
+  // Dynamic relaxation: the explicit kernel with mass damping 2 omega_1 (the
+  // simply supported plate's first mode), run for 15 / omega_1.
+  const double omega_1 =
+      2.0 * std::numbers::pi * std::numbers::pi / (a * a) *
+      std::sqrt(gfem::test::plate_rigidity(steel, t) / (steel.density * t));  // rad/s
+  gfem::UpdateParameters p;
+  p.dt = 0.9 * gfem::shell_stable_time_step(m.shells, m.materials, m.nodes);
+  p.mass_damping = 2.0 * omega_1;
+  const int steps = static_cast<int>(std::ceil(15.0 / (omega_1 * p.dt)));
+  gfem::ShellCornerLoads internal, pressure;
+  internal.resize(m.shells.size());
+  pressure.resize(m.shells.size());
+  const std::size_t ne = m.shells.size();
+  for (int s = 0; s < steps; ++s) {
+    const gfem::ShellTally tally = gfem::shell_internal_forces(m.shells, m.materials, m.nodes, p.dt, 0, ne, internal);
+    REQUIRE(tally.inverted + tally.non_finite == 0);
+    gfem::shell_pressure_loads(m.shells, m.nodes, q, 0, ne, pressure);
+    gfem::test::gather(m.shells, internal, m.nodes);
+    gfem::test::gather(m.shells, pressure, m.nodes, true);
+    p.half_kick = s == 0;
+    REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
+  }
+  const double w_dynamic = m.nodes.position[centre].z();
+  INFO("dynamic relaxation w " << w_dynamic << " after " << steps << " steps, static " << w_static
+                               << ", deviation from static " << (w_dynamic / w_static - 1.0) * 100 << " %");
+  CHECK(w_dynamic == Approx(w_static).epsilon(0.005));
+  CHECK(w_dynamic == Approx(expected).epsilon(0.03));
+}
+
+TEST_CASE("MacNeal-Harder straight cantilever, 6 x 1 elements, unit tip loads", "[shell][validation]") {
+  const int direction = GENERATE(0, 1, 2);  // extension, in-plane shear, out-of-plane shear
+  const double expected[3] = {3.0e-5, 0.1081, 0.4321};
+  CAPTURE(direction);
+  const gfem::Material material{"mh", 1.0e7, 0.3, 1.0};
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(6.0, 0.2, 6, 1, 0.1, material);
+  m.nodes.fixed[m.node(0, 0)] = gfem::kAllDofsFixed;
+  m.nodes.fixed[m.node(0, 1)] = gfem::kAllDofsFixed;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
+  f[6 * m.node(6, 0) + direction] = 0.5;
+  f[6 * m.node(6, 1) + direction] = 0.5;
+  const Eigen::VectorXd u =
+      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+  const double tip = 0.5 * (u[6 * m.node(6, 0) + direction] + u[6 * m.node(6, 1) + direction]);
+  INFO("tip " << tip << " expected " << expected[direction] << " deviation "
+              << (tip / expected[direction] - 1.0) * 100 << " %");
+  CHECK(tip == Approx(expected[direction]).epsilon(0.05));
+}
+
+TEST_CASE("Scordelis-Lo roof: vertical midspan free-edge displacement", "[shell][validation]") {
+  // Quarter (16 x 16): diaphragm at y = 0 (ux = uz = 0, theta_y = 0), midspan
+  // symmetry at y = L/2 (uy = 0, theta_x = theta_z = 0), crown symmetry at
+  // x = 0 (ux = 0, theta_y = theta_z = 0); free edge at phi = 40 deg.
+  const gfem::Material material{"roof", 4.32e8, 0.0, 1.0};
+  const std::size_t n = 16;
+  gfem::test::ShellMesh m =
+      gfem::test::cylinder_quarter(25.0, 25.0, 40.0 * std::numbers::pi / 180.0, n, n, 0.25, material);
+  for (std::size_t j = 0; j <= n; ++j)
+    for (std::size_t i = 0; i <= n; ++i) {
+      gfem::DofMask& f = m.nodes.fixed[m.node(i, j)];
+      if (j == 0) f |= bit(kUx) | bit(kUz) | bit(kRy);
+      if (j == n) f |= bit(kUy) | bit(kRx) | bit(kRz);
+      if (i == 0) f |= bit(kUx) | bit(kRy) | bit(kRz);
+    }
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
+  for (std::size_t e = 0; e < m.shells.size(); ++e) {
+    const auto& c = m.shells.nodes[e];
+    const double area = gfem::shell_geometry({m.nodes.position[c[0]], m.nodes.position[c[1]],
+                                              m.nodes.position[c[2]], m.nodes.position[c[3]]})
+                            .area;
+    for (std::uint32_t v : c) f[6 * v + 2] -= 90.0 * area / 4.0;  // gravity, 90 per unit area
+  }
+  const Eigen::VectorXd u =
+      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+  const double w = -u[6 * m.node(n, n) + 2];
+  INFO("midspan free-edge w " << w << " expected 0.3024, deviation " << (w / 0.3024 - 1.0) * 100 << " %");
+  CHECK(w == Approx(0.3024).epsilon(0.05));
+}
