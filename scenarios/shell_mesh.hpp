@@ -42,6 +42,11 @@ ShellMesh open_box(const Vec3& floor_centre, double width_x_m, double width_y_m,
 // above it. The number of columns falls towards the outlet through 3-to-1
 // transition templates, so that elements stay near the target size. Normals
 // point into the hopper. Node sets: "top_rim", "outlet_rim".
+// Tested bounds: for the reference hopper (966 mm top, 100 mm outlet, 250 mm
+// high) at 8 to 50 mm every edge is within 0.51..1.50 x target and every
+// angle within 47..146 degrees. Walls that widen more slowly (less than about
+// 1.5 m per m of slant) still conform, but their template rows get edges up
+// to about 1.7 x target and angles down to 40 degrees.
 ShellMesh hopper(const Vec3& outlet_centre, double top_width_m, double outlet_width_m, double height_m,
                  double target_size_m);
 

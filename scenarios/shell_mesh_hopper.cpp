@@ -54,8 +54,8 @@ std::vector<WallRow> plan_rows(double outlet_width_m, double top_width_m, double
   double s = 0.0;
   std::uint32_t columns = outlet_columns;
   double phase = 0.0;
-  // Stop once less than half a row is left: the rows are stretched to the
-  // slant height afterwards, by a few per cent at most.
+  // Stop once less than half a row is left: the rows are then stretched to
+  // the slant height, by half a row over the whole slant at most.
   while (slant_m - s > 0.5 * plain_m || rows.empty()) {
     if (width(s + plain_m) / columns <= target_size_m) {
       rows.push_back({plain_m, {}});
@@ -164,28 +164,24 @@ ShellMesh hopper(const Vec3& outlet_centre, double top_width_m, double outlet_wi
   edge_divisions(height_m, target_size_m);
   if (top_width_m < outlet_width_m) throw std::invalid_argument("hopper: the top is narrower than the outlet");
   const double slant_m = std::hypot(height_m, 0.5 * (top_width_m - outlet_width_m));
-  edge_divisions(4.0 * top_width_m * slant_m / (target_size_m * target_size_m), 1.0);  // point count bound
+  // The other generators' limit of 5e7 points, on a bound of the count: four
+  // walls of at most top x slant, at most about four points per target-size
+  // square (the template rows are denser than one).
+  if (4.0 * 4.0 * top_width_m * slant_m / (target_size_m * target_size_m) > 5e7)
+    throw std::invalid_argument("shell mesh: the target size asks for more than 5e7 points");
 
   const std::vector<WallRow> rows = plan_rows(outlet_width_m, top_width_m, slant_m, target_size_m, outlet_columns);
   const Wall wall = mesh_wall(outlet_width_m, top_width_m, slant_m, outlet_columns, rows);
   const std::uint32_t lines = static_cast<std::uint32_t>(wall.line_start.size());
-  auto left_side = [&](std::uint32_t p, std::uint32_t& line) {
-    for (line = 0; line < lines; ++line)
-      if (wall.line_start[line] == p) return true;
-    return false;
-  };
 
   // Wall w is wall 0 (at y = -half width, u along +x) turned by w quarter
   // turns about the axis; its u = max side edge is the u = min side edge of
   // wall w + 1. Each wall makes its points except those on its u = min side,
   // which are the previous wall's u = max points.
+  std::vector<std::uint32_t> left_line(wall.points.size(), lines);  // lines: not on the u = min side
+  for (std::uint32_t line = 0; line < lines; ++line) left_line[wall.line_start[line]] = line;
   ShellMesh mesh;
   std::array<std::vector<std::uint32_t>, 4> global;
-  std::vector<std::uint32_t> left_line(wall.points.size(), lines);
-  for (std::uint32_t p = 0; p < wall.points.size(); ++p) {
-    std::uint32_t line = 0;
-    if (left_side(p, line)) left_line[p] = line;
-  }
   for (std::uint32_t w = 0; w < 4; ++w) {
     // Exact quarter turns (cos, sin of w x 90 degrees): the corner points of
     // neighbouring walls must coincide to the bit.

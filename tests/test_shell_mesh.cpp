@@ -227,6 +227,21 @@ TEST_CASE("the bin conforms along its corner edges, and its only boundary is the
   CHECK(smallest_point_gap(m) > 1e-9);
 }
 
+TEST_CASE("a box of unequal sides covers its surface and conforms", "[mesh]") {
+  const double size = GENERATE(0.02, 0.05);
+  CAPTURE(size);
+  const Vec3 centre(0.3, -0.1, 0.2);
+  const ShellMesh m = gfem::open_box(centre, 0.31, 0.17, 0.23, size);
+  CHECK(total_area(m) == Approx(0.31 * 0.17 + 2.0 * (0.31 + 0.17) * 0.23).epsilon(1e-12));
+  require_conforming(m);
+  require_boundary_is(m, {m.node_sets.at("top_rim")}, true);
+  for (const std::uint32_t i : m.node_sets.at("top_rim")) REQUIRE(m.points[i].z() == Approx(centre.z() + 0.23));
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    const Vec3 c = 0.25 * (corner(m, q, 0) + corner(m, q, 1) + corner(m, q, 2) + corner(m, q, 3));
+    REQUIRE(area_vector(m, q).dot(centre + Vec3(0.0, 0.0, 0.115) - c) > 0.0);
+  }
+}
+
 TEST_CASE("the bin's normals point into the bin", "[mesh]") {
   const ShellMesh m = reference_bin(GENERATE(0.02, 0.07));
   const Vec3 inside(0.0, 0.0, 0.5 * bin_height);
@@ -356,6 +371,28 @@ TEST_CASE("every hopper point lies on the pyramid's surface", "[mesh]") {
     REQUIRE(d.z() >= -tol);
     REQUIRE(d.z() <= hopper_height + tol);
     REQUIRE(std::max(std::abs(d.x()), std::abs(d.y())) == Approx(half).margin(tol));
+  }
+}
+
+TEST_CASE("hoppers of other shapes conform, cover their walls and face inwards", "[mesh]") {
+  // Steeper, shallower and straight walls. Only the reference hopper is held
+  // to the size and angle bounds: steep walls widen too slowly for the
+  // template rows, and their longest edges reach about 1.7 x target.
+  const auto [top, outlet, height] = GENERATE(table<double, double, double>(
+      {{0.4, 0.1, 0.5}, {0.6, 0.05, 0.3}, {1.5, 0.08, 0.2}, {0.3, 0.3, 0.4}, {0.5, 0.3, 0.2}}));
+  const double size = GENERATE(0.01, 0.03);
+  CAPTURE(top, outlet, height, size);
+  const Vec3 centre(0.1, -0.2, 1.0);
+  const ShellMesh m = gfem::hopper(centre, top, outlet, height, size);
+  const double slant = std::hypot(height, 0.5 * (top - outlet));
+  CHECK(total_area(m) == Approx(2.0 * (top + outlet) * slant).epsilon(1e-12));
+  require_conforming(m);
+  require_boundary_is(m, {m.node_sets.at("top_rim"), m.node_sets.at("outlet_rim")}, true);
+  CHECK(smallest_point_gap(m) > 1e-9);
+  CHECK(quality(m).convex);
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    const Vec3 c = 0.25 * (corner(m, q, 0) + corner(m, q, 1) + corner(m, q, 2) + corner(m, q, 3));
+    REQUIRE(area_vector(m, q).dot(Vec3(centre.x(), centre.y(), c.z()) - c) > 0.0);
   }
 }
 
