@@ -29,7 +29,7 @@ const char* type_name(const toml::node& node) {
 }  // namespace
 
 TableReader::TableReader(const toml::table& table, std::string name, const std::string& file,
-                         std::initializer_list<std::string_view> allowed_keys)
+                         std::span<const std::string_view> allowed_keys)
     : table_(table), name_(std::move(name)), file_(file) {
   // Of several unknown keys, name the first in the file.
   const toml::key* first_unknown = nullptr;

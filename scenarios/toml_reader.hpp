@@ -6,6 +6,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,7 +22,10 @@ class TableReader {
  public:
   // `name` is how the table is shown in messages, e.g. "[run]" or "[[sphere]] #3".
   TableReader(const toml::table& table, std::string name, const std::string& file,
-              std::initializer_list<std::string_view> allowed_keys);
+              std::initializer_list<std::string_view> allowed_keys)
+      : TableReader(table, std::move(name), file, std::span<const std::string_view>(allowed_keys.begin(), allowed_keys.size())) {}
+  TableReader(const toml::table& table, std::string name, const std::string& file,
+              std::span<const std::string_view> allowed_keys);
 
   bool has(std::string_view key) const { return table_.contains(key); }
 

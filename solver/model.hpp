@@ -8,6 +8,7 @@
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
 #include "solver/plane.hpp"
+#include "solver/shell_elements.hpp"
 #include "solver/sphere_elements.hpp"
 
 namespace gfem {
@@ -16,6 +17,7 @@ struct Model {
   NodeStore nodes;
   SphereElements spheres;
   std::vector<Plane> planes;
+  ShellElements shells;
   Facets facets;  // wall surfaces spheres touch
   std::vector<Material> materials;
   InteractionTable interactions;

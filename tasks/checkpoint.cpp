@@ -175,6 +175,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   put_pairs(payload, sim.contacts().sphere_pairs);
   put_pairs(payload, sim.contacts().plane_pairs);
   put_facet_contacts(payload, sim.contacts().facet_contacts);
+  payload.put(static_cast<std::uint64_t>(sim.model().shells.size()));
+  for (const ShellState& s : sim.model().shells.state)
+    for (const double value : s.resultant) payload.put(value);
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -249,6 +252,13 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scen
   c.sphere_pairs = get_pairs(r, model.spheres.size(), model.spheres.size(), file);
   c.plane_pairs = get_pairs(r, model.spheres.size(), model.planes.size(), file);
   c.facet_contacts = get_facet_contacts(r, model, file);
+  const std::uint64_t shells = r.count(kShellResultantCount * sizeof(double));
+  if (shells != model.shells.size())
+    throw CheckpointError(fmt::format("{}: {} shell elements in the checkpoint, {} in the scenario", file, shells,
+                                      model.shells.size()));
+  c.shell_state.resize(shells);
+  for (ShellState& s : c.shell_state)
+    for (double& value : s.resultant) value = r.get<double>();
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }
@@ -256,6 +266,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scen
 void restore(Simulation& sim, const Checkpoint& c) {
   sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs,
                     c.facet_contacts);
+  sim.model().shells.state = c.shell_state;
 }
 
 }  // namespace gfem

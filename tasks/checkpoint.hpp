@@ -8,7 +8,8 @@
 //   payload  step counter, per node x / v / omega, the length of each output
 //            file at the checkpoint, the sphere and plane pair lists (key,
 //            ids, tangential history) and the touching sphere-facet
-//            contacts (the same, with the feature and point they lie on).
+//            contacts (the same, with the feature and point they lie on),
+//            and the resultants of every shell element.
 // The Verlet lists themselves are not needed: the list is rebuilt on the
 // first step after a restart and the history is carried by pair key, which
 // gives the same forces (only touching pairs add, in key order).
@@ -21,7 +22,7 @@
 
 namespace gfem {
 
-// 2: adds the sphere-facet contacts.
+// 2: adds the sphere-facet contacts and the shell elements' state.
 inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
@@ -37,6 +38,7 @@ struct Checkpoint {
   std::vector<std::uint64_t> output_bytes;  // series.csv, then each probe file
   PairList sphere_pairs, plane_pairs;       // keys, ids and history only
   FacetContactList facet_contacts;          // keys, ids, history, feature and point
+  std::vector<ShellState> shell_state;      // resultants of every shell element
 };
 
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,

@@ -66,7 +66,10 @@ ContactState make_contact_state(const Model& model, double skin_m) {
 StepGraph::StepGraph(Model& model, ContactState& contacts, const UpdateParameters& update,
                      GrainSizes grains)
     : model_(model), contacts_(contacts), update_(update), grains_(grains),
-      graph_(std::make_unique<Graph>(*this)) {}
+      graph_(std::make_unique<Graph>(*this)) {
+  shell_loads_.resize(model_.shells.size());
+  build_corner_incidence(shell_incidence_, model_.shells.nodes, model_.nodes.size());
+}
 
 StepGraph::~StepGraph() = default;
 
@@ -208,9 +211,16 @@ void StepGraph::compute_contact_forces() {
 }
 
 void StepGraph::compute_element_forces() {
-  // Shell and tetrahedron internal forces join here when those elements come;
-  // the stage is in the graph already so that its place in the step is fixed.
-  timed(Stage::element_forces, [] {});
+  // Runs alongside detection and contact forces: it reads x and v, which
+  // only the update stage writes, and writes the element state and records.
+  timed(Stage::element_forces, [&] {
+    report_.shells = reduce_over(
+        model_.shells.size(), grains_.elements, ShellTally{},
+        [&](std::size_t b, std::size_t e) {
+          return shell_internal_forces(model_.shells, model_.materials, model_.nodes, update_.dt, b, e, shell_loads_);
+        },
+        [](ShellTally a, const ShellTally& b) { return a += b; });
+  });
 }
 
 void StepGraph::gather() {
@@ -219,6 +229,7 @@ void StepGraph::gather() {
       gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
                             contacts_.plane_incidence, contacts_.plane_pairs, contacts_.facet_incidence,
                             contacts_.facet_contacts, b, e);
+      if (!shell_loads_.force.empty()) add_corner_loads(model_.nodes, shell_incidence_, shell_loads_, b, e);
     });
   });
 }

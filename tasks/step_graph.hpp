@@ -20,6 +20,8 @@
 #include "solver/central_difference.hpp"
 #include "solver/contact_forces.hpp"
 #include "solver/contact_state.hpp"
+#include "solver/corner_incidence.hpp"
+#include "solver/shell_quad.hpp"
 #include "solver/model.hpp"
 #include "solver/pair_detection.hpp"
 
@@ -34,6 +36,7 @@ struct GrainSizes {
   std::size_t spheres = 256;
   std::size_t pairs = 1024;
   std::size_t nodes = 1024;
+  std::size_t elements = 256;
 };
 
 // What the last step found; written by the stages, read between steps.
@@ -42,13 +45,14 @@ struct StepReport {
   ContactTally sphere_contacts;         // touching sphere-sphere pairs
   ContactTally plane_contacts;          // touching sphere-plane pairs
   ContactTally facet_contacts;          // sphere-facet contacts (one per touched feature)
+  ShellTally shells;                    // shell elements that went wrong
   bool finite = true;                   // every updated value finite
   // Per stage: what an exception inside it said; empty when none was thrown.
   std::array<std::string, kStageCount> stage_errors;
 
   bool failed() const {
     return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
-           facet_contacts.excessive_overlaps > 0 ||
+           facet_contacts.excessive_overlaps > 0 || shells.inverted > 0 || shells.non_finite > 0 ||
            std::any_of(stage_errors.begin(), stage_errors.end(), [](const std::string& m) { return !m.empty(); });
   }
 };
@@ -87,6 +91,9 @@ class StepGraph {
   StepReport report_;
   std::array<double, kStageCount> stage_seconds_{};
   std::atomic<bool> aborted_{false};  // a stage threw: skip the rest, for good
+  // Shell corner loads of the step, and the map that gathers them (built once).
+  ShellCornerLoads shell_loads_;
+  CornerIncidence shell_incidence_;
   std::unique_ptr<Graph> graph_;
 };
 

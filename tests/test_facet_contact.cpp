@@ -4,6 +4,8 @@
 // sphere must come back, equal and opposite, on the wall's nodes.
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "support.hpp"
@@ -51,6 +53,12 @@ name = "steel"
 young = 2.1e11
 poisson = 0.29
 density = 7860.0
+
+[[interaction]]
+materials = ["ore", "ore"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
 
 [[interaction]]
 materials = ["ore", "steel"]
@@ -104,22 +112,38 @@ TEST_CASE("a sphere bouncing and rolling over a flat facet mesh moves as it does
 }
 
 TEST_CASE("the contact force on a sphere rolling across facet edges has no jump", "[facet]") {
-  // Set down rolling without slip in x: v = w r.
-  gfem::Simulation sim = gfem::test::simulation_from(
-      gfem::test::scenario_from(sphere_on_floor(true, "[1.0, 0.0, 0.0]", "[0.0, 100.0, 0.0]")));
-  // Start exactly at rest on the floor: the static overlap of Hertz contact.
+  // Set down at the static Hertz overlap, where the contact carries the
+  // weight exactly, rolling without slip in x (v = w r): the force should stay
+  // the weight. An edge or vertex that doubled or dropped the contact, or a
+  // friction history lost on the way, would show as a step.
+  const double r = 0.01, g = 9.81;
+  const double e_star = 1.0 / ((1.0 - 0.2 * 0.2) / 6.25e10 + (1.0 - 0.29 * 0.29) / 2.1e11);
+  const double mass = 2367.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  const double overlap = std::pow(3.0 * mass * g / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  std::string toml = sphere_on_floor(true, "[1.0, 0.0, 0.0]", "[0.0, 100.0, 0.0]");
+  const std::string start = "position = [-0.0374, -0.0251, 0.0102]";
+  toml.replace(toml.find(start), start.size(), fmt::format("position = [-0.0374, -0.025, {:.17g}]", r - overlap));
+  std::string on_plane_toml = sphere_on_floor(false, "[1.0, 0.0, 0.0]", "[0.0, 100.0, 0.0]");
+  on_plane_toml.replace(on_plane_toml.find(start), start.size(),
+                        fmt::format("position = [-0.0374, -0.025, {:.17g}]", r - overlap));
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  gfem::Simulation reference = gfem::test::simulation_from(gfem::test::scenario_from(on_plane_toml));
   const auto track = gfem::test::track_sphere(sim, 0, 0.06);
-  const double weight = sim.model().nodes.mass[0] * 9.81;
-  // After the first bounce-free settling, the normal force oscillates about
-  // the weight; an edge crossing that doubled or dropped the contact would
-  // show as a step of the order of the weight between two steps.
-  double largest_step = 0.0;
-  for (std::size_t n = 1; n < track.t.size(); ++n)
-    largest_step = std::max(largest_step, (track.f[n] - track.f[n - 1]).norm());
+  const auto plane = gfem::test::track_sphere(reference, 0, 0.06);
+  const double weight = mass * g;
+  double largest_normal_step = 0.0, largest_difference = 0.0;
+  for (std::size_t n = 1; n < track.t.size(); ++n) {
+    largest_normal_step = std::max(largest_normal_step, std::abs(track.f[n].z() - track.f[n - 1].z()));
+    largest_difference = std::max(largest_difference, (track.f[n] - plane.f[n]).norm());
+  }
   const double crossed = track.x.back().x() - track.x.front().x();
-  CAPTURE(weight, largest_step, crossed);
-  CHECK(crossed > 0.05);  // two facet edges at least
-  CHECK(largest_step < 0.05 * weight);
+  CAPTURE(weight, overlap, largest_normal_step, largest_difference, crossed);
+  CHECK(crossed > 0.05);  // two facet edges at least, and along y = -0.025 m, an edge itself
+  CHECK(std::abs(track.f.front().z() - weight) < 1e-6 * weight);
+  CHECK(largest_normal_step < 1e-6 * weight);
+  // Rolling leaves a micro-slip friction force of ~1e-4 of the weight that
+  // changes sign now and then; on the mesh it is the plane's, step for step.
+  CHECK(largest_difference < 1e-9 * weight);
 }
 
 TEST_CASE("the forces on the wall's nodes balance the contact forces on the spheres at every step", "[facet]") {
@@ -135,12 +159,6 @@ min = [-0.06, -0.06, 0.03]
 max = [0.06, 0.06, 0.07]
 gap = 1e-3
 velocity = [0.2, -0.1, -1.5]
-
-[[interaction]]
-materials = ["ore", "ore"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
 )";
   gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
   const auto& nodes = sim.model().nodes;
