@@ -1,6 +1,5 @@
 #pragma once
 // A scenario file (TOML, docs/scenarios.md) turned into a model and a run plan.
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "scenarios/scenario_error.hpp"
+#include "solver/census.hpp"
 #include "solver/model.hpp"
 
 namespace gfem {
@@ -30,25 +30,6 @@ struct WallSource {
   std::uint32_t first_node = 0, node_count = 0;
   std::uint32_t first_element = 0, element_count = 0;
   std::uint32_t first_facet = 0, facet_count = 0;
-};
-
-// A named part of space whose spheres series.csv counts ([[region]]).
-struct Region {
-  enum class Shape { box, square_frustum };
-  std::string name;
-  Shape shape = Shape::box;
-  Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // box, m
-  // square_frustum: axis along +z from the centre of its bottom square
-  Vec3 bottom_centre = Vec3::Zero();  // m
-  double bottom_width = 0.0, top_width = 0.0, height = 0.0;  // m
-
-  bool contains(const Vec3& x) const {
-    if (shape == Shape::box) return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
-    const double h = x.z() - bottom_centre.z();
-    if (h < 0.0 || h > height) return false;
-    const double half = 0.5 * (bottom_width + (top_width - bottom_width) * h / height);
-    return std::abs(x.x() - bottom_centre.x()) <= half && std::abs(x.y() - bottom_centre.y()) <= half;
-  }
 };
 
 struct RunSettings {
@@ -78,11 +59,7 @@ struct Scenario {
   std::vector<std::uint32_t> probed_spheres;
   std::vector<SphereSource> sphere_sources;
   std::vector<WallSource> walls;
-  std::vector<Region> regions;
-  // Spheres whose centre leaves this box count as lost ([run].domain_min /
-  // domain_max); none given: nothing counts as lost.
-  bool has_domain = false;
-  Vec3 domain_lower = Vec3::Zero(), domain_upper = Vec3::Zero();  // m
+  CensusPlan census;  // [[region]] and [run].domain_min / domain_max
   TimeStepEstimate time_step;
   std::vector<std::string> warnings;  // "file:line:col: warning: ...", one each
 };

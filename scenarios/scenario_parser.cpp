@@ -79,10 +79,10 @@ struct Parser {
     }
     run.initial_overlap_tolerance = t.optional_number_in("initial_overlap_tolerance", 0.0, 0.5).value_or(1e-4);
     if (t.has("domain_min") || t.has("domain_max")) {
-      out.has_domain = true;
-      out.domain_lower = t.vector("domain_min");
-      out.domain_upper = t.vector("domain_max");
-      if ((out.domain_upper.array() <= out.domain_lower.array()).any())
+      out.census.has_domain = true;
+      out.census.domain_lower = t.vector("domain_min");
+      out.census.domain_upper = t.vector("domain_max");
+      if ((out.census.domain_upper.array() <= out.census.domain_lower.array()).any())
         t.fail("domain_max", "must lie above domain_min in every coordinate");
     }
     run.checkpoint_every = t.optional_positive("checkpoint_every").value_or(0.0);

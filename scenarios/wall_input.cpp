@@ -172,7 +172,7 @@ void read_regions(const toml::table& root, const std::string& file, Scenario& ou
                                             {"name", "shape", "bottom_centre", "bottom_width", "top_width", "height"});
     Region r;
     r.name = t.string("name");
-    for (const Region& other : out.regions)
+    for (const Region& other : out.census.regions)
       if (other.name == r.name) t.fail("name", fmt::format("region '{}' is defined already", r.name));
     if (r.name.empty() || r.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
       t.fail("name", "expected lower-case letters, digits and _ (it names a column of series.csv)");
@@ -188,7 +188,7 @@ void read_regions(const toml::table& root, const std::string& file, Scenario& ou
       r.top_width = t.positive("top_width");
       r.height = t.positive("height");
     }
-    out.regions.push_back(std::move(r));
+    out.census.regions.push_back(std::move(r));
   }
 }
 

@@ -27,7 +27,8 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   const std::uint64_t rows_every = every(plan.probe_every);
   const std::uint64_t checkpoint_every = plan.checkpoint_every > 0.0 ? every(plan.checkpoint_every) : 0;
   std::unique_ptr<RunOutput> output;
-  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.resume_output_bytes);
+  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, sim.model().shells.size() > 0,
+                                         plan.resume_output_bytes);
 
   RunSummary summary;
   summary.particles = sim.model().spheres.size();
@@ -69,6 +70,8 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       summary.wall_s > 0.0 ? static_cast<double>(summary.steps * summary.particles) / summary.wall_s : 0.0;
   summary.state_hash = state_hash(sim.model().nodes);
   summary.rebuilds = sim.contacts().rebuild_count;
+  summary.census = take_census(plan.census, sim.model(), sim.model().nodes.position);
+  summary.shell_stress = largest_shell_stress(sim.model());
   return summary;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/census.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -17,6 +18,7 @@ struct RunPlan {
   double probe_every = 0.0;    // s; 0: every step
   std::vector<std::uint32_t> probed_spheres;
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
+  CensusPlan census;  // regions and domain counted in series.csv and the summary
 
   // Checkpoints (tasks/checkpoint.hpp): every checkpoint_every seconds of
   // simulated time (0: none) and when stop_requested says so, to checkpoint_path.
@@ -45,6 +47,8 @@ struct RunSummary {
   std::string failure;       // what went wrong, when failed
   bool interrupted = false;  // stopped on request, after writing a checkpoint
   std::uint64_t checkpoints = 0;
+  Census census;                  // of the final state
+  LargestShellStress shell_stress;  // of the final state
 };
 
 // Steps of dt that reach end_time (the last step may overshoot by < dt).

@@ -15,9 +15,12 @@ std::FILE* open_for_writing(const std::filesystem::path& path) {
 }
 }  // namespace
 
-RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
-                     const std::vector<std::uint64_t>& resume_bytes)
-    : probed_(std::move(probed_spheres)) {
+RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
+                     bool has_shells, const std::vector<std::uint64_t>& resume_bytes)
+    : probed_(std::move(probed_spheres)),
+      census_(std::move(census)),
+      census_columns_(!census_.regions.empty() || census_.has_domain),
+      shell_columns_(has_shells) {
   std::filesystem::create_directories(dir);
   const bool resuming = resume_bytes.size() == probed_.size() + 1;
   auto open = [&](const std::filesystem::path& path, std::size_t index, const char* header) {
@@ -32,7 +35,14 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
     fmt::print(f.get(), "{}", header);
     return f;
   };
-  series_ = open(dir / "series.csv", 0, "t,kinetic_translational,kinetic_rotational,potential,contact_elastic,contacts\n");
+  std::string header = "t,kinetic_translational,kinetic_rotational,potential,contact_elastic,contacts";
+  if (census_columns_) {
+    for (const Region& r : census_.regions) header += ",in_" + r.name;
+    header += ",elsewhere,lost";
+  }
+  if (shell_columns_) header += ",max_von_mises_pa,max_von_mises_element";
+  header += "\n";
+  series_ = open(dir / "series.csv", 0, header.c_str());
   for (std::size_t k = 0; k < probed_.size(); ++k)
     probes_.push_back(open(dir / fmt::format("probe_{}.csv", probed_[k]), k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
 }
@@ -43,8 +53,19 @@ void RunOutput::write_rows(const Simulation& sim) {
   sim.synchronised(state_);
   const double t = sim.time() - sim.dt();  // the synchronised state is that of step n
   const Energies e = sim.energies(state_);
-  fmt::print(series_.get(), "{},{},{},{},{},{}\n", t, e.kinetic_translational, e.kinetic_rotational,
-             e.potential, e.contact_elastic, sim.touching_contacts());
+  fmt::print(series_.get(), "{},{},{},{},{},{}", t, e.kinetic_translational, e.kinetic_rotational, e.potential,
+             e.contact_elastic, sim.touching_contacts());
+  if (census_columns_) {
+    const Census c = take_census(census_, sim.model(), state_.position);
+    for (const std::uint32_t count : c.in_region) fmt::print(series_.get(), ",{}", count);
+    fmt::print(series_.get(), ",{},{}", c.elsewhere, c.lost);
+  }
+  if (shell_columns_) {
+    // Resultants of step n, on the geometry of step n: the same instant.
+    const LargestShellStress s = largest_shell_stress(sim.model());
+    fmt::print(series_.get(), ",{},{}", s.von_mises, s.element);
+  }
+  fmt::print(series_.get(), "\n");
   const auto& nodes = sim.model().nodes;
   for (std::size_t k = 0; k < probed_.size(); ++k) {
     const std::uint32_t node = sim.model().spheres.node[probed_[k]];

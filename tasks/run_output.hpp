@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "solver/census.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -16,8 +17,12 @@ class RunOutput {
   // Creates dir (if needed) and the files with their headers. To resume a
   // run, pass the files' lengths at its checkpoint: files at least that long
   // are cut back to them and appended to; others start afresh.
-  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
-            const std::vector<std::uint64_t>& resume_bytes = {});
+  // series.csv has, after the energies and contacts, a column per census
+  // region, then elsewhere and lost (when the census has regions or a
+  // domain), then the largest shell von Mises stress and its element (when
+  // the model has shells).
+  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
+            bool has_shells, const std::vector<std::uint64_t>& resume_bytes = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -36,6 +41,9 @@ class RunOutput {
   File series_;
   std::vector<std::uint32_t> probed_;
   std::vector<File> probes_;
+  CensusPlan census_;
+  bool census_columns_ = false;
+  bool shell_columns_ = false;
   SynchronisedState state_;  // reused between rows
 };
 
