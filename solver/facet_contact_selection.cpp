@@ -92,6 +92,7 @@ void select_facet_contacts(std::span<const FacetCandidate> candidates, double ra
     touching[k] = candidates[k].distance < radius_m;
     if (touching[k]) feature[k] = feature_of(candidates[k]);
   }
+  std::vector<std::size_t> unshadowed;
   for (std::size_t k = 0; k < n; ++k) {
     if (!touching[k]) continue;
     bool keep = true;
@@ -110,15 +111,24 @@ void select_facet_contacts(std::span<const FacetCandidate> candidates, double ra
       const double gap_m = candidates[m].distance, gap_k = candidates[k].distance;
       if (dm > dk || (dm == dk && gap_m <= gap_k) || gap_m < gap_k) keep = false;
     }
-    if (!keep) continue;
-    // A contact point that another kept contact of a neighbouring feature
-    // (one node in common) already has, to within rounding, is that contact:
-    // near a vertex the distances to its edges and facets differ by less than
-    // the rounding of the distance once the point is closer to the vertex
-    // than about 3e-8 of the distance, and rounding can then leave two
-    // features unshadowed.
-    for (std::uint32_t j : selected)
-      if (shares_node(feature[j], feature[k]) &&
+    if (keep) unshadowed.push_back(k);
+  }
+  // Contacts of neighbouring features (one node in common) at one point, to
+  // within rounding, are one contact: near a vertex the distances to its
+  // edges and facets differ by less than their rounding once the point is
+  // closer to the vertex than about 3e-8 of the distance, and rounding can
+  // then leave two features unshadowed. Of such a group the closest counts
+  // (the higher dimension, then the first, among equals).
+  auto better = [&](std::size_t j, std::size_t k) {
+    const double dj = candidates[j].distance, dk = candidates[k].distance;
+    if (dj != dk) return dj < dk;
+    const int mj = dimension(feature[j].kind), mk = dimension(feature[k].kind);
+    return mj != mk ? mj > mk : j < k;
+  };
+  for (std::size_t k : unshadowed) {
+    bool keep = true;
+    for (std::size_t j : unshadowed)
+      if (j != k && better(j, k) && shares_node(feature[j], feature[k]) &&
           (candidates[j].closest.point - candidates[k].closest.point).norm() <= kSamePoint * radius_m) {
         keep = false;
         break;
