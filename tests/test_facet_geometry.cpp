@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -365,10 +366,18 @@ std::uint32_t grid_id(int i, int j, int n) { return static_cast<std::uint32_t>(i
 // A flat n x n grid of unit quads (or each split into two triangles, the
 // diagonals alternating so that vertices have 4, 6 or 8 facets), in the plane
 // through `origin` spanned by the columns u, v of `frame`.
-Mesh flat_grid(int n, bool triangles, const gfem::Mat3& frame, const Vec3& origin) {
+// With `jiggle`, the interior nodes move at random by up to +-jiggle / 2 in
+// the plane (fixed seed): an irregular mesh that is still flat.
+Mesh flat_grid(int n, bool triangles, const gfem::Mat3& frame, const Vec3& origin, double jiggle = 0.0) {
   Mesh m;
+  std::mt19937 rng(7000u);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.node.push_back(origin + frame * Vec3(i, j, 0.0));
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      const Vec3 shift = interior ? Vec3(jiggle * u(rng), jiggle * u(rng), 0.0) : Vec3::Zero();
+      m.node.push_back(origin + frame * (Vec3(i, j, 0.0) + shift));
+    }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const std::uint32_t c0 = grid_id(i, j, n), c1 = grid_id(i + 1, j, n), c2 = grid_id(i + 1, j + 1, n),
@@ -422,16 +431,19 @@ std::vector<Contact> contacts(const Mesh& m, const Vec3& centre, double radius) 
   return out;
 }
 
-// Two flat 3 x 3 quad meshes meeting at a right angle along the x axis: a
-// floor (z = 0, y in [0, 3]) and a wall (y = 0, z in [0, 3]) that share the
-// nodes of the fold. The concave side is y > 0, z > 0.
-Mesh fold() {
+// Two flat 3 x 3 quad meshes meeting along the x axis at the angle `angle`
+// (rad): a floor (z = 0, y in [0, 3]) and a wall rising from the x axis in
+// the direction (0, cos angle, sin angle), sharing the nodes of the fold. The
+// side between them is concave, the opposite one convex.
+Vec3 wall_direction(double angle) { return {0.0, std::cos(angle), std::sin(angle)}; }
+
+Mesh fold(double angle = std::numbers::pi / 2) {
   Mesh m;
   for (int j = 0; j <= 3; ++j)
     for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, j, 0.0));  // floor: grid_id(i, j, 3)
   auto wall_id = [](int i, int k) { return k == 0 ? grid_id(i, 0, 3) : static_cast<std::uint32_t>(16 + i + 4 * (k - 1)); };
   for (int k = 1; k <= 3; ++k)
-    for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, 0.0, k));
+    for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, 0.0, 0.0) + k * wall_direction(angle));
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i)
       m.facet.push_back({grid_id(i, j, 3), grid_id(i + 1, j, 3), grid_id(i + 1, j + 1, 3), grid_id(i, j + 1, 3)});
@@ -490,6 +502,37 @@ TEST_CASE("a sphere anywhere over a flat mesh gets one contact with the plane's 
   }
 }
 
+TEST_CASE("a sphere over an irregular flat mesh gets one contact with the plane's distance and normal", "[facet]") {
+  const bool triangles = GENERATE(false, true);
+  const bool turned = GENERATE(false, true);
+  const double radius = GENERATE(0.3, 1.7);
+  const gfem::Mat3 frame = grid_frame(turned);
+  const Vec3 origin(0.2, -0.1, 0.4);
+  const Mesh m = flat_grid(3, triangles, frame, origin, 0.5);
+  CAPTURE(triangles, turned);
+  // Positions in the mesh's own plane coordinates, recovered from the nodes.
+  auto plane_xy = [&](const Vec3& node) {
+    const Vec3 local = frame.transpose() * (node - origin);
+    return std::pair{local.x(), local.y()};
+  };
+  SECTION("at random positions") {
+    std::mt19937 rng(8000u);
+    std::uniform_real_distribution<double> u(0.0, 3.0);
+    for (int k = 0; k < 200; ++k) require_one_plane_contact(m, frame, origin, u(rng), u(rng), radius);
+  }
+  SECTION("over every node and every edge's midpoint") {
+    for (const auto& f : m.facet) {
+      const int corners = f[3] == kNoNode ? 3 : 4;
+      for (int i = 0; i < corners; ++i) {
+        const auto [x, y] = plane_xy(m.node[f[i]]);
+        const auto [x2, y2] = plane_xy(m.node[f[(i + 1) % corners]]);
+        require_one_plane_contact(m, frame, origin, x, y, radius);
+        require_one_plane_contact(m, frame, origin, 0.5 * (x + x2), 0.5 * (y + y2), radius);
+      }
+    }
+  }
+}
+
 TEST_CASE("a sphere in a concave fold touching both faces gets both face contacts", "[facet]") {
   const Mesh m = fold();
   const double radius = 0.4;
@@ -508,22 +551,71 @@ TEST_CASE("a sphere in a concave fold touching both faces gets both face contact
   REQUIRE((wall.normal - Vec3::UnitY()).norm() <= 1e-8);
 }
 
-TEST_CASE("a sphere on the convex side of a fold touching only the shared edge gets one edge contact", "[facet]") {
-  const Mesh m = fold();
+TEST_CASE("a sphere in a concave fold of any angle touching both faces gets both face contacts", "[facet]") {
+  const double degrees = GENERATE(45.0, 60.0, 120.0, 150.0);
+  const double angle = degrees * std::numbers::pi / 180.0;
+  const Mesh m = fold(angle);
   const double radius = 0.4;
   const double x = GENERATE(0.3, 1.0, 1.5, 2.0);
-  const double y = GENERATE(-0.1, -0.2, -0.25);
-  const double z = GENERATE(-0.1, -0.2, -0.25);
-  CAPTURE(x, y, z);
-  const Vec3 centre(x, y, z);
+  const double skew = GENERATE(-0.05, 0.0, 0.05);  // rad off the bisector
+  // On the bisector (turned by skew) at the distance that puts the centre
+  // 0.7 r from both faces when skew = 0.
+  const double half = 0.5 * angle + skew;
+  const double reach = 0.7 * radius / std::sin(0.5 * angle);
+  const Vec3 centre(x, reach * std::cos(half), reach * std::sin(half));
+  const Vec3 wall_normal(0.0, std::sin(angle), -std::cos(angle));  // towards the concave side
+  CAPTURE(degrees, x, skew);
+  const std::vector<Contact> found = contacts(m, centre, radius);
+  REQUIRE(found.size() == 2);
+  const bool first_on_floor = found[0].normal.dot(Vec3::UnitZ()) > found[1].normal.dot(Vec3::UnitZ());
+  const Contact& floor = first_on_floor ? found[0] : found[1];
+  const Contact& wall = first_on_floor ? found[1] : found[0];
+  REQUIRE(floor.distance == Approx(centre.z()));
+  REQUIRE((floor.normal - Vec3::UnitZ()).norm() <= 1e-8);
+  REQUIRE(wall.distance == Approx(centre.dot(wall_normal)));
+  REQUIRE((wall.normal - wall_normal).norm() <= 1e-8);
+}
+
+TEST_CASE("a sphere on the convex side of a fold touching only the shared edge gets one edge contact", "[facet]") {
+  // 90 degrees: the outside of a box's corner; 135 and 150: the rim of a
+  // hopper's outlet, seen from below.
+  const double degrees = GENERATE(45.0, 90.0, 135.0, 150.0);
+  const double angle = degrees * std::numbers::pi / 180.0;
+  const Mesh m = fold(angle);
+  const double radius = 0.4;
+  const double x = GENERATE(0.3, 1.0, 1.5, 2.0);
+  const double reach = GENERATE(0.1, 0.25, 0.39);
+  const double skew = GENERATE(-0.3, 0.0, 0.3);  // rad off the outward bisector, still outside both faces
+  const double half = 0.5 * angle + std::numbers::pi + skew * (std::numbers::pi - angle) / std::numbers::pi;
+  const Vec3 centre(x, reach * std::cos(half), reach * std::sin(half));
+  CAPTURE(degrees, x, reach, skew);
+  REQUIRE(centre.y() <= 0.0);
+  REQUIRE(centre.dot(wall_direction(angle)) <= 0.0);
   const std::vector<Contact> found = contacts(m, centre, radius);
   REQUIRE(found.size() == 1);
   // The edge of the fold is the x axis: the contact is the centre's foot on
   // it, on the fold's edge or one of its vertices.
-  REQUIRE(found[0].distance == Approx(std::hypot(y, z)));
+  REQUIRE(found[0].distance == Approx(reach));
   REQUIRE((found[0].point - Vec3(x, 0.0, 0.0)).norm() <= 1e-12);
   REQUIRE(found[0].feature.kind != FacetFeature::face);
   for (std::uint32_t node : found[0].feature.nodes) REQUIRE((node == kNoNode || node < 4));
+}
+
+TEST_CASE("a sphere over the free rim of a sheet gets one contact with the rim", "[facet]") {
+  // The top rim of a box wall: beyond the last row of a flat mesh, in reach
+  // of its boundary edges and vertices only.
+  const bool triangles = GENERATE(false, true);
+  const Mesh m = flat_grid(3, triangles, grid_frame(false), Vec3::Zero());
+  const double radius = 0.4;
+  const double x = GENERATE(0.0, 0.4, 1.0, 1.7, 2.0, 3.0);
+  const double beyond = GENERATE(0.0, 0.1, 0.3);
+  const double height = GENERATE(0.0, 0.05, 0.2, -0.2);
+  if (beyond == 0.0 && height == 0.0) return;  // the centre on the rim itself
+  CAPTURE(triangles, x, beyond, height);
+  const std::vector<Contact> found = contacts(m, Vec3(x, 3.0 + beyond, height), radius);
+  REQUIRE(found.size() == 1);
+  REQUIRE(found[0].distance == Approx(std::hypot(beyond, height)));
+  REQUIRE((found[0].point - Vec3(x, 3.0, 0.0)).norm() <= 1e-12);
 }
 
 TEST_CASE("a sphere behind a wall over a fold gets the wall's face, not the fold's edge", "[facet]") {
