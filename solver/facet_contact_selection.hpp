@@ -34,33 +34,42 @@ struct FacetCandidate {
 FeatureId feature_of(const FacetCandidate& candidate);
 
 // Which of one sphere's candidates make contacts, one per feature. Only
-// candidates closer than radius_m take part. A touching candidate k, on
-// feature F, is left out when
-//  - another touching candidate found the same F first (a feature found by
-//    several facets counts once, for the first of them in `candidates`); or
-//  - F is shadowed: some other touching candidate m whose facet has F (its
-//    face, one of its edges, i.e. two consecutive corners, or one of its
-//    corners) is closest on a different feature G, and G is of higher
-//    dimension than F (face > edge > vertex) or strictly closer
-//    (distance_m < distance_k).
-// Why: facet m holds F, so if m's closest point is elsewhere the sphere's
-// centre is not in F's region as seen from m and F is not a local closest
-// point of the surface. This contains the rule "an edge or vertex does not
-// count when a facet sharing it has a face contact, a vertex not when an edge
-// through it has an edge contact" and closes its hole on flat meshes: a
-// sphere wider than a facet also reaches edges and vertices of facets two
-// rings away, which share nothing with the facet it is over; each of those is
-// held by a nearer touching facet that is closest elsewhere. Faces are never
-// shadowed: on a flat mesh only one facet has the centre over its interior
-// (closest_point_* only reports a face strictly inside by a margin, so a
-// sphere exactly over an edge or vertex gets that edge or vertex, agreed on
-// by every facet that has it), and in a concave fold both faces are real
-// contacts. A facet closest on an edge or vertex is never farther than any
-// other edge or vertex it has (facets agree to the bit on a shared edge's or
-// vertex's point), so shadowing only ever passes to a higher dimension or a
-// smaller distance, never round in a circle: a sphere touching a mesh always
-// keeps at least one contact. This needs each distance to be
-// (centre - closest.point).norm(), computed the same way for every candidate.
+// candidates closer than radius_m take part (touching). In order:
+//  1. Shadowing. A touching candidate k on feature F is left out when some
+//     other touching candidate m whose facet has F (F is m's face, one of its
+//     edges, i.e. two consecutive corners, or one of its corners) is closest
+//     on a different feature G with
+//       dim G > dim F (face 2 > edge 1 > vertex 0), or
+//       distance_m < distance_k, or
+//       dim G == dim F and distance_m <= distance_k.
+//     Why: facet m holds F, so if m is closest elsewhere the sphere's centre
+//     is not in F's region as seen from m: F is not a local closest point of
+//     the surface. Equal distances of one dimension arise only by rounding
+//     (a facet's closest point is unique); m's own choice then stands.
+//  2. A feature found by several facets counts once, for the first of them
+//     in `candidates` (they agree to the bit on its point and distance).
+//  3. Coinciding contacts merge: of unshadowed contacts whose features share
+//     a node and whose points are within 1e-6 radius_m of each other, only
+//     the closest counts (then the higher dimension, then the first). Near
+//     a vertex the distances to its edges and facets differ by less than
+//     their rounding once the centre's foot is within about 3e-8 of the
+//     distance from the vertex, and rounding can leave two of them
+//     unshadowed; they are one contact.
+//  4. If every touching candidate was left out (possible only on non-
+//     conforming or duplicated facets), the closest touching one counts.
+// Step 1 holds the rule first stated here ("an edge or vertex does not count
+// when a facet sharing it has a face contact, a vertex not when an edge
+// through it has an edge contact") and closes its hole: a sphere wider than
+// a facet reaches edges and vertices of facets two rings away on a flat mesh,
+// which share nothing with the facet under the centre; each of those is held
+// by a nearer touching facet that is closest elsewhere. Faces are never
+// shadowed by another facet: on a flat mesh only one facet has the centre
+// over its interior (closest_point_* reports a face only inside by a margin,
+// so over a shared edge or vertex every facet that has it reports it), and in
+// a concave fold both faces are real contacts. On a convex fold or a free rim
+// the edge (or a vertex of it) is found by the facets that hold it and counts
+// once. This relies on each distance being (centre - closest.point).norm(),
+// computed the same way for every candidate.
 // Writes indices into `candidates`, ascending.
 void select_facet_contacts(std::span<const FacetCandidate> candidates, double radius_m,
                            std::vector<std::uint32_t>& selected);
@@ -69,6 +78,11 @@ void select_facet_contacts(std::span<const FacetCandidate> candidates, double ra
 // it continues, or -1: the same feature if it is still touched, otherwise an
 // unclaimed previous feature that shares a node with it (closest contact
 // point first), otherwise none. Each previous contact continues at most once.
+// "Closest first" is over all (current, previous) pairs sharing a node at
+// once, by the distance between their contact points (ties: lower current,
+// then lower previous index), so two contacts moving side by side in a
+// corner each keep their own history. `continues` gets current.size()
+// entries, indices into `previous`.
 void match_facet_history(std::span<const FeatureId> previous, std::span<const Vec3> previous_points,
                          std::span<const FeatureId> current, std::span<const Vec3> current_points,
                          std::vector<int>& continues);

@@ -7,10 +7,12 @@
 //    edges are therefore always evaluated with their end points in a fixed
 //    (lexicographic) order, whichever facet asks;
 //  - a point is a face point only when it lies inside the facet by a margin
-//    (kFaceMargin, in barycentric / natural-coordinate units). Without it a
+//    (kMargin, in barycentric or natural-coordinate units), and an edge
+//    point only when inside its edge by the same fraction. Without it a
 //    sphere exactly over an edge of a flat mesh would be "inside" both facets
-//    by rounding and get two face contacts; with it both facets report the
-//    edge.
+//    by rounding and get two face contacts, and one exactly over a vertex
+//    would get edge points a rounding error away from it; with it every
+//    facet that has the edge or vertex reports that edge or vertex.
 // Degenerate input (zero-length edges, zero-area triangles, quads whose
 // Jacobian vanishes) falls back to the edges, so no result is ever NaN.
 #include "solver/facet_geometry.hpp"
@@ -21,12 +23,13 @@
 namespace gfem {
 namespace {
 
-// How far inside (in weights, dimensionless) a face point, or an edge point
-// from the edge's ends, must be. Far above
-// the rounding of the weights (1e-16 times the conditioning of the facet),
-// far below anything that changes a contact: the point moves by at most this
-// fraction of an edge when it is snapped to the boundary.
-constexpr double kFaceMargin = 1e-9;
+// How far inside a face point must be (in weights, dimensionless), and an
+// edge point from its edge's ends (as a fraction of the edge). Far above the
+// rounding of the weights (1e-16 times the facet's conditioning and its
+// distance from the origin over its size), far below anything that changes a
+// contact: a point snapped onto the boundary moves by about this fraction of
+// the facet's size, which turns the normal by that over the distance.
+constexpr double kMargin = 1e-9;
 
 // The closest point of p on segment [a, b] in a frame that does not depend on
 // which way round the caller passes the ends.
@@ -55,7 +58,7 @@ SegmentPoint closest_on_canonical_segment(const Vec3& p, const Vec3& a, const Ve
   // facet finds at its end.
   if (dd > 0.0) {
     const double t = (p - a).dot(d) / dd;
-    if (t > kFaceMargin && t < 1.0 - kFaceMargin) {
+    if (t > kMargin && t < 1.0 - kMargin) {
       const Vec3 q = a + t * d;
       const double dq2 = (p - q).squaredNorm();
       if (dq2 < da2 && dq2 < db2) return {q, t, dq2, -1};
@@ -141,7 +144,7 @@ FacetPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b
     const double wa = (c - b).cross(p - b).dot(n) / nn;
     const double wb = (a - c).cross(p - c).dot(n) / nn;
     const double wc = 1.0 - wa - wb;  // sums to 1 by construction
-    if (wa > kFaceMargin && wb > kFaceMargin && wc > kFaceMargin) {
+    if (wa > kMargin && wb > kMargin && wc > kMargin) {
       FacetPoint f;
       f.weight = {wa, wb, wc, 0.0};
       f.point = wa * a + wb * b + wc * c;
@@ -210,7 +213,7 @@ FacetPoint closest_point_on_quad(const Vec3& p, const std::array<Vec3, 4>& corne
     eta = next_eta;
     if (std::abs(d_xi) + std::abs(d_eta) < 1e-15) break;
   }
-  const double inside = 1.0 - kFaceMargin;
+  const double inside = 1.0 - kMargin;
   if (usable && std::abs(xi) < inside && std::abs(eta) < inside) {
     FacetPoint f;
     f.weight = bilinear(xi, eta);
