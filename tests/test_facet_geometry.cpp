@@ -88,7 +88,7 @@ double brute_force_quad(const Vec3& p, const std::array<Vec3, 4>& x, int samples
 
 // What every result must satisfy: weights sum to 1, are those of the point,
 // and are non-zero exactly on the corners of the reported feature.
-void require_consistent(const FacetPoint& f, const Vec3* x, int n, bool bilinear_face) {
+void require_consistent(const FacetPoint& f, const Vec3* x, int n) {
   CAPTURE(name(f.feature), int(f.index), f.weight[0], f.weight[1], f.weight[2], f.weight[3]);
   REQUIRE(f.point.allFinite());
   double sum = 0.0;
@@ -101,9 +101,8 @@ void require_consistent(const FacetPoint& f, const Vec3* x, int n, bool bilinear
   if (n == 3) REQUIRE(f.weight[3] == 0.0);
   REQUIRE(sum == Approx(1.0).epsilon(1e-12));
   const double scale = std::max(1.0, longest_edge(x, n));
-  // A face of a quad is a point of the bilinear patch, which is sum N_I x_I.
-  if (f.feature != FacetFeature::face || n == 3 || bilinear_face)
-    REQUIRE((reproduced - f.point).norm() <= 1e-12 * scale);
+  // For a quad's face too: its point is on the bilinear patch, sum N_I x_I.
+  REQUIRE((reproduced - f.point).norm() <= 1e-12 * scale);
   switch (f.feature) {
     case FacetFeature::face:
       REQUIRE(f.index == 0);
@@ -155,11 +154,15 @@ TEST_CASE("the closest point on a triangle is the brute-force minimum over the t
   CAPTURE(sample);
   const FacetPoint f = gfem::closest_point_on_triangle(p, a, b, c);
   const Vec3 x[3] = {a, b, c};
-  require_consistent(f, x, 3, true);
+  require_consistent(f, x, 3);
   constexpr int samples = 300;
   const double found = (p - f.point).norm();
   const double sampled = brute_force_triangle(p, a, b, c, samples);
   CAPTURE(found, sampled, name(f.feature));
+  // No sample is closer, and the sampling cannot have missed a closer point:
+  // found is the minimum. The closest point of a triangle is unique and lies
+  // inside exactly one feature (face, edge or vertex); require_consistent saw
+  // it inside the reported one, so the classification is the right one.
   REQUIRE(found <= sampled + 1e-12);
   REQUIRE(sampled - found <= longest_edge(x, 3) / samples);
   // The residual is normal to the feature: to the plane for a face, to the
@@ -185,7 +188,7 @@ TEST_CASE("the closest point on a quad is the brute-force minimum over its bilin
   const Vec3 p = centre + random_in_box(rng, -1.5 * size * Vec3::Ones(), 1.5 * size * Vec3::Ones());
   CAPTURE(warp, sample);
   const FacetPoint f = gfem::closest_point_on_quad(p, x);
-  require_consistent(f, x.data(), 4, true);
+  require_consistent(f, x.data(), 4);
   constexpr int samples = 300;
   const double found = (p - f.point).norm();
   const double sampled = brute_force_quad(p, x, samples);
@@ -315,7 +318,7 @@ TEST_CASE("sliver and degenerate facets give finite, consistent closest points",
   SECTION("a sliver triangle") {
     const FacetPoint f = gfem::closest_point_on_triangle(p, a, b, c);
     const Vec3 x[3] = {a, b, c};
-    require_consistent(f, x, 3, true);
+    require_consistent(f, x, 3);
     // Within the sampling bound of the brute force: the sliver is almost the
     // segment [a, b].
     REQUIRE((p - f.point).norm() <= brute_force_triangle(p, a, b, c, 400) + 1e-12);
