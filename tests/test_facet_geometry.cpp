@@ -496,6 +496,17 @@ TEST_CASE("a sphere anywhere over a flat mesh gets one contact with the plane's 
     const int j = GENERATE(range(1, 6));
     require_one_plane_contact(m, frame, origin, 0.5 * i, 0.5 * j, radius);
   }
+  SECTION("within a hair of a vertex, where the distances to its features tie by rounding") {
+    std::mt19937 rng(6100u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 1; i <= 2; ++i)
+      for (int j = 1; j <= 2; ++j)
+        for (int k = 0; k < 100; ++k) {
+          const double hair = std::pow(10.0, -10.0 + 3.0 * u(rng));
+          const double turn = 2.0 * std::numbers::pi * u(rng);
+          require_one_plane_contact(m, frame, origin, i + hair * std::cos(turn), j + hair * std::sin(turn), radius);
+        }
+  }
   SECTION("along edges and within rounding of them") {
     const double offset = GENERATE(0.0, 1e-15, -1e-15, 1e-10, -1e-10, 1e-8);
     const double along = GENERATE(0.0, 0.37, 1.0, 1.81, 2.5);
@@ -660,7 +671,8 @@ std::vector<int> hand_over(const std::vector<Contact>& previous, const std::vect
 TEST_CASE("a sphere rolling across a flat mesh keeps its contact history over edges and vertices", "[facet]") {
   const bool triangles = GENERATE(false, true);
   const double radius = GENERATE(0.3, 1.2);
-  const gfem::Mat3 frame = grid_frame(false);
+  const bool turned = GENERATE(false, true);
+  const gfem::Mat3 frame = grid_frame(turned);
   const Mesh m = flat_grid(3, triangles, frame, Vec3::Zero());
   // Lines in steps of 1/20: through two vertices along the diagonal, along
   // the edge y = 1, and across edges at a generic angle.
@@ -670,8 +682,8 @@ TEST_CASE("a sphere rolling across a flat mesh keeps its contact history over ed
   for (int k = 4; k <= 56; ++k) {
     const double s = k / 20.0;
     const Vec3 at = line == 0 ? Vec3(s, s, 0.0) : line == 1 ? Vec3(s, 1.0, 0.0) : Vec3(s, 0.6 + 0.6 * s, 0.0);
-    const Vec3 centre = at + 0.8 * radius * Vec3::UnitZ();
-    CAPTURE(k);
+    const Vec3 centre = frame * (at + 0.8 * radius * Vec3::UnitZ());
+    CAPTURE(turned, k);
     const std::vector<Contact> current = contacts(m, centre, radius);
     REQUIRE(current.size() == 1);
     const std::vector<int> continues = hand_over(previous, current);
