@@ -221,8 +221,11 @@ FacetPoint closest_point_on_quad(const Vec3& p, const std::array<Vec3, 4>& corne
     f.feature = FacetFeature::face;
     f.index = 0;
     // On a flat quad the face point is never farther than the boundary in
-    // exact arithmetic; ties (rounding) stay with the face.
-    if (!((p - f.point).squaredNorm() > boundary2)) return f;
+    // exact arithmetic, but sum N_I x_I rounds (by about 1e-16 of the
+    // coordinates), which can exceed the true advantage of a face point near
+    // an edge; the boundary only wins when closer by more than rounding, as
+    // on a strongly warped patch.
+    if (!(boundary2 < (1.0 - 1e-10) * (p - f.point).squaredNorm())) return f;
   }
   return boundary;
 }

@@ -472,7 +472,12 @@ void require_one_plane_contact(const Mesh& m, const gfem::Mat3& frame, const Vec
   REQUIRE(found.size() == 1);
   CAPTURE(name(found[0].feature.kind));
   REQUIRE(found[0].distance == Approx(height).epsilon(1e-12));
-  REQUIRE((found[0].normal - normal).norm() <= 1e-8);
+  // The contact point may sit on an edge or vertex up to about 1e-9 of a
+  // facet (the margin of closest_point_*) or, where rounding decides, up to
+  // about sqrt(machine epsilon) x the distance (the farthest the distances
+  // of two points can be told apart) from the foot of the centre: with facets
+  // of 1 and heights of 0.24 or more that turns the normal by a few 1e-8.
+  REQUIRE((found[0].normal - normal).norm() <= 1e-7);
 }
 
 }  // namespace
