@@ -172,8 +172,9 @@ FacetPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b
 //    iterate is used, which is a point on the patch but not the closest;
 //  - a strongly warped patch can have several feet; the one reached from the
 //    centre is taken. It is compared with the closest point on the four
-//    (straight) edges and the closer of the two wins, so the result is never
-//    farther than the boundary.
+//    (straight) edges, which win when closer by more than rounding (1e-10 of
+//    the squared distance), so the result is never meaningfully farther than
+//    the boundary.
 FacetPoint closest_point_on_quad(const Vec3& p, const std::array<Vec3, 4>& corners) {
   const auto& x = corners;
   double boundary2 = 0.0;

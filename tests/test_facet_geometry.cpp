@@ -319,8 +319,8 @@ TEST_CASE("sliver and degenerate facets give finite, consistent closest points",
     const FacetPoint f = gfem::closest_point_on_triangle(p, a, b, c);
     const Vec3 x[3] = {a, b, c};
     require_consistent(f, x, 3);
-    // Within the sampling bound of the brute force: the sliver is almost the
-    // segment [a, b].
+    // Never farther than any sample of the sliver (which is almost the
+    // segment [a, b]).
     REQUIRE((p - f.point).norm() <= brute_force_triangle(p, a, b, c, 400) + 1e-12);
   }
   SECTION("a triangle with two corners in one place") {
