@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -87,7 +88,7 @@ double brute_force_quad(const Vec3& p, const std::array<Vec3, 4>& x, int samples
 
 // What every result must satisfy: weights sum to 1, are those of the point,
 // and are non-zero exactly on the corners of the reported feature.
-void require_consistent(const FacetPoint& f, const Vec3* x, int n, bool bilinear_face) {
+void require_consistent(const FacetPoint& f, const Vec3* x, int n) {
   CAPTURE(name(f.feature), int(f.index), f.weight[0], f.weight[1], f.weight[2], f.weight[3]);
   REQUIRE(f.point.allFinite());
   double sum = 0.0;
@@ -100,9 +101,8 @@ void require_consistent(const FacetPoint& f, const Vec3* x, int n, bool bilinear
   if (n == 3) REQUIRE(f.weight[3] == 0.0);
   REQUIRE(sum == Approx(1.0).epsilon(1e-12));
   const double scale = std::max(1.0, longest_edge(x, n));
-  // A face of a quad is a point of the bilinear patch, which is sum N_I x_I.
-  if (f.feature != FacetFeature::face || n == 3 || bilinear_face)
-    REQUIRE((reproduced - f.point).norm() <= 1e-12 * scale);
+  // For a quad's face too: its point is on the bilinear patch, sum N_I x_I.
+  REQUIRE((reproduced - f.point).norm() <= 1e-12 * scale);
   switch (f.feature) {
     case FacetFeature::face:
       REQUIRE(f.index == 0);
@@ -154,11 +154,15 @@ TEST_CASE("the closest point on a triangle is the brute-force minimum over the t
   CAPTURE(sample);
   const FacetPoint f = gfem::closest_point_on_triangle(p, a, b, c);
   const Vec3 x[3] = {a, b, c};
-  require_consistent(f, x, 3, true);
+  require_consistent(f, x, 3);
   constexpr int samples = 300;
   const double found = (p - f.point).norm();
   const double sampled = brute_force_triangle(p, a, b, c, samples);
   CAPTURE(found, sampled, name(f.feature));
+  // No sample is closer, and the sampling cannot have missed a closer point:
+  // found is the minimum. The closest point of a triangle is unique and lies
+  // inside exactly one feature (face, edge or vertex); require_consistent saw
+  // it inside the reported one, so the classification is the right one.
   REQUIRE(found <= sampled + 1e-12);
   REQUIRE(sampled - found <= longest_edge(x, 3) / samples);
   // The residual is normal to the feature: to the plane for a face, to the
@@ -184,7 +188,7 @@ TEST_CASE("the closest point on a quad is the brute-force minimum over its bilin
   const Vec3 p = centre + random_in_box(rng, -1.5 * size * Vec3::Ones(), 1.5 * size * Vec3::Ones());
   CAPTURE(warp, sample);
   const FacetPoint f = gfem::closest_point_on_quad(p, x);
-  require_consistent(f, x.data(), 4, true);
+  require_consistent(f, x.data(), 4);
   constexpr int samples = 300;
   const double found = (p - f.point).norm();
   const double sampled = brute_force_quad(p, x, samples);
@@ -314,9 +318,9 @@ TEST_CASE("sliver and degenerate facets give finite, consistent closest points",
   SECTION("a sliver triangle") {
     const FacetPoint f = gfem::closest_point_on_triangle(p, a, b, c);
     const Vec3 x[3] = {a, b, c};
-    require_consistent(f, x, 3, true);
-    // Within the sampling bound of the brute force: the sliver is almost the
-    // segment [a, b].
+    require_consistent(f, x, 3);
+    // Never farther than any sample of the sliver (which is almost the
+    // segment [a, b]).
     REQUIRE((p - f.point).norm() <= brute_force_triangle(p, a, b, c, 400) + 1e-12);
   }
   SECTION("a triangle with two corners in one place") {
@@ -365,10 +369,18 @@ std::uint32_t grid_id(int i, int j, int n) { return static_cast<std::uint32_t>(i
 // A flat n x n grid of unit quads (or each split into two triangles, the
 // diagonals alternating so that vertices have 4, 6 or 8 facets), in the plane
 // through `origin` spanned by the columns u, v of `frame`.
-Mesh flat_grid(int n, bool triangles, const gfem::Mat3& frame, const Vec3& origin) {
+// With `jiggle`, the interior nodes move at random by up to +-jiggle / 2 in
+// the plane (fixed seed): an irregular mesh that is still flat.
+Mesh flat_grid(int n, bool triangles, const gfem::Mat3& frame, const Vec3& origin, double jiggle = 0.0) {
   Mesh m;
+  std::mt19937 rng(7000u);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.node.push_back(origin + frame * Vec3(i, j, 0.0));
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      const Vec3 shift = interior ? Vec3(jiggle * u(rng), jiggle * u(rng), 0.0) : Vec3::Zero();
+      m.node.push_back(origin + frame * (Vec3(i, j, 0.0) + shift));
+    }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const std::uint32_t c0 = grid_id(i, j, n), c1 = grid_id(i + 1, j, n), c2 = grid_id(i + 1, j + 1, n),
@@ -422,16 +434,19 @@ std::vector<Contact> contacts(const Mesh& m, const Vec3& centre, double radius) 
   return out;
 }
 
-// Two flat 3 x 3 quad meshes meeting at a right angle along the x axis: a
-// floor (z = 0, y in [0, 3]) and a wall (y = 0, z in [0, 3]) that share the
-// nodes of the fold. The concave side is y > 0, z > 0.
-Mesh fold() {
+// Two flat 3 x 3 quad meshes meeting along the x axis at the angle `angle`
+// (rad): a floor (z = 0, y in [0, 3]) and a wall rising from the x axis in
+// the direction (0, cos angle, sin angle), sharing the nodes of the fold. The
+// side between them is concave, the opposite one convex.
+Vec3 wall_direction(double angle) { return {0.0, std::cos(angle), std::sin(angle)}; }
+
+Mesh fold(double angle = std::numbers::pi / 2) {
   Mesh m;
   for (int j = 0; j <= 3; ++j)
     for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, j, 0.0));  // floor: grid_id(i, j, 3)
   auto wall_id = [](int i, int k) { return k == 0 ? grid_id(i, 0, 3) : static_cast<std::uint32_t>(16 + i + 4 * (k - 1)); };
   for (int k = 1; k <= 3; ++k)
-    for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, 0.0, k));
+    for (int i = 0; i <= 3; ++i) m.node.push_back(Vec3(i, 0.0, 0.0) + k * wall_direction(angle));
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i)
       m.facet.push_back({grid_id(i, j, 3), grid_id(i + 1, j, 3), grid_id(i + 1, j + 1, 3), grid_id(i, j + 1, 3)});
@@ -457,7 +472,12 @@ void require_one_plane_contact(const Mesh& m, const gfem::Mat3& frame, const Vec
   REQUIRE(found.size() == 1);
   CAPTURE(name(found[0].feature.kind));
   REQUIRE(found[0].distance == Approx(height).epsilon(1e-12));
-  REQUIRE((found[0].normal - normal).norm() <= 1e-8);
+  // The contact point may sit on an edge or vertex up to about 1e-9 of a
+  // facet (the margin of closest_point_*) or, where rounding decides, up to
+  // about sqrt(machine epsilon) x the distance (the farthest the distances
+  // of two points can be told apart) from the foot of the centre: with facets
+  // of 1 and heights of 0.24 or more that turns the normal by a few 1e-8.
+  REQUIRE((found[0].normal - normal).norm() <= 1e-7);
 }
 
 }  // namespace
@@ -481,12 +501,54 @@ TEST_CASE("a sphere anywhere over a flat mesh gets one contact with the plane's 
     const int j = GENERATE(range(1, 6));
     require_one_plane_contact(m, frame, origin, 0.5 * i, 0.5 * j, radius);
   }
+  SECTION("within a hair of a vertex, where the distances to its features tie by rounding") {
+    std::mt19937 rng(6100u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 1; i <= 2; ++i)
+      for (int j = 1; j <= 2; ++j)
+        for (int k = 0; k < 100; ++k) {
+          const double hair = std::pow(10.0, -10.0 + 3.0 * u(rng));
+          const double turn = 2.0 * std::numbers::pi * u(rng);
+          require_one_plane_contact(m, frame, origin, i + hair * std::cos(turn), j + hair * std::sin(turn), radius);
+        }
+  }
   SECTION("along edges and within rounding of them") {
     const double offset = GENERATE(0.0, 1e-15, -1e-15, 1e-10, -1e-10, 1e-8);
     const double along = GENERATE(0.0, 0.37, 1.0, 1.81, 2.5);
     require_one_plane_contact(m, frame, origin, 1.0 + offset, along, radius);
     require_one_plane_contact(m, frame, origin, along, 2.0 + offset, radius);
     require_one_plane_contact(m, frame, origin, along + offset, along, radius);  // the diagonals of the triangles
+  }
+}
+
+TEST_CASE("a sphere over an irregular flat mesh gets one contact with the plane's distance and normal", "[facet]") {
+  const bool triangles = GENERATE(false, true);
+  const bool turned = GENERATE(false, true);
+  const double radius = GENERATE(0.3, 1.7);
+  const gfem::Mat3 frame = grid_frame(turned);
+  const Vec3 origin(0.2, -0.1, 0.4);
+  const Mesh m = flat_grid(3, triangles, frame, origin, 0.5);
+  CAPTURE(triangles, turned);
+  // Positions in the mesh's own plane coordinates, recovered from the nodes.
+  auto plane_xy = [&](const Vec3& node) {
+    const Vec3 local = frame.transpose() * (node - origin);
+    return std::pair{local.x(), local.y()};
+  };
+  SECTION("at random positions") {
+    std::mt19937 rng(8000u);
+    std::uniform_real_distribution<double> u(0.0, 3.0);
+    for (int k = 0; k < 200; ++k) require_one_plane_contact(m, frame, origin, u(rng), u(rng), radius);
+  }
+  SECTION("over every node and every edge's midpoint") {
+    for (const auto& f : m.facet) {
+      const int corners = f[3] == kNoNode ? 3 : 4;
+      for (int i = 0; i < corners; ++i) {
+        const auto [x, y] = plane_xy(m.node[f[i]]);
+        const auto [x2, y2] = plane_xy(m.node[f[(i + 1) % corners]]);
+        require_one_plane_contact(m, frame, origin, x, y, radius);
+        require_one_plane_contact(m, frame, origin, 0.5 * (x + x2), 0.5 * (y + y2), radius);
+      }
+    }
   }
 }
 
@@ -508,22 +570,71 @@ TEST_CASE("a sphere in a concave fold touching both faces gets both face contact
   REQUIRE((wall.normal - Vec3::UnitY()).norm() <= 1e-8);
 }
 
-TEST_CASE("a sphere on the convex side of a fold touching only the shared edge gets one edge contact", "[facet]") {
-  const Mesh m = fold();
+TEST_CASE("a sphere in a concave fold of any angle touching both faces gets both face contacts", "[facet]") {
+  const double degrees = GENERATE(45.0, 60.0, 120.0, 150.0);
+  const double angle = degrees * std::numbers::pi / 180.0;
+  const Mesh m = fold(angle);
   const double radius = 0.4;
   const double x = GENERATE(0.3, 1.0, 1.5, 2.0);
-  const double y = GENERATE(-0.1, -0.2, -0.25);
-  const double z = GENERATE(-0.1, -0.2, -0.25);
-  CAPTURE(x, y, z);
-  const Vec3 centre(x, y, z);
+  const double skew = GENERATE(-0.05, 0.0, 0.05);  // rad off the bisector
+  // On the bisector (turned by skew) at the distance that puts the centre
+  // 0.7 r from both faces when skew = 0.
+  const double half = 0.5 * angle + skew;
+  const double reach = 0.7 * radius / std::sin(0.5 * angle);
+  const Vec3 centre(x, reach * std::cos(half), reach * std::sin(half));
+  const Vec3 wall_normal(0.0, std::sin(angle), -std::cos(angle));  // towards the concave side
+  CAPTURE(degrees, x, skew);
+  const std::vector<Contact> found = contacts(m, centre, radius);
+  REQUIRE(found.size() == 2);
+  const bool first_on_floor = found[0].normal.dot(Vec3::UnitZ()) > found[1].normal.dot(Vec3::UnitZ());
+  const Contact& floor = first_on_floor ? found[0] : found[1];
+  const Contact& wall = first_on_floor ? found[1] : found[0];
+  REQUIRE(floor.distance == Approx(centre.z()));
+  REQUIRE((floor.normal - Vec3::UnitZ()).norm() <= 1e-8);
+  REQUIRE(wall.distance == Approx(centre.dot(wall_normal)));
+  REQUIRE((wall.normal - wall_normal).norm() <= 1e-8);
+}
+
+TEST_CASE("a sphere on the convex side of a fold touching only the shared edge gets one edge contact", "[facet]") {
+  // 90 degrees: the outside of a box's corner; 135 and 150: the rim of a
+  // hopper's outlet, seen from below.
+  const double degrees = GENERATE(45.0, 90.0, 135.0, 150.0);
+  const double angle = degrees * std::numbers::pi / 180.0;
+  const Mesh m = fold(angle);
+  const double radius = 0.4;
+  const double x = GENERATE(0.3, 1.0, 1.5, 2.0);
+  const double reach = GENERATE(0.1, 0.25, 0.39);
+  const double skew = GENERATE(-0.3, 0.0, 0.3);  // rad off the outward bisector, still outside both faces
+  const double half = 0.5 * angle + std::numbers::pi + skew * (std::numbers::pi - angle) / std::numbers::pi;
+  const Vec3 centre(x, reach * std::cos(half), reach * std::sin(half));
+  CAPTURE(degrees, x, reach, skew);
+  REQUIRE(centre.y() <= 0.0);
+  REQUIRE(centre.dot(wall_direction(angle)) <= 0.0);
   const std::vector<Contact> found = contacts(m, centre, radius);
   REQUIRE(found.size() == 1);
   // The edge of the fold is the x axis: the contact is the centre's foot on
   // it, on the fold's edge or one of its vertices.
-  REQUIRE(found[0].distance == Approx(std::hypot(y, z)));
+  REQUIRE(found[0].distance == Approx(reach));
   REQUIRE((found[0].point - Vec3(x, 0.0, 0.0)).norm() <= 1e-12);
   REQUIRE(found[0].feature.kind != FacetFeature::face);
   for (std::uint32_t node : found[0].feature.nodes) REQUIRE((node == kNoNode || node < 4));
+}
+
+TEST_CASE("a sphere over the free rim of a sheet gets one contact with the rim", "[facet]") {
+  // The top rim of a box wall: beyond the last row of a flat mesh, in reach
+  // of its boundary edges and vertices only.
+  const bool triangles = GENERATE(false, true);
+  const Mesh m = flat_grid(3, triangles, grid_frame(false), Vec3::Zero());
+  const double radius = 0.4;
+  const double x = GENERATE(0.0, 0.4, 1.0, 1.7, 2.0, 3.0);
+  const double beyond = GENERATE(0.0, 0.1, 0.3);
+  const double height = GENERATE(0.0, 0.05, 0.2, -0.2);
+  if (beyond == 0.0 && height == 0.0) return;  // the centre on the rim itself
+  CAPTURE(triangles, x, beyond, height);
+  const std::vector<Contact> found = contacts(m, Vec3(x, 3.0 + beyond, height), radius);
+  REQUIRE(found.size() == 1);
+  REQUIRE(found[0].distance == Approx(std::hypot(beyond, height)));
+  REQUIRE((found[0].point - Vec3(x, 3.0, 0.0)).norm() <= 1e-12);
 }
 
 TEST_CASE("a sphere behind a wall over a fold gets the wall's face, not the fold's edge", "[facet]") {
@@ -565,7 +676,8 @@ std::vector<int> hand_over(const std::vector<Contact>& previous, const std::vect
 TEST_CASE("a sphere rolling across a flat mesh keeps its contact history over edges and vertices", "[facet]") {
   const bool triangles = GENERATE(false, true);
   const double radius = GENERATE(0.3, 1.2);
-  const gfem::Mat3 frame = grid_frame(false);
+  const bool turned = GENERATE(false, true);
+  const gfem::Mat3 frame = grid_frame(turned);
   const Mesh m = flat_grid(3, triangles, frame, Vec3::Zero());
   // Lines in steps of 1/20: through two vertices along the diagonal, along
   // the edge y = 1, and across edges at a generic angle.
@@ -575,8 +687,8 @@ TEST_CASE("a sphere rolling across a flat mesh keeps its contact history over ed
   for (int k = 4; k <= 56; ++k) {
     const double s = k / 20.0;
     const Vec3 at = line == 0 ? Vec3(s, s, 0.0) : line == 1 ? Vec3(s, 1.0, 0.0) : Vec3(s, 0.6 + 0.6 * s, 0.0);
-    const Vec3 centre = at + 0.8 * radius * Vec3::UnitZ();
-    CAPTURE(k);
+    const Vec3 centre = frame * (at + 0.8 * radius * Vec3::UnitZ());
+    CAPTURE(turned, k);
     const std::vector<Contact> current = contacts(m, centre, radius);
     REQUIRE(current.size() == 1);
     const std::vector<int> continues = hand_over(previous, current);
