@@ -47,6 +47,9 @@ int check(const std::string& file) {
                ts.smallest_contact_time / s.run.dt);
   else
     fmt::print("contact_time_s: none estimated (no hooke law, and the spheres start at rest)\n");
+  if (ts.shell_step > 0.0)
+    fmt::print("shell_elements: {}\nfacets: {}\nshell_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.shells.size(),
+               s.model.facets.size(), ts.shell_step, s.run.dt / ts.shell_step);
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);
@@ -103,6 +106,7 @@ int run(const std::string& file, const RunOptions& o) {
   plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
   plan.probe_every = s.run.probe_every;
   plan.probed_spheres = s.probed_spheres;
+  plan.census = s.census;
   plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                       : std::filesystem::path(o.out_dir);
   plan.checkpoint_every = o.checkpoint_every >= 0.0 ? o.checkpoint_every : s.run.checkpoint_every;
@@ -121,6 +125,9 @@ int run(const std::string& file, const RunOptions& o) {
     plan.resume_output_bytes = resume->output_bytes;
   }
   const std::size_t particles = s.model.spheres.size();
+  std::vector<gfem::WallSource> walls;
+  for (const auto& w : s.walls)
+    if (w.element_count > 0) walls.push_back(w);
   gfem::Simulation sim(std::move(s.model), s.run.dt, s.run.skin);
   if (resume) gfem::restore(sim, *resume);
 
@@ -144,6 +151,21 @@ int run(const std::string& file, const RunOptions& o) {
              "state_hash={:016x}\n",
              r.failed ? "failed" : r.interrupted ? "stopped" : "done", sim.steps(), r.particles,
              gfem::ThreadLimit::active(), r.rebuilds, r.wall_s, r.particle_steps_per_s, r.state_hash);
+  if (!plan.census.regions.empty() || plan.census.has_domain) {
+    std::string counts;
+    for (std::size_t k = 0; k < plan.census.regions.size(); ++k)
+      counts += fmt::format("in_{}={} ", plan.census.regions[k].name, r.census.in_region[k]);
+    fmt::print("particles: {}elsewhere={} lost={}\n", counts, r.census.elsewhere, r.census.lost);
+  }
+  if (!walls.empty()) {
+    const auto& m = r.shell_stress;
+    std::string wall;
+    for (const auto& w : walls)
+      if (m.element >= w.first_element && m.element < w.first_element + w.element_count) wall = w.name;
+    constexpr const char* kSurface[3] = {"bottom", "middle", "top"};
+    fmt::print("largest shell von Mises stress: {:.4g} Pa, {} surface of element {} (wall '{}') at [{:.4f}, {:.4f}, {:.4f}] m\n",
+               m.von_mises, kSurface[m.surface], m.element, wall, m.centroid.x(), m.centroid.y(), m.centroid.z());
+  }
   if (r.failed) return kExitRunFailed;
   if (r.interrupted) return 128 + static_cast<int>(g_stop_signal);
   return kExitOk;

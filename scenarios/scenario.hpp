@@ -49,6 +49,7 @@ struct TimeStepEstimate {
   double smallest_contact_time = 0.0;  // s, over hooke laws and Hertz at the fastest initial speed; 0: none
   std::string contact_time_source;     // what sets it
   double critical_contact_step = 0.0;  // s, stable step of the stiffest hooke spring; 0: none
+  double shell_step = 0.0;             // s, stable step of the smallest shell element; 0: no shells
 };
 
 struct Scenario {

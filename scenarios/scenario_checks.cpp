@@ -8,6 +8,7 @@
 #include "solver/cell_grid.hpp"
 #include "solver/pair_detection.hpp"
 #include "solver/restitution.hpp"
+#include "solver/shell_quad.hpp"
 #include "solver/stable_time_step.hpp"
 
 namespace gfem {
@@ -26,11 +27,12 @@ void check_initial_overlaps(const Scenario& scenario) {
   CellGrid grid;
   Bounds bounds;
   for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
-  plan_grid(grid, bounds, 2.0 * max_sphere_radius(model), n);
+  const SizeClasses sizes = classify_sizes(model.spheres);
+  plan_grid(grid, bounds, 2.0 * sizes.grid_radius, n);
   assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
   sort_into_cells(grid);
   PairList touching;
-  const DetectionInput in{model, grid, 0.0};
+  const DetectionInput in{model, grid, 0.0, sizes};
   const double tolerance = scenario.run.initial_overlap_tolerance;
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t count = count_sphere_candidates(in, i);
@@ -89,6 +91,7 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
     smallest_radius[mat] = std::min(smallest_radius[mat], model.spheres.radius[i]);
   }
   for (const Plane& p : model.planes) on_a_wall[p.material] = true;
+  for (const std::uint16_t m : model.facets.material) on_a_wall[m] = true;
 
   // For each law and each kind of pair it acts on (two spheres, sphere and
   // wall): the contact duration (hooke; hertz at twice the fastest initial
@@ -138,6 +141,10 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   if (std::isfinite(critical_step))
     check(critical_step, fmt::format("the critical step {:.4g} s of the {}", critical_step, critical_source));
   est.critical_contact_step = std::isfinite(critical_step) ? critical_step : 0.0;
+  if (model.shells.size() > 0) {
+    est.shell_step = shell_stable_time_step(model.shells, model.materials, model.nodes);
+    check(est.shell_step, fmt::format("the stable step {:.4g} s of the smallest shell element", est.shell_step));
+  }
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
         dt_where, "warning",
@@ -157,7 +164,12 @@ std::size_t estimated_memory_bytes(const Scenario& s) {
                                  (2 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) +
                                   sizeof(ForceRecord) + 2 * sizeof(std::uint32_t));
   const std::size_t grid_bytes = (2 * spheres + 28) * sizeof(std::uint32_t);
-  return node_bytes + sphere_bytes + pair_bytes + grid_bytes;
+  // Shells: element, state and corner loads; facets with their bins (a few
+  // cells each) and a few candidates per touching sphere.
+  const std::size_t shell_bytes = s.model.shells.size() * (4 * 4 + 8 + 2 + sizeof(ShellState) + 8 * sizeof(Vec3) + 4 * 4);
+  const std::size_t facet_bytes = s.model.facets.size() * (4 * 4 + 8 + 2 + 27 * 4) +
+                                  (s.model.facets.size() > 0 ? 4 * spheres * (sizeof(std::uint64_t) + 8 + sizeof(TangentialHistory) + sizeof(ForceRecord) + sizeof(FeatureId) + 7 * 8) : 0);
+  return node_bytes + sphere_bytes + pair_bytes + grid_bytes + shell_bytes + facet_bytes;
 }
 
 }  // namespace gfem

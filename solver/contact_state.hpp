@@ -8,12 +8,14 @@
 #include "solver/facet_contacts.hpp"
 #include "solver/facet_detection.hpp"
 #include "solver/node_incidence.hpp"
+#include "solver/pair_detection.hpp"
 #include "solver/pair_list.hpp"
 
 namespace gfem {
 
 struct ContactState {
   double skin = 0.0;  // m, extra range of the Verlet lists
+  SizeClasses sizes;  // set once: radii do not change
   CellGrid grid;
   PairList sphere_pairs;
   PairList plane_pairs;

@@ -36,12 +36,18 @@ template <class Visit>
 void for_each_facet(const DetectionInput& in, const FacetBins& bins, std::uint32_t i, Visit&& visit) {
   const Vec3& xi = in.model.nodes.position[in.model.spheres.node[i]];
   const double ri = in.model.spheres.radius[i];
-  const std::size_t cell = in.grid.cell_of[i];
-  for (std::uint32_t k = bins.cell_start[cell]; k < bins.cell_start[cell + 1]; ++k) {
-    const std::uint32_t f = bins.facet_in_cell[k];
+  auto consider = [&](std::uint32_t f) {
     const double range = ri + in.skin + in.model.facets.half_thickness[f];
     if (squared_distance(facet_bounds(in.model, f), xi) < range * range) visit(f);
+  };
+  // Facets are binned for the reach of ordinary spheres; a large one looks
+  // at them all.
+  if (in.sizes.is_large[i]) {
+    for (std::uint32_t f = 0; f < in.model.facets.size(); ++f) consider(f);
+    return;
   }
+  const std::size_t cell = in.grid.cell_of[i];
+  for (std::uint32_t k = bins.cell_start[cell]; k < bins.cell_start[cell + 1]; ++k) consider(bins.facet_in_cell[k]);
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ struct FacetBins {
   std::vector<std::uint32_t> counts;         // scratch
 };
 
-// Bins every facet whose grown box meets the grid (reach_m: largest sphere
-// radius plus the skin). Facets ascending within each cell.
+// Bins every facet whose grown box meets the grid (reach_m: largest
+// ordinary radius plus the skin). Facets ascending within each cell.
 void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, double reach_m);
 
 // Number of facets within the skin of sphere i, and the same facets,

@@ -14,6 +14,14 @@ void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit
   const auto& x = in.model.nodes.position;
   const Vec3& xi = x[spheres.node[i]];
   const double ri = spheres.radius[i];
+  const auto& large = in.sizes.is_large;
+  if (large[i]) {
+    for (std::uint32_t j = i + 1; j < spheres.size(); ++j)
+      if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+    return;
+  }
+  for (const std::uint32_t j : in.sizes.large)
+    if (j > i && within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
   const auto c = in.grid.coordinates(xi);
   for (std::int64_t dz = -1; dz <= 1; ++dz) {
     const std::int64_t cz = c[2] + dz;
@@ -27,9 +35,8 @@ void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit
         const std::size_t cell = in.grid.cell_index({cx, cy, cz});
         for (std::uint32_t s = in.grid.cell_start[cell]; s < in.grid.cell_start[cell + 1]; ++s) {
           const std::uint32_t j = in.grid.sphere_in_cell[s];
-          if (j <= i) continue;
-          const double range = ri + spheres.radius[j] + in.skin;
-          if ((x[spheres.node[j]] - xi).squaredNorm() < range * range) visit(j);
+          if (j <= i || large[j]) continue;
+          if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
         }
       }
     }
@@ -91,6 +98,25 @@ double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>&
   double largest = 0.0;
   for (std::size_t v = begin; v < end; ++v) largest = std::max(largest, (nodes.position[v] - reference[v]).squaredNorm());
   return largest;
+}
+
+SizeClasses classify_sizes(const SphereElements& spheres) {
+  SizeClasses c;
+  c.is_large.assign(spheres.size(), 0);
+  if (spheres.size() == 0) return c;
+  std::vector<double> radii = spheres.radius;
+  const auto p90 = radii.begin() + static_cast<std::ptrdiff_t>((radii.size() - 1) * 9 / 10);
+  std::nth_element(radii.begin(), p90, radii.end());
+  const double cut = 2.0 * *p90;
+  for (std::uint32_t i = 0; i < spheres.size(); ++i) {
+    if (spheres.radius[i] > cut) {
+      c.large.push_back(i);
+      c.is_large[i] = 1;
+    } else {
+      c.grid_radius = std::max(c.grid_radius, spheres.radius[i]);
+    }
+  }
+  return c;
 }
 
 double max_sphere_radius(const Model& model) {

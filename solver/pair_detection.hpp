@@ -13,10 +13,25 @@
 
 namespace gfem {
 
+// Spheres much larger than the rest would make every cell as wide as they
+// are, and detection quadratic. So the grid is sized for the ordinary
+// spheres, and the few large ones are paired with everything by a plain loop.
+struct SizeClasses {
+  double grid_radius = 0.0;              // m, the largest ordinary radius; cells are sized for it
+  std::vector<std::uint32_t> large;      // ids of larger spheres, ascending
+  std::vector<std::uint8_t> is_large;    // per sphere
+};
+
+// Ordinary: a radius up to twice the 90th percentile of all radii, so that
+// at most a tenth of the spheres (in practice, of polydisperse packings,
+// none) take the plain loop.
+SizeClasses classify_sizes(const SphereElements& spheres);
+
 struct DetectionInput {
   const Model& model;
   const CellGrid& grid;
   double skin;  // m
+  const SizeClasses& sizes;
 };
 
 // Number of spheres j > i within range of sphere i.
@@ -42,5 +57,11 @@ double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>&
 
 // Largest sphere radius (m).
 double max_sphere_radius(const Model& model);
+
+// Whether sphere i and j (radii ri, rj) are within the skin of touching.
+inline bool within_range(const Vec3& xi, double ri, const Vec3& xj, double rj, double skin) {
+  const double range = ri + rj + skin;
+  return (xj - xi).squaredNorm() < range * range;
+}
 
 }  // namespace gfem

@@ -58,6 +58,7 @@ struct StepGraph::Graph {
 ContactState make_contact_state(const Model& model, double skin_m) {
   ContactState c;
   c.skin = skin_m;
+  c.sizes = classify_sizes(model.spheres);
   c.position_at_build.resize(model.nodes.size());
   c.rebuild_due = true;
   return c;
@@ -122,7 +123,7 @@ void StepGraph::bin_cells() {
           a.include(b);
           return a;
         });
-    const double range = 2.0 * max_sphere_radius(model_) + contacts_.skin;
+    const double range = 2.0 * contacts_.sizes.grid_radius + contacts_.skin;
     plan_grid(contacts_.grid, n > 0 ? bounds : Bounds{Vec3::Zero(), Vec3::Zero()}, range, n);
     parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) { assign_cells(contacts_.grid, x, node, b, e); });
     sort_into_cells(contacts_.grid);
@@ -155,7 +156,7 @@ void rebuild_list(PairList& pairs, PairList& previous, ContactState& c, const Mo
 void StepGraph::detect_pairs() {
   timed(Stage::detect_pairs, [&] {
     if (!report_.rebuilt) return;
-    const DetectionInput in{model_, contacts_.grid, contacts_.skin};
+    const DetectionInput in{model_, contacts_.grid, contacts_.skin, contacts_.sizes};
     rebuild_list(contacts_.sphere_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, true,
                  [&](std::uint32_t i) { return count_sphere_candidates(in, i); },
                  [&](std::uint32_t i, std::size_t o, PairList& p) { fill_sphere_candidates(in, i, o, p); });
@@ -171,7 +172,7 @@ void StepGraph::detect_pairs() {
 
 void StepGraph::rebuild_facet_list(const DetectionInput& in) {
   ContactState& c = contacts_;
-  bin_facets(c.facet_bins, c.grid, model_, max_sphere_radius(model_) + c.skin);
+  bin_facets(c.facet_bins, c.grid, model_, c.sizes.grid_radius + c.skin);
   const std::size_t n = model_.spheres.size();
   c.counts.resize(n);
   parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {

@@ -10,8 +10,9 @@
 
 namespace {
 
-// A cloud of spheres of mixed radii with random velocities, no gravity.
-std::string cloud(unsigned seed, int count) {
+// A cloud of spheres of mixed radii with random velocities, no gravity; the
+// first `large` of them five to ten times the size of the rest.
+std::string cloud(unsigned seed, int count, int large = 0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::string toml = R"(
@@ -35,7 +36,7 @@ friction = 0.3
   std::vector<std::pair<gfem::Vec3, double>> placed;
   while (static_cast<int>(placed.size()) < count) {
     const gfem::Vec3 x(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng));
-    const double r = 0.004 + 0.004 * u(rng);
+    const double r = static_cast<int>(placed.size()) < large ? 0.03 + 0.01 * u(rng) : 0.004 + 0.004 * u(rng);
     bool free = true;
     for (const auto& [y, ry] : placed) free = free && (x - y).norm() > r + ry;
     if (!free) continue;
@@ -56,8 +57,11 @@ bool listed(const gfem::PairList& pairs, std::uint64_t key) {
 
 TEST_CASE("the Verlet list holds every touching pair at every step", "[detection]") {
   const unsigned seed = GENERATE(1u, 2u, 3u);
-  CAPTURE(seed);
-  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(cloud(seed, 300)));
+  // Large spheres are paired outside the grid (pair_detection.hpp).
+  const int large = GENERATE(0, 3);
+  CAPTURE(seed, large);
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(cloud(seed, 300, large)));
+  REQUIRE(sim.contacts().sizes.large.size() == static_cast<std::size_t>(large));
   const auto& s = sim.model().spheres;
   std::uint64_t touching_seen = 0;
   for (int step = 0; step < 1000; ++step) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "scenarios/scenario.hpp"
+#include "solver/pair_detection.hpp"
 
 namespace {
 
@@ -913,4 +914,18 @@ TEST_CASE("non-ASCII strings in arrays and after unspaced keys are accepted", "[
   const gfem::Scenario s = accepted(toml);
   CHECK(s.model.materials[0].name == "gl\xc3\xa4ss");
   CHECK(s.model.spheres.size() > 1);
+}
+
+// Found by fuzzing (bench/RESULTS.md, run 7): one sphere a hundred times the
+// size of the rest sized every cell for itself, and the start-overlap check
+// and the run went quadratic. The grid is sized for the ordinary spheres and
+// the large one is paired by a plain loop.
+TEST_CASE("one huge sphere among small ones leaves the grid sized for the small ones", "[input][fuzz]") {
+  std::string toml = with(kValid, "radius = 0.01\nposition = [0.0, 0.0, 0.05]", "radius = 1.0\nposition = [0.0, 0.0, 5.05]");
+  toml = with(toml, "max = [0.12, 0.12, 0.03]", "max = [0.6, 0.6, 0.1]");
+  const gfem::Scenario s = accepted(toml);
+  REQUIRE(s.model.spheres.size() > 5000);
+  const gfem::SizeClasses sizes = gfem::classify_sizes(s.model.spheres);
+  CHECK(sizes.large == std::vector<std::uint32_t>{0});
+  CHECK(sizes.grid_radius == 0.005);
 }
