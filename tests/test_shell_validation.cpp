@@ -12,19 +12,19 @@ namespace {
 constexpr gfem::DofMask bit(int k) { return static_cast<gfem::DofMask>(1u << k); }
 enum : int { kUx = 0, kUy = 1, kUz = 2, kRx = 3, kRy = 4, kRz = 5 };
 
-// Quarter of a square plate of side a (8 x 8 elements: the 16 x 16 mesh of the
-// whole plate), supported edges x = 0 and y = 0, symmetry at x = y = a/2.
-gfem::test::ShellMesh quarter_plate(double a, double t, bool clamped, const gfem::Material& material) {
-  gfem::test::ShellMesh m = gfem::test::rectangular_plate(a / 2, a / 2, 8, 8, t, material);
-  for (std::size_t j = 0; j <= 8; ++j)
-    for (std::size_t i = 0; i <= 8; ++i) {
+// Quarter of a square plate of side a, n x n elements (n = 8: the 16 x 16 mesh
+// of the whole plate), supported edges x = 0 and y = 0, symmetry at x = y = a/2.
+gfem::test::ShellMesh quarter_plate(double a, double t, bool clamped, std::size_t n, const gfem::Material& material) {
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(a / 2, a / 2, n, n, t, material);
+  for (std::size_t j = 0; j <= n; ++j)
+    for (std::size_t i = 0; i <= n; ++i) {
       gfem::DofMask& f = m.nodes.fixed[m.node(i, j)];
       // Simple support: w and the rotation about the edge normal (the slope
       // along the edge, zero since w is); clamped: both rotations.
       if (i == 0) f |= bit(kUz) | bit(kRx) | (clamped ? bit(kRy) : 0);
       if (j == 0) f |= bit(kUz) | bit(kRy) | (clamped ? bit(kRx) : 0);
-      if (i == 8) f |= bit(kUx) | bit(kRy);  // symmetry plane x = a/2
-      if (j == 8) f |= bit(kUy) | bit(kRx);  // symmetry plane y = a/2
+      if (i == n) f |= bit(kUx) | bit(kRy);  // symmetry plane x = a/2
+      if (j == n) f |= bit(kUy) | bit(kRx);  // symmetry plane y = a/2
       f |= bit(kRz);  // flat plate: drilling only
     }
   return m;
@@ -35,12 +35,13 @@ gfem::test::ShellMesh quarter_plate(double a, double t, bool clamped, const gfem
 TEST_CASE("square plate under uniform pressure: centre deflection alpha q a^4 / D", "[shell][validation]") {
   const bool clamped = GENERATE(false, true);
   const double alpha = clamped ? 0.00126 : 0.00406;  // Timoshenko & Woinowsky-Krieger
-  CAPTURE(clamped);
+  const std::size_t n = GENERATE(8, 16);  // quarter: 16 x 16 and 32 x 32 on the whole plate
+  CAPTURE(clamped, n);
   const gfem::Material steel{"steel", 2.0e11, 0.3, 7800.0};
   const double a = 1.0, t = 0.01, q = 1000.0;  // m, m, Pa
-  gfem::test::ShellMesh m = quarter_plate(a, t, clamped, steel);
+  gfem::test::ShellMesh m = quarter_plate(a, t, clamped, n, steel);
   const double expected = alpha * q * std::pow(a, 4) / gfem::test::plate_rigidity(steel, t);
-  const std::uint32_t centre = m.node(8, 8);
+  const std::uint32_t centre = m.node(n, n);
 
   const Eigen::VectorXd u = gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes,
                                                      gfem::test::pressure_load_vector(m, q));
@@ -125,4 +126,47 @@ TEST_CASE("Scordelis-Lo roof: vertical midspan free-edge displacement", "[shell]
   const double w = -u[6 * m.node(n, n) + 2];
   INFO("midspan free-edge w " << w << " expected 0.3024, deviation " << (w / 0.3024 - 1.0) * 100 << " %");
   CHECK(w == Approx(0.3024).epsilon(0.05));
+}
+
+TEST_CASE("MacNeal-Harder cantilever: stress resultants along the span", "[shell]") {
+  // The static solution of the unit tip load, scaled down to a small
+  // displacement and fed to the explicit kernel as one step from rest: the
+  // third element's centre (x = 2.5, away from the clamp that holds the
+  // Poisson contraction) carries the beam's N = F / b and M = -F (L - 2.5) / b
+  // (tip load +z bends the strip up: top face in compression), and the faces
+  // the stress 6 |M| / t^2.
+  const int direction = GENERATE(0, 2);
+  CAPTURE(direction);
+  const gfem::Material material{"mh", 1.0e7, 0.3, 1.0};
+  const double b = 0.2, t = 0.1, length = 6.0;  // m
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(length, b, 6, 1, t, material);
+  m.nodes.fixed[m.node(0, 0)] = gfem::kAllDofsFixed;
+  m.nodes.fixed[m.node(0, 1)] = gfem::kAllDofsFixed;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
+  f[6 * m.node(6, 0) + direction] = 0.5;
+  f[6 * m.node(6, 1) + direction] = 0.5;
+  const double scale = 1e-8;  // keeps the kernel in its small-displacement range
+  const Eigen::VectorXd u =
+      scale * gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+  const double dt = 1e-3;
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    m.nodes.velocity[v] = u.segment<3>(6 * v) / dt;
+    m.nodes.angular_velocity[v] = u.segment<3>(6 * v + 3) / dt;
+  }
+  gfem::ShellCornerLoads loads;
+  loads.resize(m.shells.size());
+  gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, m.shells.size(), loads);
+  const gfem::ShellStress s = gfem::shell_stress(m.shells, 2, m.materials);
+  if (direction == 0) {
+    const double n = 1.0 / b;  // N/m
+    CHECK(s.membrane[0] / scale == Approx(n).epsilon(1e-3));
+    // 0.4 % off: a small Nyy left by the clamp that holds the contraction.
+    for (double vm : s.von_mises) CHECK(vm / scale == Approx(n / t).epsilon(0.01));
+  } else {
+    const double moment = -1.0 * (length - 2.5) / b;  // N m/m
+    INFO("Mxx " << s.bending[0] / scale << " expected " << moment);
+    CHECK(s.bending[0] / scale == Approx(moment).epsilon(0.01));
+    CHECK(s.von_mises[0] / scale == Approx(6.0 * std::abs(moment) / (t * t)).epsilon(0.02));
+    CHECK(s.von_mises[2] / scale == Approx(6.0 * std::abs(moment) / (t * t)).epsilon(0.02));
+  }
 }
