@@ -20,7 +20,10 @@ ShellGeometry shell_geometry(const std::array<Vec3, 4>& x) {
   g.rotation.row(1) = e2.transpose();
   g.rotation.row(2) = e3.transpose();
   const Vec3 centroid = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-  for (int i = 0; i < 4; ++i) g.corner[i] = Eigen::Vector2d(e1.dot(x[i] - centroid), e2.dot(x[i] - centroid));
+  for (int i = 0; i < 4; ++i) {
+    g.corner[i] = Eigen::Vector2d(e1.dot(x[i] - centroid), e2.dot(x[i] - centroid));
+    g.warp[i] = e3.dot(x[i] - centroid);
+  }
   g.area = 0.5 * twice_area;
 
   // Centre derivatives of the bilinear shape functions (BLT eq. for B1, B2).
@@ -110,6 +113,15 @@ ShellOperator shell_operator(const ShellGeometry& g, double t, const Material& m
   add_edge_shear(b, kShellShearHourglass + 0, -0.5, g, 0, 1);
   add_edge_shear(b, kShellShearHourglass + 1, 0.5, g, 1, 2);
   add_edge_shear(b, kShellShearHourglass + 1, -0.5, g, 0, 3);
+
+  // Warping: a corner z_I off the mean plane is tied rigidly (through its own
+  // rotation) to its projection, whose in-plane motion the strains see:
+  // u_proj = u - z theta_y, v_proj = v + z theta_x. A rigid rotation of a
+  // warped element then moves the projections rigidly too and strains nothing.
+  for (int i = 0; i < 4; ++i) {
+    b.col(ry(i)) -= g.warp[i] * b.col(ux(i));
+    b.col(rx(i)) += g.warp[i] * b.col(uy(i));
+  }
 
   const double e = m.young, nu = m.poisson, shear = kShellShearFactor * m.shear_modulus() * t;
   ShellMaterialMatrix& c = op.material;

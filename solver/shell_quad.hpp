@@ -30,6 +30,7 @@ inline constexpr double kShellShearFactor = 5.0 / 6.0;
 struct ShellGeometry {
   Mat3 rotation;                           // rows e1, e2, e3: local = rotation * global
   std::array<Eigen::Vector2d, 4> corner;   // m, local in-plane coordinates about the centroid
+  std::array<double, 4> warp{};            // m, local z of the corners (off the mean plane)
   double area = 0.0;                       // m2, |d13 x d24| / 2
   std::array<double, 4> b1{}, b2{};        // 1/m, dN_I/dx and dN_I/dy at the centre
   std::array<double, 4> gamma{};           // -, hourglass vector (orthogonal to linear fields)

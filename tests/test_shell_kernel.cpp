@@ -15,12 +15,13 @@ const gfem::Material kSteel{"steel", 2.0e11, 0.3, 7800.0};
 
 // One distorted quad, turned and moved out of the xy plane so that the
 // local frame is not the global one.
-gfem::test::ShellMesh distorted_element(double thickness_m) {
+// warp_m lifts the third corner off the plane of the other three.
+gfem::test::ShellMesh distorted_element(double thickness_m, double warp_m = 0.0) {
   gfem::test::ShellMesh m;
   m.materials = {kSteel};
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, gfem::Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   const gfem::Vec3 shift(0.4, -1.2, 2.0);
-  const gfem::Vec3 flat[4] = {{0.0, 0.0, 0.0}, {1.1, 0.15, 0.0}, {1.25, 0.9, 0.0}, {-0.05, 1.0, 0.0}};
+  const gfem::Vec3 flat[4] = {{0.0, 0.0, 0.0}, {1.1, 0.15, 0.0}, {1.25, 0.9, warp_m}, {-0.05, 1.0, 0.0}};
   for (const auto& p : flat) m.nodes.add(turn * p + shift, 0.0, 0.0);
   m.shells.add({0, 1, 2, 3}, thickness_m, 0);
   gfem::add_shell_lumped_mass(m.shells, m.materials, m.nodes);
@@ -32,8 +33,9 @@ gfem::test::ShellMesh distorted_element(double thickness_m) {
 TEST_CASE("shell kernel: one step from rest gives the internal force K u", "[shell]") {
   const unsigned seed = GENERATE(1u, 2u, 3u);
   const double thickness = GENERATE(0.01, 0.3);
-  CAPTURE(seed, thickness);
-  gfem::test::ShellMesh m = distorted_element(thickness);
+  const double warp = GENERATE(0.0, 0.05);
+  CAPTURE(seed, thickness, warp);
+  gfem::test::ShellMesh m = distorted_element(thickness, warp);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   const double amplitude = 1e-9;  // m and rad: the O(u) geometry change stays below 1e-8 relative
@@ -63,9 +65,10 @@ TEST_CASE("shell kernel: one step from rest gives the internal force K u", "[she
 }
 
 TEST_CASE("shell kernel: a large rigid rotation and translation make no stress", "[shell]") {
-  gfem::test::ShellMesh m = distorted_element(0.05);
+  const double warp = GENERATE(0.0, 0.05);
+  gfem::test::ShellMesh m = distorted_element(0.05, warp);
   const std::size_t steps = GENERATE(100, 2000);
-  CAPTURE(steps);
+  CAPTURE(steps, warp);
   const gfem::Vec3 axis = gfem::Vec3(1.0, 2.0, -3.0).normalized();
   const gfem::Vec3 travel(0.3, -0.2, 0.5);  // m over the run
   const double total_angle = std::numbers::pi / 2.0, dt = 1e-4;
@@ -222,4 +225,71 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
                  << " steps");
   CHECK(lowest > (1.0 - 1e-4) * first);
   CHECK(highest < (1.0 + 1e-4) * first);
+}
+
+TEST_CASE("shell element has no zero-energy mode beyond rigid motion and drilling", "[shell]") {
+  // 24 DOFs: 6 rigid motions and 4 drilling rotations (no element stiffness)
+  // are the only zero eigenvalues; the drilling penalty of the static solver
+  // leaves the 6 rigid motions. The hourglass control removes the 5 spurious
+  // modes of the one-point element.
+  const double drilling = GENERATE(0.0, gfem::kShellDrillingFraction);
+  const double thickness = GENERATE(0.01, 0.3);
+  const double warp = GENERATE(0.0, 0.05);
+  CAPTURE(drilling, thickness, warp);
+  gfem::test::ShellMesh m = distorted_element(thickness, warp);
+  const Eigen::MatrixXd k = Eigen::MatrixXd(gfem::shell_stiffness(m.shells, m.materials, m.nodes, drilling));
+  // Rotations scaled by a length so that all DOFs have comparable units.
+  Eigen::VectorXd scale(24);
+  for (int d = 0; d < 24; ++d) scale[d] = d % 6 < 3 ? 1.0 : 1.0 / thickness;
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scale.asDiagonal() * k * scale.asDiagonal()).eigenvalues();
+  const double largest = eigenvalues.maxCoeff();
+  // The drilling penalty is 1e-6 G t A: count below 1e-9 of the largest.
+  int zero = 0;
+  for (int i = 0; i < 24; ++i) zero += eigenvalues[i] < 1e-10 * largest;
+  INFO("eigenvalues / largest: " << (eigenvalues / largest).transpose());
+  CHECK(zero == (drilling > 0.0 ? 6 : 10));
+}
+
+TEST_CASE("shell kernel: a stressed element turned rigidly keeps its resultants", "[shell]") {
+  // Corotational frame: the resultants stay in the local frame, the corner
+  // forces turn with the element (warped, so that the corners sit off the
+  // mean plane).
+  gfem::test::ShellMesh m = distorted_element(0.05, 0.05);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double dt = 1e-4;
+  for (int i = 0; i < 4; ++i) {
+    m.nodes.velocity[i] = gfem::Vec3(uniform(random), uniform(random), uniform(random)) * (1e-7 / dt);
+    m.nodes.angular_velocity[i] = gfem::Vec3(uniform(random), uniform(random), uniform(random)) * (1e-7 / dt);
+    m.nodes.position[i] += dt * m.nodes.velocity[i];
+  }
+  gfem::ShellCornerLoads loads;
+  loads.resize(1);
+  gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
+  const auto initial = m.shells.state[0].resultant;
+  const auto initial_force = loads.force[0];
+  const std::vector<gfem::Vec3> reference = m.nodes.position;
+  const gfem::Vec3 centre = 0.25 * (reference[0] + reference[1] + reference[2] + reference[3]);
+  const gfem::Vec3 axis = gfem::Vec3(-2.0, 1.0, 0.5).normalized();
+  const double total_angle = 2.0, steps = 1000;
+  for (int k = 1; k <= steps; ++k) {
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(k / steps * total_angle, axis).toRotationMatrix();
+    for (int i = 0; i < 4; ++i) {
+      const gfem::Vec3 x = centre + rotation * (reference[i] - centre);
+      m.nodes.velocity[i] = (x - m.nodes.position[i]) / dt;
+      m.nodes.angular_velocity[i] = axis * (2.0 * std::tan(0.5 * total_angle / steps) / dt);
+      m.nodes.position[i] = x;
+    }
+    gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
+  }
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(total_angle, axis).toRotationMatrix();
+  double force_scale = 0.0;
+  for (int i = 0; i < 4; ++i) force_scale = std::max(force_scale, initial_force[i].norm());
+  for (std::size_t r = 0; r < gfem::kShellResultantCount; ++r) {
+    CAPTURE(r);
+    CHECK(m.shells.state[0].resultant[r] == Approx(initial[r]).margin(1e-9 * std::abs(initial[r]) + 1e-12));
+  }
+  // Round-off of 1000 frame updates: about 2e-9 of the force.
+  for (int i = 0; i < 4; ++i) CHECK((loads.force[0][i] - turn * initial_force[i]).norm() < 1e-8 * force_scale);
 }
