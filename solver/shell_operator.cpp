@@ -98,17 +98,28 @@ ShellOperator shell_operator(const ShellGeometry& g, double t, const Material& m
     b(kShellBending + 1, rx(i)) = -b2;  // kappa_yy
     b(kShellBending + 2, ry(i)) = b2;   // 2 kappa_xy
     b(kShellBending + 2, rx(i)) = -b1;
-    b(kShellShear + 0, uz(i)) = b1;     // gamma_xz = dw/dx + theta_y
-    b(kShellShear + 0, ry(i)) = 0.25;
-    b(kShellShear + 1, uz(i)) = b2;     // gamma_yz = dw/dy - theta_x
-    b(kShellShear + 1, rx(i)) = -0.25;
     b(kShellMembraneHourglass + 0, ux(i)) = gi;
     b(kShellMembraneHourglass + 1, uy(i)) = gi;
     b(kShellBendingHourglass + 0, ry(i)) = gi;   // phi_x = theta_y
     b(kShellBendingHourglass + 1, rx(i)) = -gi;  // phi_y = -theta_x
   }
-  // Gradients of the assumed (MITC4) covariant shear across the element:
-  // half the difference of opposite tying points (edges 4-3 minus 1-2, 2-3 minus 1-4).
+  // Transverse shear from the assumed (MITC4, Bathe-Dvorkin) covariant field
+  // tied at the edge midpoints. Centre value: the mean of opposite tying
+  // points, turned Cartesian by J^-T at the centre. On a parallelogram this is
+  // BLT's dw/dx + (1/4) sum theta_y exactly; on a trapezoid BLT's nodal mean
+  // of the rotations fails the Kirchhoff (constant curvature) patch and locks
+  // (docs/shells.md: MacNeal-Harder out-of-plane on trapezoids 0.016 instead
+  // of 0.43), the edge form does not.
+  ShellStrainMatrix covariant = ShellStrainMatrix::Zero();  // rows 0, 1: mean e_xi, e_eta
+  add_edge_shear(covariant, 0, 0.5, g, 0, 1);
+  add_edge_shear(covariant, 0, 0.5, g, 3, 2);
+  add_edge_shear(covariant, 1, 0.5, g, 0, 3);
+  add_edge_shear(covariant, 1, 0.5, g, 1, 2);
+  const double det = g.x_xi.x() * g.x_eta.y() - g.x_xi.y() * g.x_eta.x();  // = A / 4
+  b.row(kShellShear) = (g.x_eta.y() * covariant.row(0) - g.x_xi.y() * covariant.row(1)) / det;        // gamma_xz
+  b.row(kShellShear + 1) = (-g.x_eta.x() * covariant.row(0) + g.x_xi.x() * covariant.row(1)) / det;   // gamma_yz
+  // Its gradients across the element: half the difference of opposite tying
+  // points (edges 4-3 minus 1-2, 2-3 minus 1-4).
   add_edge_shear(b, kShellShearHourglass + 0, 0.5, g, 3, 2);
   add_edge_shear(b, kShellShearHourglass + 0, -0.5, g, 0, 1);
   add_edge_shear(b, kShellShearHourglass + 1, 0.5, g, 1, 2);
@@ -143,7 +154,6 @@ ShellOperator shell_operator(const ShellGeometry& g, double t, const Material& m
   // Shear: kappa G t times the integral of the linear part of the assumed
   // shear, grad(xi) eta Delta_xi + grad(eta) xi Delta_eta, squared over the
   // element: (A/3) (g^11 Delta_xi^2 + g^22 Delta_eta^2).
-  const double det = g.x_xi.x() * g.x_eta.y() - g.x_xi.y() * g.x_eta.x();  // = A / 4
   c(kShellShearHourglass, kShellShearHourglass) = shear * g.area / 3.0 * leta2 / (det * det);
   c(kShellShearHourglass + 1, kShellShearHourglass + 1) = shear * g.area / 3.0 * lxi2 / (det * det);
 

@@ -293,3 +293,21 @@ TEST_CASE("shell kernel: a stressed element turned rigidly keeps its resultants"
   // Round-off of 1000 frame updates: about 2e-9 of the force.
   for (int i = 0; i < 4; ++i) CHECK((loads.force[0][i] - turn * initial_force[i]).norm() < 1e-8 * force_scale);
 }
+
+TEST_CASE("shell transverse shear on a parallelogram is BLT's one-point shear", "[shell]") {
+  // The edge-tied (MITC4) centre shear equals dw/dx + (1/4) sum theta_y and
+  // dw/dy - (1/4) sum theta_x whenever opposite edges are parallel.
+  const std::array<gfem::Vec3, 4> corner{gfem::Vec3(0.0, 0.0, 0.0), gfem::Vec3(1.3, 0.2, 0.0),
+                                         gfem::Vec3(1.7, 1.1, 0.0), gfem::Vec3(0.4, 0.9, 0.0)};
+  const gfem::ShellGeometry g = gfem::shell_geometry(corner);
+  const gfem::ShellOperator op = gfem::shell_operator(g, 0.1, kSteel);
+  for (int i = 0; i < 4; ++i) {
+    CAPTURE(i);
+    CHECK(op.strain(gfem::kShellShear, 6 * i + 2) == Approx(g.b1[i]).margin(1e-14));
+    CHECK(op.strain(gfem::kShellShear, 6 * i + 4) == Approx(0.25).margin(1e-14));
+    CHECK(op.strain(gfem::kShellShear, 6 * i + 3) == Approx(0.0).margin(1e-14));
+    CHECK(op.strain(gfem::kShellShear + 1, 6 * i + 2) == Approx(g.b2[i]).margin(1e-14));
+    CHECK(op.strain(gfem::kShellShear + 1, 6 * i + 3) == Approx(-0.25).margin(1e-14));
+    CHECK(op.strain(gfem::kShellShear + 1, 6 * i + 4) == Approx(0.0).margin(1e-14));
+  }
+}

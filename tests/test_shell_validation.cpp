@@ -98,6 +98,34 @@ TEST_CASE("MacNeal-Harder straight cantilever, 6 x 1 elements, unit tip loads", 
   CHECK(tip == Approx(expected[direction]).epsilon(0.05));
 }
 
+TEST_CASE("MacNeal-Harder cantilever on distorted meshes, out-of-plane tip load", "[shell][validation]") {
+  // Interior node lines tilted 45 deg (offset +-0.1 at the bottom and top
+  // edges): alternating (MacNeal-Harder's trapezoids) or all one way
+  // (parallelograms; the two end elements stay trapezoids, the ends square).
+  // Out-of-plane bending: 0.4321 within 5 %. The in-plane shear on these
+  // meshes is not tested: 0.0056 (trapezoids) and 0.068 (parallelograms),
+  // the membrane locking of four-node elements (docs/shells.md).
+  const bool trapezoids = GENERATE(true, false);
+  CAPTURE(trapezoids);
+  const gfem::Material material{"mh", 1.0e7, 0.3, 1.0};
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(6.0, 0.2, 6, 1, 0.1, material);
+  for (std::size_t i = 1; i < 6; ++i) {
+    const double offset = trapezoids && i % 2 == 0 ? -0.1 : 0.1;  // m
+    m.nodes.position[m.node(i, 0)].x() += offset;
+    m.nodes.position[m.node(i, 1)].x() -= offset;
+  }
+  m.nodes.fixed[m.node(0, 0)] = gfem::kAllDofsFixed;
+  m.nodes.fixed[m.node(0, 1)] = gfem::kAllDofsFixed;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
+  f[6 * m.node(6, 0) + 2] = 0.5;
+  f[6 * m.node(6, 1) + 2] = 0.5;
+  const Eigen::VectorXd u =
+      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+  const double tip = 0.5 * (u[6 * m.node(6, 0) + 2] + u[6 * m.node(6, 1) + 2]);
+  INFO("tip " << tip << " expected 0.4321, deviation " << (tip / 0.4321 - 1.0) * 100 << " %");
+  CHECK(tip == Approx(0.4321).epsilon(0.05));
+}
+
 TEST_CASE("Scordelis-Lo roof: vertical midspan free-edge displacement", "[shell][validation]") {
   // Quarter (16 x 16): diaphragm at y = 0 (ux = uz = 0, theta_y = 0), midspan
   // symmetry at y = L/2 (uy = 0, theta_x = theta_z = 0), crown symmetry at
