@@ -18,6 +18,11 @@ Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const s
     const auto& n = shells.nodes[e];
     const ShellGeometry g = shell_geometry(
         {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]});
+    if (g.inverted)
+      throw std::invalid_argument("shell_stiffness: element " + std::to_string(e) + " (nodes " +
+                                  std::to_string(n[0]) + ", " + std::to_string(n[1]) + ", " +
+                                  std::to_string(n[2]) + ", " + std::to_string(n[3]) +
+                                  ") is degenerate or not convex counter-clockwise about its normal");
     const Material& material = materials[shells.material[e]];
     const double t = shells.thickness[e];
     const ShellOperator op = shell_operator(g, t, material);

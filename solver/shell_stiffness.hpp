@@ -19,7 +19,8 @@ namespace gfem {
 // motion, only there to make K non-singular (docs/shells.md).
 inline constexpr double kShellDrillingFraction = 1e-6;
 
-// K on the positions in nodes (6 n x 6 n, N/m, N, N m per rad).
+// K on the positions in nodes (6 n x 6 n, N/m, N, N m per rad). Throws
+// std::invalid_argument for a degenerate or non-convex element.
 Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const std::vector<Material>& materials,
                                             const NodeStore& nodes,
                                             double drilling_fraction = kShellDrillingFraction);

@@ -198,3 +198,16 @@ TEST_CASE("MacNeal-Harder cantilever: stress resultants along the span", "[shell
     CHECK(s.von_mises[2] / scale == Approx(6.0 * std::abs(moment) / (t * t)).epsilon(0.02));
   }
 }
+
+TEST_CASE("shell static solve reports a mechanism and a degenerate element", "[shell]") {
+  const gfem::Material material{"mh", 1.0e7, 0.3, 1.0};
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(1.0, 1.0, 2, 2, 0.01, material);
+  const Eigen::VectorXd f = gfem::test::pressure_load_vector(m, 1.0);
+  // Simply supported at one corner only: rigid motions remain.
+  m.nodes.fixed[m.node(0, 0)] = 0x07;
+  CHECK_THROWS_WITH(gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f),
+                    Catch::Contains("mechanism"));
+  // A corner pulled across the element: not convex.
+  m.nodes.position[m.node(1, 1)] = gfem::Vec3(-0.2, -0.2, 0.0);
+  CHECK_THROWS_WITH(gfem::shell_stiffness(m.shells, m.materials, m.nodes), Catch::Contains("element 0"));
+}
