@@ -271,12 +271,15 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   p.check_sphere_interactions();
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
+  finish_shell_loads(out.model);
   add_shell_lumped_mass(out.model.shells, out.model.materials, out.model.nodes);
   read_regions(root, file_name, out);
-  if (out.model.spheres.size() == 0) throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres");
-  const double smallest_radius = *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
+  if (out.model.spheres.size() == 0 && out.model.shells.size() == 0)
+    throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no shell elements");
+  const double smallest_radius =
+      out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
   if (out.run.skin < 0.0) out.run.skin = 0.2 * smallest_radius;
-  if (out.run.skin > 2.0 * smallest_radius)
+  if (out.model.spheres.size() > 0 && out.run.skin > 2.0 * smallest_radius)
     out.warnings.push_back(located_message(p.skin_location, "warning",
                                            fmt::format("[run].skin = {} m is more than the smallest sphere's diameter "
                                                        "{} m: the pair lists and their memory grow with skin^3",

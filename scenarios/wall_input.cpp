@@ -73,6 +73,51 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
   }
 }
 
+// [[shell_mesh.load]]: a follower pressure on every element of the mesh, or
+// a point force (and moment) at the node nearest a point.
+void read_loads(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
+                const ShellMesh& mesh, const WallSource& wall, Scenario& out) {
+  const toml::array* loads = array_of_tables(table, "load", file);
+  if (!loads) return;
+  Model& model = out.model;
+  int number = 0;
+  for (const auto& node : *loads) {
+    TableReader t(*node.as_table(), fmt::format("{}.load #{}", mesh_reader.name(), ++number), file,
+                  {"pressure", "point", "force", "moment"});
+    if (t.has("pressure")) {
+      if (t.has("point") || t.has("force") || t.has("moment"))
+        t.fail("pressure", "give either a pressure or a point with a force or moment, not both");
+      if (wall.rigid) t.fail("pressure", "a rigid mesh has no elements to carry a pressure");
+      const double p = t.number("pressure");
+      model.shell_pressure.resize(model.shells.size(), 0.0);
+      for (std::uint32_t e = wall.first_element; e < wall.first_element + wall.element_count; ++e)
+        model.shell_pressure[e] += p;
+      continue;
+    }
+    const Vec3 point = t.vector("point");
+    if (!t.has("force") && !t.has("moment")) t.fail("point", "a point load needs a force or a moment (or both)");
+    const std::uint32_t nearest = nearest_node(mesh, point);
+    const double off = (mesh.points[nearest] - point).norm();
+    if (off > 1e-9)
+      out.warnings.push_back(located_message(
+          t.where("point"), "warning",
+          fmt::format("the load acts at the nearest node, {:.3g} m from the point given", off)));
+    Model::PointLoad load;
+    load.node = wall.first_node + nearest;
+    load.force = t.optional_vector("force").value_or(Vec3::Zero());
+    load.moment = t.optional_vector("moment").value_or(Vec3::Zero());
+    auto& all = model.point_loads;
+    auto it = std::lower_bound(all.begin(), all.end(), load.node,
+                               [](const Model::PointLoad& l, std::uint32_t v) { return l.node < v; });
+    if (it != all.end() && it->node == load.node) {
+      it->force += load.force;
+      it->moment += load.moment;
+    } else {
+      all.insert(it, load);
+    }
+  }
+}
+
 }  // namespace
 
 void read_shell_meshes(const toml::table& root, const std::string& file,
@@ -87,7 +132,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     std::string shape;
     {
       TableReader probe(table, entry, file,
-                        {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "corner",
+                        {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "load", "corner",
                          "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height", "outlet_centre",
                          "top_width", "outlet_width"});
       shape = probe.string("shape");
@@ -95,7 +140,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
         probe.fail("shape", fmt::format("unknown shape '{}': expected \"plate\", \"open_box\" or \"hopper\"", shape));
     }
     std::initializer_list<std::string_view> common = {"name", "shape", "material", "thickness", "element_size",
-                                                      "rigid", "support"};
+                                                      "rigid", "support", "load"};
     std::vector<std::string_view> keys(common);
     if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
     if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
@@ -147,8 +192,13 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     wall.element_count = static_cast<std::uint32_t>(model.shells.size()) - wall.first_element;
     wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
     read_supports(table, t, file, mesh, wall.first_node, model);
+    read_loads(table, t, file, mesh, wall, out);
     out.walls.push_back(std::move(wall));
   }
+}
+
+void finish_shell_loads(Model& model) {
+  if (!model.shell_pressure.empty()) model.shell_pressure.resize(model.shells.size(), 0.0);
 }
 
 void read_regions(const toml::table& root, const std::string& file, Scenario& out) {

@@ -16,6 +16,9 @@ namespace gfem {
 void read_shell_meshes(const toml::table& root, const std::string& file,
                        const std::map<std::string, std::uint16_t>& material_index, Scenario& out);
 
+// Sizes the per-element pressure to every shell element once all meshes are read.
+void finish_shell_loads(Model& model);
+
 // Reads every [[region]] into out.
 void read_regions(const toml::table& root, const std::string& file, Scenario& out);
 

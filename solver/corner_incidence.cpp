@@ -1,5 +1,7 @@
 #include "solver/corner_incidence.hpp"
 
+#include <algorithm>
+
 namespace gfem {
 
 void build_corner_incidence(CornerIncidence& incidence, const std::vector<std::array<std::uint32_t, 4>>& element_nodes,
@@ -22,6 +24,15 @@ void add_corner_loads(NodeStore& nodes, const CornerIncidence& incidence, const 
       nodes.force[v] += loads.force[e][k];
       nodes.torque[v] += loads.moment[e][k];
     }
+  }
+}
+
+void add_point_loads(NodeStore& nodes, const std::vector<Model::PointLoad>& loads, std::size_t begin, std::size_t end) {
+  auto it = std::lower_bound(loads.begin(), loads.end(), begin,
+                             [](const Model::PointLoad& l, std::size_t v) { return l.node < v; });
+  for (; it != loads.end() && it->node < end; ++it) {
+    nodes.force[it->node] += it->force;
+    nodes.torque[it->node] += it->moment;
   }
 }
 

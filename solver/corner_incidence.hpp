@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/model.hpp"
 #include "solver/node_store.hpp"
 #include "solver/shell_quad.hpp"
 
@@ -23,5 +24,8 @@ void build_corner_incidence(CornerIncidence& incidence, const std::vector<std::a
 // contact gather has written them).
 void add_corner_loads(NodeStore& nodes, const CornerIncidence& incidence, const ShellCornerLoads& loads,
                       std::size_t begin, std::size_t end);
+
+// Adds the constant point loads on nodes [begin, end) (loads sorted by node).
+void add_point_loads(NodeStore& nodes, const std::vector<Model::PointLoad>& loads, std::size_t begin, std::size_t end);
 
 }  // namespace gfem

@@ -22,6 +22,16 @@ struct Model {
   std::vector<Material> materials;
   InteractionTable interactions;
   Vec3 gravity = Vec3::Zero();  // m/s2
+  // Constant external loads: point forces (N) and moments (N m) on nodes,
+  // sorted by node, one entry per node; and a follower pressure (Pa, along
+  // each element's +e3 normal) per shell element (empty: none).
+  struct PointLoad {
+    std::uint32_t node = 0;
+    Vec3 force = Vec3::Zero();
+    Vec3 moment = Vec3::Zero();
+  };
+  std::vector<PointLoad> point_loads;
+  std::vector<double> shell_pressure;
   double mass_damping = 0.0;    // alpha of C = alpha M, 1/s
 
   // Adds a sphere element with its own node; returns the sphere id.

@@ -78,14 +78,29 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
   return tally;
 }
 
+namespace {
+// (d13 x d24) / 2 is the area times the normal: p A / 4 per corner (N).
+Vec3 pressure_corner_force(const ShellElements& shells, const NodeStore& nodes, std::size_t e, double pressure_pa) {
+  const std::array<Vec3, 4> x = corners(nodes, shells.nodes[e]);
+  return 0.125 * pressure_pa * (x[2] - x[0]).cross(x[3] - x[1]);
+}
+}  // namespace
+
 void shell_pressure_loads(const ShellElements& shells, const NodeStore& nodes, double pressure_pa,
                           std::size_t begin, std::size_t end, ShellCornerLoads& out) {
   for (std::size_t e = begin; e < end; ++e) {
-    const std::array<Vec3, 4> x = corners(nodes, shells.nodes[e]);
-    // (d13 x d24) / 2 is the area times the normal: p A / 4 per corner.
-    const Vec3 corner_force = 0.125 * pressure_pa * (x[2] - x[0]).cross(x[3] - x[1]);  // N
-    out.force[e].fill(corner_force);
+    out.force[e].fill(pressure_corner_force(shells, nodes, e, pressure_pa));
     out.moment[e].fill(Vec3::Zero());
+  }
+}
+
+void add_shell_pressure_loads(const ShellElements& shells, const NodeStore& nodes,
+                              const std::vector<double>& pressure_pa, std::size_t begin, std::size_t end,
+                              ShellCornerLoads& out) {
+  for (std::size_t e = begin; e < end; ++e) {
+    if (pressure_pa[e] == 0.0) continue;
+    const Vec3 f = pressure_corner_force(shells, nodes, e, pressure_pa[e]);
+    for (Vec3& corner : out.force[e]) corner += f;
   }
 }
 

@@ -93,6 +93,12 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
 void shell_pressure_loads(const ShellElements& shells, const NodeStore& nodes, double pressure_pa,
                           std::size_t begin, std::size_t end, ShellCornerLoads& out);
 
+// Adds the follower pressure of each element (pressure_pa[e], Pa, along the
+// current normal e3; 0: none) to out.force, p A / 4 per corner.
+void add_shell_pressure_loads(const ShellElements& shells, const NodeStore& nodes,
+                              const std::vector<double>& pressure_pa, std::size_t begin, std::size_t end,
+                              ShellCornerLoads& out);
+
 // min over elements of L_s / c, L_s = area / longest edge, c = sqrt(E / (rho (1 - nu^2))) (s).
 double shell_stable_time_step(const ShellElements& shells, const std::vector<Material>& materials,
                               const NodeStore& nodes);

@@ -218,7 +218,11 @@ void StepGraph::compute_element_forces() {
     report_.shells = reduce_over(
         model_.shells.size(), grains_.elements, ShellTally{},
         [&](std::size_t b, std::size_t e) {
-          return shell_internal_forces(model_.shells, model_.materials, model_.nodes, update_.dt, b, e, shell_loads_);
+          const ShellTally tally =
+              shell_internal_forces(model_.shells, model_.materials, model_.nodes, update_.dt, b, e, shell_loads_);
+          if (!model_.shell_pressure.empty())
+            add_shell_pressure_loads(model_.shells, model_.nodes, model_.shell_pressure, b, e, shell_loads_);
+          return tally;
         },
         [](ShellTally a, const ShellTally& b) { return a += b; });
   });
@@ -231,6 +235,7 @@ void StepGraph::gather() {
                             contacts_.plane_incidence, contacts_.plane_pairs, contacts_.facet_incidence,
                             contacts_.facet_contacts, b, e);
       if (!shell_loads_.force.empty()) add_corner_loads(model_.nodes, shell_incidence_, shell_loads_, b, e);
+      add_point_loads(model_.nodes, model_.point_loads, b, e);
     });
   });
 }
