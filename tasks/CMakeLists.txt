@@ -1,6 +1,7 @@
 # The per-step flow graph, thread control, stage timers and the run loop.
 add_library(gfem_tasks
   checkpoint.cpp
+  particle_output.cpp
   run_driver.cpp
   run_output.cpp
   simulation.cpp

@@ -64,6 +64,9 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     }
   }
   if (output) output->flush();
+  // The particle table of the last good step, at the end or on a stop
+  // request; a failed step's state is not worth a table.
+  if (output && !summary.failed && sim.steps() > first) output->write_particles(sim);
   summary.wall_s = (tbb::tick_count::now() - start).seconds();
   summary.steps = sim.steps() - first;
   summary.particle_steps_per_s =

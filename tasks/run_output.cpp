@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "tasks/particle_output.hpp"
+
 namespace gfem {
 
 namespace {
@@ -20,9 +22,15 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
     : probed_(std::move(probed_spheres)),
       census_(std::move(census)),
       census_columns_(!census_.regions.empty() || census_.has_domain),
-      shell_columns_(has_shells) {
+      shell_columns_(has_shells),
+      dir_(dir) {
   std::filesystem::create_directories(dir);
   const bool resuming = resume_bytes.size() == probed_.size() + 1;
+  if (!resuming) {  // a fresh run that fails must not leave an older run's particles.csv
+    std::error_code ignored;
+    std::filesystem::remove(dir / "particles.csv", ignored);
+    std::filesystem::remove(dir / "particles.csv.tmp", ignored);
+  }
   auto open = [&](const std::filesystem::path& path, std::size_t index, const char* header) {
     std::error_code ec;
     if (resuming && std::filesystem::file_size(path, ec) >= resume_bytes[index] && !ec) {
@@ -82,6 +90,11 @@ void RunOutput::flush() {
   bool ok = std::fflush(series_.get()) == 0 && !std::ferror(series_.get());
   for (auto& f : probes_) ok = std::fflush(f.get()) == 0 && !std::ferror(f.get()) && ok;
   if (!ok) throw std::runtime_error("cannot write the output files (is the disk full?)");
+}
+
+void RunOutput::write_particles(const Simulation& sim) {
+  sim.synchronised(state_);
+  write_particles_csv(dir_, sim, state_);
 }
 
 std::vector<std::uint64_t> RunOutput::bytes_written() const {

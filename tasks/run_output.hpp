@@ -1,6 +1,7 @@
 #pragma once
 // The run's CSV files: series.csv (energies and contacts in time) and one
 // probe_<id>.csv per probed sphere. Rows are the synchronised state of a step.
+// At the run's end, write_particles adds particles.csv (particle_output.hpp).
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +33,8 @@ class RunOutput {
   void flush();
   // Bytes in each file (series.csv, then the probes), after a flush.
   std::vector<std::uint64_t> bytes_written() const;
+  // Writes particles.csv (tasks/particle_output.hpp) for the step just taken.
+  void write_particles(const Simulation& sim);
 
  private:
   struct FileCloser {
@@ -45,6 +48,7 @@ class RunOutput {
   bool census_columns_ = false;
   bool shell_columns_ = false;
   SynchronisedState state_;  // reused between rows
+  std::filesystem::path dir_;
 };
 
 }  // namespace gfem

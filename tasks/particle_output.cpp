@@ -1,0 +1,73 @@
+#include "tasks/particle_output.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <system_error>
+
+#include "tasks/parallel.hpp"
+
+namespace gfem {
+
+std::vector<ParticleStress> particle_stresses(const Simulation& sim, const SynchronisedState& state,
+                                              std::size_t grain) {
+  const std::size_t n = sim.model().spheres.size();
+  std::vector<ParticleStress> stress(n);
+  parallel_over(n, grain, [&](std::size_t begin, std::size_t end) {
+    compute_particle_stress(sim.model(), sim.contacts(), state.position, begin, end, stress);
+  });
+  return stress;
+}
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+void write_rows(std::FILE* f, const Simulation& sim, const SynchronisedState& state,
+                const std::vector<ParticleStress>& stress) {
+  fmt::print(f,
+             "id,x,y,z,vx,vy,vz,radius,lw_xx_pa,lw_yy_pa,lw_zz_pa,lw_xy_pa,lw_yz_pa,lw_zx_pa,"
+             "eq22_xx_pa,eq22_xy_pa,eq22_xz_pa,eq22_yx_pa,eq22_yy_pa,eq22_yz_pa,eq22_zx_pa,eq22_zy_pa,eq22_zz_pa\n");
+  const SphereElements& spheres = sim.model().spheres;
+  for (std::size_t s = 0; s < spheres.size(); ++s) {
+    const Vec3& x = state.position[spheres.node[s]];
+    const Vec3& v = state.velocity[spheres.node[s]];
+    // Off static equilibrium the Love-Weber tensor is not quite symmetric;
+    // the table keeps its symmetric part, the stress a continuum would see.
+    const Mat3 lw = 0.5 * (stress[s].love_weber + stress[s].love_weber.transpose());
+    const Mat3& c = stress[s].cross_section;
+    fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s, x.x(), x.y(), x.z(),
+               v.x(), v.y(), v.z(), spheres.radius[s], lw(0, 0), lw(1, 1), lw(2, 2), lw(0, 1), lw(1, 2), lw(2, 0),
+               c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1), c(2, 2));
+  }
+}
+
+}  // namespace
+
+void write_particles_csv(const std::filesystem::path& dir, const Simulation& sim, const SynchronisedState& state) {
+  const std::vector<ParticleStress> stress = particle_stresses(sim, state);
+  const std::filesystem::path final_path = dir / "particles.csv";
+  const std::filesystem::path tmp_path = dir / "particles.csv.tmp";
+  {
+    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp_path.c_str(), "w"));
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp_path.string()));
+    write_rows(f.get(), sim, state, stress);
+    // On the disk before the rename, or a crash could leave the new name on
+    // an empty file.
+    const bool ok = std::fflush(f.get()) == 0 && !std::ferror(f.get()) && ::fsync(::fileno(f.get())) == 0 &&
+                    std::fclose(f.release()) == 0;
+    if (!ok) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp_path, ignored);
+      throw std::runtime_error(fmt::format("cannot write {} (is the disk full?)", tmp_path.string()));
+    }
+  }
+  std::filesystem::rename(tmp_path, final_path);  // atomic within one directory (POSIX rename)
+}
+
+}  // namespace gfem
