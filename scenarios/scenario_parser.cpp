@@ -118,6 +118,7 @@ struct Parser {
     for (const auto& node : *array) {
       TableReader t(*node.as_table(), fmt::format("[[interaction]] #{}", ++number), file,
                     {"materials", "normal", "stiffness", "restitution", "friction", "tangential_stiffness",
+                     "tangential_stiffness_ratio",
                      "clip_attraction"});
       const auto names = t.strings("materials", 2);
       std::uint16_t ab[2];
@@ -148,6 +149,12 @@ struct Parser {
       law.friction = t.optional_number("friction").value_or(0.0);
       if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
       if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
+      if (auto ratio = t.optional_positive("tangential_stiffness_ratio")) {
+        if (law.tangential_stiffness) t.fail("tangential_stiffness_ratio", "give tangential_stiffness or its ratio, not both");
+        if (law.normal == NormalModel::winkler)
+          t.fail("tangential_stiffness_ratio", "is defined for hooke and hertz only; give tangential_stiffness");
+        law.tangential_stiffness_ratio = *ratio;
+      }
       law.clip_attraction = t.boolean("clip_attraction", false);
       out.model.interactions.set(
           ab[0], ab[1], make_contact_law(law, out.model.materials[ab[0]], out.model.materials[ab[1]]));

@@ -81,6 +81,12 @@ NormalResponse normal_response(const ContactLaw& law, const NormalGeometry& g) {
 
 double tangential_stiffness(const ContactLaw& law, double r_eff, double delta) {
   if (law.tangential_stiffness) return *law.tangential_stiffness;
+  if (law.tangential_stiffness_ratio) {
+    const double normal_tangent = law.normal == NormalModel::hooke
+                                      ? law.stiffness
+                                      : 2.0 * law.effective_young * std::sqrt(r_eff * delta);  // d/d delta of 4/3 E* sqrt(R) delta^1.5
+    return *law.tangential_stiffness_ratio * normal_tangent;
+  }
   return 8.0 * law.effective_shear * std::sqrt(r_eff * delta);
 }
 

@@ -19,6 +19,11 @@ struct ContactLaw {
   double restitution = 1.0;   // e in [0, 1]
   double friction = 0.0;      // mu >= 0
   std::optional<double> tangential_stiffness;  // N/m; empty: Mindlin 8 G* sqrt(R* delta)
+  // k_t as a fraction of the normal law's tangent stiffness dF_n/d delta
+  // (hooke and hertz); 2/7 makes the tangential-rotational oscillation of a
+  // sphere as fast as the normal one (Schaefer, Dippel & Wolf 1996), where
+  // Mindlin's makes it about 1.8 times faster and sets the stable step.
+  std::optional<double> tangential_stiffness_ratio;
   bool clip_attraction = false;  // true: the normal force never pulls (raises e)
 
   // Derived by make_contact_law.
