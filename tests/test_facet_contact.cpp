@@ -147,9 +147,16 @@ TEST_CASE("the contact force on a sphere rolling across facet edges has no jump"
 }
 
 TEST_CASE("the forces on the wall's nodes balance the contact forces on the spheres at every step", "[facet]") {
-  // A handful of spheres rain onto a rigid plate; the wall nodes are fixed,
-  // but the gather still writes the contact force each of them receives.
+  // A handful of spheres rain onto a plate, rigid (its nodes fixed; the
+  // gather still writes the contact force each of them receives) or a
+  // deforming shell clamped at its boundary.
+  const bool rigid = GENERATE(true, false);
+  CAPTURE(rigid);
   std::string toml = sphere_on_floor(true, "[0.5, 0.3, -1.0]", "[0.0, 0.0, 0.0]");
+  if (!rigid) {
+    toml.replace(toml.find("rigid = true"), 12, "rigid = false");
+    toml += "\n[[shell_mesh.support]]\nnode_set = \"boundary\"\nfix = \"clamped\"\n";
+  }
   toml += R"(
 [[sphere_block]]
 material = "ore"
@@ -179,4 +186,36 @@ velocity = [0.2, -0.1, -1.5]
     }
   }
   CHECK(contact_steps > 1000);
+  if (!rigid) {
+    double largest_deflection = 0.0;  // the plate did deform: its nodes follow the spheres'
+    for (std::size_t v = sim.model().spheres.size(); v < nodes.size(); ++v)
+      largest_deflection = std::max(largest_deflection, std::abs(nodes.position[v].z() + 0.002));
+    CHECK(largest_deflection > 0.0);
+  }
+}
+
+TEST_CASE("spheres touch a shell from either side", "[facet]") {
+  // The same impact from above and, mirrored (gravity and velocity up),
+  // from below the plate: the contact surface lies half a thickness off the
+  // mid-surface on both faces.
+  const std::string above = sphere_on_floor(true, "[0.5, 0.2, -1.0]", "[0.0, 0.0, 0.0]");
+  std::string below = above;
+  below.replace(below.find("gravity = [0.0, 0.0, -9.81]"), 27, "gravity = [0.0, 0.0, 9.81]");
+  below.replace(below.find("position = [-0.0374, -0.0251, 0.0102]"), 37, "position = [-0.0374, -0.0251, -0.0142]");
+  below.replace(below.find("velocity = [0.5, 0.2, -1.0]"), 27, "velocity = [0.5, 0.2, 1.0]");
+  gfem::Simulation up = gfem::test::simulation_from(gfem::test::scenario_from(above));
+  gfem::Simulation down = gfem::test::simulation_from(gfem::test::scenario_from(below));
+  const auto a = gfem::test::track_sphere(up, 0, 0.02);
+  const auto b = gfem::test::track_sphere(down, 0, 0.02);
+  double largest = 0.0, worst = 0.0;
+  for (std::size_t n = 0; n < a.t.size(); ++n) {
+    largest = std::max(largest, a.f[n].norm());
+    // Mirror in the plate's mid-plane z = -0.002.
+    const gfem::Vec3 mirrored(b.x[n].x(), b.x[n].y(), -0.004 - b.x[n].z());
+    worst = std::max(worst, (mirrored - a.x[n]).norm());
+    CHECK(b.f[n].z() == Approx(-a.f[n].z()).margin(1e-9 * std::max(1.0, largest)));
+  }
+  CAPTURE(largest, worst);
+  CHECK(largest > 1.0);  // it did bounce
+  CHECK(worst < 1e-10);
 }
