@@ -41,6 +41,11 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
+# Mesh import (scenarios/mesh_import.cpp) only. The modules must be named:
+# without COMPONENTS, Debian 12's VTK config looks for every module's
+# dependencies, Qt5 among them, which libvtk9-dev does not install, and
+# reports VTK as not found. With these five it configures without a warning.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOGeometry)
 
 add_subdirectory(solver)
 add_subdirectory(tasks)

@@ -10,3 +10,7 @@ if(GFEM_FUZZ)
 else()
   target_link_libraries(gfem_scenarios PUBLIC gfem::solver tomlplusplus::tomlplusplus fmt::fmt ZLIB::ZLIB)
 endif()
+# VTK only inside mesh_import.cpp, hence PRIVATE: no target of ours sees its
+# headers, and linking gfem_scenarios (static) still pulls its libraries in.
+target_link_libraries(gfem_scenarios PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy
+                                             VTK::IOGeometry)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "scenarios/imported_wall.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/shell_mesh.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -60,6 +61,7 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
       if (it == mesh.node_sets.end()) {
         std::string known;
         for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
+        if (known.empty()) known = "none (an imported mesh has none: choose nodes by min and max)";
         t.fail("node_set", fmt::format("this mesh has no node set '{}'; it has {}", name, known));
       }
       chosen = it->second;
@@ -89,10 +91,11 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
       TableReader probe(table, entry, file,
                         {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "corner",
                          "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height", "outlet_centre",
-                         "top_width", "outlet_width"});
+                         "top_width", "outlet_width", "file", "scale", "translate"});
       shape = probe.string("shape");
-      if (shape != "plate" && shape != "open_box" && shape != "hopper")
-        probe.fail("shape", fmt::format("unknown shape '{}': expected \"plate\", \"open_box\" or \"hopper\"", shape));
+      if (shape != "plate" && shape != "open_box" && shape != "hopper" && shape != "file")
+        probe.fail("shape", fmt::format("unknown shape '{}': expected \"plate\", \"open_box\", \"hopper\" or \"file\"",
+                                        shape));
     }
     std::initializer_list<std::string_view> common = {"name", "shape", "material", "thickness", "element_size",
                                                       "rigid", "support"};
@@ -100,6 +103,10 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
     if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
     if (shape == "hopper") keys.insert(keys.end(), {"outlet_centre", "top_width", "outlet_width", "height"});
+    if (shape == "file") {  // an imported mesh keeps its own elements: no element_size
+      std::erase(keys, std::string_view("element_size"));
+      keys.insert(keys.end(), {"file", "scale", "translate"});
+    }
     const TableReader t(table, entry, file, keys);
 
     WallSource wall;
@@ -114,9 +121,17 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
         t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
                                        model.materials[material].name));
     const double thickness = t.positive("thickness");
-    const double size = t.positive("element_size");
+    const double size = shape == "file" ? 0.0 : t.positive("element_size");
     wall.rigid = t.boolean("rigid", false);
-    const ShellMesh mesh = generate(t, shape, size);
+    ImportedMesh imported;
+    if (shape == "file") imported = import_wall_mesh(t, file, wall.rigid);
+    if (imported.triangles) {  // an STL surface: rigid triangles, a path of their own
+      const ShellMesh points = add_rigid_triangle_wall(*imported.triangles, thickness, material, model, wall);
+      read_supports(table, t, file, points, wall.first_node, model);
+      out.walls.push_back(std::move(wall));
+      continue;
+    }
+    const ShellMesh mesh = shape == "file" ? std::move(imported.quads) : generate(t, shape, size);
     constexpr std::size_t kMaxMeshNodes = 20'000'000;
     if (mesh.points.size() > kMaxMeshNodes)
       t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));

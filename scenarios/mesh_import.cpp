@@ -1,0 +1,275 @@
+#include "scenarios/mesh_import.hpp"
+
+// VTK headers only here: they are many and slow to compile, and nothing
+// else of gfem needs them.
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellType.h>
+#include <vtkCellTypes.h>
+#include <vtkCommand.h>
+#include <vtkDataObject.h>
+#include <vtkDataSet.h>
+#include <vtkExecutive.h>
+#include <vtkGenericDataObjectReader.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <system_error>
+
+namespace gfem {
+
+namespace {
+
+// An element whose area is below this fraction of its longest edge squared
+// is taken as flat: 1e-12 is far below any usable aspect ratio and far above
+// the round-off of the cross products that measure it.
+constexpr double kFlatAreaRatio = 1e-12;
+
+constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
+
+std::string shown(const std::filesystem::path& file) { return file.string(); }
+
+// VTK's message without its "ERROR: In source.cxx, line N" and
+// "vtkClass (0x...): " prefixes, on one line: what is left is about the file.
+std::string plain(const std::string& vtk_message) {
+  std::string text = vtk_message;
+  const std::size_t object = text.find(" (0x");
+  if (object != std::string::npos) {
+    const std::size_t colon = text.find("): ", object);
+    if (colon != std::string::npos) text.erase(0, colon + 3);
+  }
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return text;
+}
+
+// VTK reports a reader's trouble as error events on the reader, printed to
+// stderr unless someone listens. Listening on the one reader (and its
+// executive) keeps the first message for the exception and touches no
+// global VTK setting.
+class ReaderErrors {
+ public:
+  explicit ReaderErrors(vtkAlgorithm& reader) {
+    callback_->SetClientData(&first_);
+    callback_->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+      auto& first = *static_cast<std::string*>(client);
+      if (first.empty() && call) first = static_cast<const char*>(call);
+    });
+    reader.AddObserver(vtkCommand::ErrorEvent, callback_);
+    // The pipeline's executive reports the reader's failure once more, on
+    // itself ("returned failure for request"), with a dump of the request.
+    reader.GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback_);
+  }
+  // For objects the reader makes inside itself (the XML parser).
+  vtkCommand* command() const { return callback_.Get(); }
+  // Throws if the reader reported an error or set an error code.
+  void check(vtkAlgorithm& reader, const std::filesystem::path& file) const {
+    const std::string text = plain(first_);
+    if (!text.empty()) throw MeshImportError(fmt::format("{}: cannot be read: {}", shown(file), text));
+    if (reader.GetErrorCode() != 0)
+      throw MeshImportError(fmt::format("{}: cannot be read (VTK error code {})", shown(file), reader.GetErrorCode()));
+  }
+
+ private:
+  std::string first_;
+  vtkNew<vtkCallbackCommand> callback_;
+};
+
+void require_readable(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw MeshImportError(fmt::format("{}: no such file", shown(file)));
+  if (!std::filesystem::is_regular_file(status)) throw MeshImportError(fmt::format("{}: is not a file", shown(file)));
+  if (std::filesystem::file_size(file, ec) == 0 || ec)
+    throw MeshImportError(fmt::format("{}: the file is empty", shown(file)));
+}
+
+// Points of a data set as Vec3, each checked finite.
+std::vector<Vec3> finite_points(vtkDataSet& data, const std::filesystem::path& file) {
+  const vtkIdType count = data.GetNumberOfPoints();
+  if (count > static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max() - 1))
+    throw MeshImportError(fmt::format("{}: {} points, more than a mesh may hold", shown(file), count));
+  std::vector<Vec3> points(static_cast<std::size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i) {
+    double x[3];
+    data.GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      throw MeshImportError(fmt::format("{}: point {} is not finite ({}, {}, {})", shown(file), i, x[0], x[1], x[2]));
+    points[static_cast<std::size_t>(i)] = Vec3(x[0], x[1], x[2]);
+  }
+  return points;
+}
+
+// Area of a planar-ish quad from its diagonals (exact for planar quads; the
+// projected area for warped ones), as the rigid-wall mass uses it.
+double quad_area(const std::vector<Vec3>& x, const std::array<std::uint32_t, 4>& q) {
+  return 0.5 * (x[q[2]] - x[q[0]]).cross(x[q[3]] - x[q[1]]).norm();
+}
+
+double triangle_area(const std::vector<Vec3>& x, const std::array<std::uint32_t, 3>& t) {
+  return 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+}
+
+template <std::size_t N>
+bool is_flat(const std::vector<Vec3>& x, const std::array<std::uint32_t, N>& corners, double area) {
+  double longest = 0.0;
+  for (std::size_t k = 0; k < N; ++k) longest = std::max(longest, (x[corners[(k + 1) % N]] - x[corners[k]]).norm());
+  return !(area > kFlatAreaRatio * longest * longest);  // also true for area 0 with longest 0
+}
+
+std::string cell_type_name(int type) {
+  const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
+  return name ? fmt::format("{} (VTK type {})", name, type) : fmt::format("VTK type {}", type);
+}
+
+bool carries_no_surface(int type) {
+  return type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_LINE || type == VTK_POLY_LINE;
+}
+
+// The data set a .vtu or .vtk file holds, kept alive by the returned pointer.
+vtkSmartPointer<vtkDataSet> read_vtk_data_set(const std::filesystem::path& file, bool xml) {
+  vtkSmartPointer<vtkDataObject> output;
+  if (xml) {
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    const ReaderErrors errors(*reader);
+    reader->SetParserErrorObserver(errors.command());
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    errors.check(*reader, file);
+    output = reader->GetOutputDataObject(0);
+  } else {
+    vtkNew<vtkGenericDataObjectReader> reader;
+    const ReaderErrors errors(*reader);
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    errors.check(*reader, file);
+    output = reader->GetOutput();
+  }
+  vtkSmartPointer<vtkDataSet> data = vtkDataSet::SafeDownCast(output);
+  if (!data)
+    throw MeshImportError(fmt::format("{}: holds no VTK data set (expected an unstructured grid or polydata{})",
+                                      shown(file), output ? fmt::format(", found {}", output->GetClassName()) : ""));
+  return data;
+}
+
+}  // namespace
+
+MeshFileFormat mesh_file_format(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".vtu" || ext == ".vtk") return MeshFileFormat::vtk_quads;
+  if (ext == ".stl") return MeshFileFormat::stl_triangles;
+  return MeshFileFormat::unknown;
+}
+
+ShellMesh read_quad_mesh(const std::filesystem::path& file) {
+  require_readable(file);
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".vtu" && ext != ".vtk")
+    throw MeshImportError(fmt::format("{}: expected a .vtu or .vtk file for a quad mesh", shown(file)));
+  const vtkSmartPointer<vtkDataSet> data = read_vtk_data_set(file, ext == ".vtu");
+
+  ShellMesh mesh;
+  mesh.points = finite_points(*data, file);
+  const vtkIdType cells = data->GetNumberOfCells();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells; ++c) {
+    const int type = data->GetCellType(c);
+    if (carries_no_surface(type)) continue;
+    if (type != VTK_QUAD)
+      throw MeshImportError(fmt::format("{}: cell {} is a {}; a shell mesh takes quads (VTK_QUAD, type {}) only",
+                                        shown(file), c, cell_type_name(type), static_cast<int>(VTK_QUAD)));
+    data->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() != 4)
+      throw MeshImportError(fmt::format("{}: cell {} is a quad with {} points", shown(file), c, ids->GetNumberOfIds()));
+    std::array<std::uint32_t, 4> q{};
+    for (int k = 0; k < 4; ++k) {
+      const vtkIdType p = ids->GetId(k);
+      // The legacy reader does not check that cells name existing points.
+      if (p < 0 || p >= static_cast<vtkIdType>(mesh.points.size()))
+        throw MeshImportError(fmt::format("{}: cell {} names point {}, but the file has {} points", shown(file), c, p,
+                                          mesh.points.size()));
+      q[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(p);
+    }
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        if (q[static_cast<std::size_t>(a)] == q[static_cast<std::size_t>(b)])
+          throw MeshImportError(fmt::format("{}: cell {} (a quad) uses point {} twice", shown(file), c,
+                                            q[static_cast<std::size_t>(a)]));
+    if (is_flat(mesh.points, q, quad_area(mesh.points, q)))
+      throw MeshImportError(fmt::format("{}: cell {} (a quad) is degenerate: it has no area", shown(file), c));
+    mesh.quads.push_back(q);
+  }
+  if (mesh.quads.empty())
+    throw MeshImportError(fmt::format("{}: the mesh has no quads ({} points, {} cells)", shown(file),
+                                      mesh.points.size(), cells));
+  std::vector<bool> used(mesh.points.size(), false);
+  for (const auto& q : mesh.quads)
+    for (const std::uint32_t p : q) used[p] = true;
+  const auto unused = std::find(used.begin(), used.end(), false);
+  if (unused != used.end())
+    throw MeshImportError(fmt::format("{}: point {} belongs to no quad (it would be a node without mass); "
+                                      "remove unused points",
+                                      shown(file), unused - used.begin()));
+  return mesh;
+}
+
+TriangleMesh read_triangle_mesh(const std::filesystem::path& file) {
+  require_readable(file);
+  vtkNew<vtkSTLReader> reader;
+  const ReaderErrors errors(*reader);
+  reader->SetFileName(file.c_str());
+  // STL repeats each corner for every triangle; one point per corner
+  // position makes neighbours share nodes, so that contact finds edges and
+  // vertices once (on by default; said here because facet contact needs it).
+  reader->MergingOn();
+  reader->ScalarTagsOff();
+  reader->Update();
+  errors.check(*reader, file);
+  vtkPolyData* data = reader->GetOutput();
+  if (!data || data->GetNumberOfCells() == 0)
+    throw MeshImportError(fmt::format("{}: the file holds no triangles", shown(file)));
+
+  TriangleMesh mesh;
+  mesh.points = finite_points(*data, file);
+  const vtkIdType cells = data->GetNumberOfCells();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells; ++c) {
+    data->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+      throw MeshImportError(fmt::format("{}: facet {} has {} corners", shown(file), c, ids->GetNumberOfIds()));
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(ids->GetId(k));
+    if (is_flat(mesh.points, t, triangle_area(mesh.points, t)))
+      throw MeshImportError(fmt::format("{}: triangle {} is degenerate: it has no area", shown(file), c));
+    mesh.triangles.push_back(t);
+  }
+  // Triangles the reader dropped may leave points that no triangle uses;
+  // they would be nodes without mass, so they go (STL has no point ids to keep).
+  std::vector<std::uint32_t> renumbered(mesh.points.size(), kUnused);
+  std::vector<Vec3> kept;
+  for (auto& t : mesh.triangles)
+    for (std::uint32_t& p : t) {
+      if (renumbered[p] == kUnused) {
+        renumbered[p] = static_cast<std::uint32_t>(kept.size());
+        kept.push_back(mesh.points[p]);
+      }
+      p = renumbered[p];
+    }
+  mesh.points = std::move(kept);
+  return mesh;
+}
+
+}  // namespace gfem
