@@ -27,6 +27,8 @@
 #include <string>
 #include <system_error>
 
+#include "solver/shell_quad.hpp"
+
 namespace gfem {
 
 namespace {
@@ -210,6 +212,13 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
                                             q[static_cast<std::size_t>(a)]));
     if (is_flat(mesh.points, q, quad_area(mesh.points, q)))
       throw MeshImportError(fmt::format("{}: cell {} (a quad) is degenerate: it has no area", shown(file), c));
+    // The shell element and the quad facet both take convex quads with
+    // corners in order around the edge; a bow-tie or an arrowhead is a
+    // mesh error, caught here where the file's cell can still be named.
+    if (shell_geometry({mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]], mesh.points[q[3]]}).inverted)
+      throw MeshImportError(fmt::format("{}: cell {} (a quad) is not convex: a corner of 180 degrees or more, or "
+                                        "corners out of order around its edge",
+                                        shown(file), c));
     mesh.quads.push_back(q);
   }
   if (mesh.quads.empty())

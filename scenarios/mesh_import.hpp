@@ -40,8 +40,8 @@ MeshFileFormat mesh_file_format(const std::filesystem::path& file);
 // and VTK_POLY_LINE cells are skipped (meshers write boundary curves and
 // corner points along with the surface); any other cell type is refused, and
 // so are a mesh without quads, a point that is not finite or that no quad
-// uses (it would be a node without mass), a quad that repeats a point or has
-// (next to) no area. Node sets: none.
+// uses (it would be a node without mass), a quad that repeats a point, has
+// (next to) no area or is not convex. Node sets: none.
 ShellMesh read_quad_mesh(const std::filesystem::path& file);
 
 // A triangulated surface from an STL file, ASCII or binary. Coincident

@@ -262,7 +262,7 @@ TEST_CASE("lines and vertices in a quad file are skipped", "[import]") {
   CHECK(mesh.quads.size() == 4);
 }
 
-TEST_CASE("a quad file with a triangle, an unused point or a flat quad is refused, the cell named", "[import]") {
+TEST_CASE("a quad file with a triangle, an unused point, a flat or non-convex quad or a NaN is refused, naming it", "[import]") {
   const TempFolder folder("vtu_bad");
   std::vector<Cell> with_triangle = square_quads();
   with_triangle[2] = {5, {3, 4, 7}};
@@ -276,6 +276,9 @@ TEST_CASE("a quad file with a triangle, an unused point or a flat quad is refuse
   flat[1] = flat[3] = flat[4] = flat[0];  // quad 0's four corners at one place
   CHECK_THROWS_WITH(gfem::read_quad_mesh(folder.write("flat.vtu", vtu(flat, square_quads()))),
                     Contains("cell 0 (a quad) is degenerate"));
+  const std::vector<gfem::Vec3> arrowhead{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.3, 0.3, 0.0}, {0.0, 1.0, 0.0}};
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(folder.write("arrow.vtu", vtu(arrowhead, {{9, {0, 1, 2, 3}}}))),
+                    Contains("cell 0 (a quad) is not convex"));
   std::vector<gfem::Vec3> nan = square_points();
   nan[5].z() = std::nan("");
   CHECK_THROWS_WITH(gfem::read_quad_mesh(folder.write("nan.vtu", vtu(nan, square_quads()))),
