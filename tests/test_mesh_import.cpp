@@ -473,3 +473,11 @@ TEST_CASE("element_size and node sets do not apply to an imported mesh", "[impor
   const std::string named = sphere_and(file_wall(file, "\n[[shell_mesh.support]]\nnode_set = \"rim\"\nfix = \"clamped\"\n"));
   require_refused(named, spot_of(named, "node_set = \"rim\"", "\"rim\""), {"no node set 'rim'", "min and max"});
 }
+
+TEST_CASE("an STL triangle with its corners on one line is refused, named", "[import]") {
+  const TempFolder folder("stl_flat");
+  std::vector<Triangle> triangles = square_triangles(0.0, 0.0, 1.0, 0.0);
+  triangles.push_back({gfem::Vec3(0.0, 0.0, 1.0), gfem::Vec3(1.0, 0.0, 1.0), gfem::Vec3(2.0, 0.0, 1.0)});
+  CHECK_THROWS_WITH(gfem::read_triangle_mesh(folder.write("flat.stl", ascii_stl(triangles))),
+                    Contains("flat.stl: triangle 2 is degenerate"));
+}
