@@ -65,14 +65,19 @@ class ReaderErrors {
   explicit ReaderErrors(vtkAlgorithm& reader) {
     callback_->SetClientData(&first_);
     callback_->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-      auto& first = *static_cast<std::string*>(client);
-      if (first.empty() && call) first = static_cast<const char*>(call);
+      auto* first = static_cast<std::string*>(client);
+      if (first && first->empty() && call) *first = static_cast<const char*>(call);
     });
     reader.AddObserver(vtkCommand::ErrorEvent, callback_);
     // The pipeline's executive reports the reader's failure once more, on
     // itself ("returned failure for request"), with a dump of the request.
     reader.GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback_);
   }
+  // The reader holds the callback by reference count and may outlive this.
+  ~ReaderErrors() { callback_->SetClientData(nullptr); }
+  ReaderErrors(const ReaderErrors&) = delete;
+  ReaderErrors& operator=(const ReaderErrors&) = delete;
+
   // For objects the reader makes inside itself (the XML parser).
   vtkCommand* command() const { return callback_.Get(); }
   // Throws if the reader reported an error or set an error code.
@@ -91,7 +96,8 @@ class ReaderErrors {
 void require_readable(const std::filesystem::path& file) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status)) throw MeshImportError(fmt::format("{}: no such file", shown(file)));
+  if (!std::filesystem::exists(status)) throw MeshImportError(fmt::format("{}: no such file", shown(file)));
+  if (ec) throw MeshImportError(fmt::format("{}: cannot be opened: {}", shown(file), ec.message()));
   if (!std::filesystem::is_regular_file(status)) throw MeshImportError(fmt::format("{}: is not a file", shown(file)));
   if (std::filesystem::file_size(file, ec) == 0 || ec)
     throw MeshImportError(fmt::format("{}: the file is empty", shown(file)));
