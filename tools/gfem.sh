@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set-up, build and the two entry points of README.md:
-#   tools/gfem.sh demo   install what is missing, build Release, run the demo scenario
+#   tools/gfem.sh demo   install what is missing, build Release, run the paper's hopper filling
 #   tools/gfem.sh test   install what is missing, build Release, run the whole test suite
 # Runs on a fresh Debian 12 machine as root (or with sudo available).
 set -euo pipefail
@@ -33,7 +33,7 @@ case "${1:-}" in
   demo)
     install_missing
     build
-    "$build_dir/app/gfem" run "$here/scenarios/demo_pour.toml" --out "$here/out/demo_pour"
+    "$build_dir/app/gfem" run "$here/scenarios/hopper.toml" --out "$here/out/hopper"
     ;;
   test)
     install_missing
