@@ -66,17 +66,31 @@ class Reader {
 
 constexpr std::size_t kPairBytes = 8 + 4 + 4 + 6 * 8;
 
+// One pair with history: key, ids, tangential force and normal.
+void put_pair(Writer& w, const PairList& pairs, std::size_t p) {
+  w.put(pairs.key[p]);
+  w.put(pairs.first[p]);
+  w.put(pairs.second[p]);
+  w.put(pairs.history[p].force);
+  w.put(pairs.history[p].normal);
+}
+
+// Reads what put_pair wrote; true if its key is its ids' and sorted after p - 1.
+bool get_pair(Reader& r, PairList& pairs, std::size_t p) {
+  pairs.key[p] = r.get<std::uint64_t>();
+  pairs.first[p] = r.get<std::uint32_t>();
+  pairs.second[p] = r.get<std::uint32_t>();
+  pairs.history[p].force = r.vec();
+  pairs.history[p].normal = r.vec();
+  return (p == 0 || pairs.key[p - 1] < pairs.key[p]) && pairs.key[p] == pair_key(pairs.first[p], pairs.second[p]);
+}
+
 void put_pairs(Writer& w, const PairList& pairs) {
   std::uint64_t touching = 0;  // only pairs with history matter for a restart
   for (std::size_t p = 0; p < pairs.size(); ++p) touching += !pairs.history[p].normal.isZero();
   w.put(touching);
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (pairs.history[p].normal.isZero()) continue;
-    w.put(pairs.key[p]);
-    w.put(pairs.first[p]);
-    w.put(pairs.second[p]);
-    w.put(pairs.history[p].force);
-    w.put(pairs.history[p].normal);
+    if (!pairs.history[p].normal.isZero()) put_pair(w, pairs, p);
   }
 }
 
@@ -84,14 +98,8 @@ PairList get_pairs(Reader& r, std::size_t first_limit, std::size_t second_limit,
   PairList pairs;
   pairs.resize(r.count(kPairBytes));
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    pairs.key[p] = r.get<std::uint64_t>();
-    pairs.first[p] = r.get<std::uint32_t>();
-    pairs.second[p] = r.get<std::uint32_t>();
-    pairs.history[p].force = r.vec();
-    pairs.history[p].normal = r.vec();
-    const bool sorted = p == 0 || pairs.key[p - 1] < pairs.key[p];
-    if (pairs.first[p] >= first_limit || pairs.second[p] >= second_limit || !sorted ||
-        pairs.key[p] != pair_key(pairs.first[p], pairs.second[p]))
+    const bool consistent = get_pair(r, pairs, p);
+    if (pairs.first[p] >= first_limit || pairs.second[p] >= second_limit || !consistent)
       throw CheckpointError(fmt::format("{}: inconsistent contact history in the checkpoint", file));
   }
   return pairs;
@@ -115,11 +123,7 @@ void put_facet_contacts(Writer& w, const FacetContactList& list) {
   w.put(touching);
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     if (pairs.history[p].normal.isZero()) continue;
-    w.put(pairs.key[p]);
-    w.put(pairs.first[p]);
-    w.put(pairs.second[p]);
-    w.put(pairs.history[p].force);
-    w.put(pairs.history[p].normal);
+    put_pair(w, pairs, p);
     w.put(static_cast<std::uint8_t>(list.feature[p].kind));
     for (const std::uint32_t node : list.feature[p].nodes) w.put(node);
     w.put(list.point[p]);
@@ -131,11 +135,7 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
   list.resize(r.count(kFacetContactBytes));
   PairList& pairs = list.pairs;
   for (std::size_t p = 0; p < list.size(); ++p) {
-    pairs.key[p] = r.get<std::uint64_t>();
-    pairs.first[p] = r.get<std::uint32_t>();
-    pairs.second[p] = r.get<std::uint32_t>();
-    pairs.history[p].force = r.vec();
-    pairs.history[p].normal = r.vec();
+    const bool consistent = get_pair(r, pairs, p);
     const auto kind = r.get<std::uint8_t>();
     list.feature[p].kind = static_cast<FacetFeature>(kind);
     bool nodes_known = kind <= static_cast<std::uint8_t>(FacetFeature::vertex);
@@ -144,9 +144,7 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
       nodes_known = nodes_known && (node == kNoNode || node < model.nodes.size());
     }
     list.point[p] = r.vec();
-    const bool sorted = p == 0 || pairs.key[p - 1] < pairs.key[p];
-    if (pairs.first[p] >= model.spheres.size() || pairs.second[p] >= model.facets.size() || !sorted || !nodes_known ||
-        pairs.key[p] != pair_key(pairs.first[p], pairs.second[p]))
+    if (pairs.first[p] >= model.spheres.size() || pairs.second[p] >= model.facets.size() || !consistent || !nodes_known)
       throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
   }
   return list;

@@ -10,6 +10,34 @@
 
 namespace gfem::test {
 
+// The materials of the paper's hopper, ore (Wang et al. 2006) and steel, and
+// Hertz contact with e 0.5 and mu 0.5 between them: the walls tests' common part.
+inline const std::string kOreAndSteelToml = R"(
+[[material]]
+name = "ore"
+young = 6.25e10
+poisson = 0.2
+density = 2367.0
+
+[[material]]
+name = "steel"
+young = 2.1e11
+poisson = 0.29
+density = 7860.0
+
+[[interaction]]
+materials = ["ore", "ore"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+
+[[interaction]]
+materials = ["ore", "steel"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+)";
+
 // TOML for a floor at z = lower.z and four side walls on the box [lower, upper].
 inline std::string open_box_toml(const std::string& material, const Vec3& lower, const Vec3& upper) {
   auto plane = [&](const Vec3& point, const Vec3& normal) {

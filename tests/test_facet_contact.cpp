@@ -41,31 +41,7 @@ normal = [0.0, 0.0, 1.0]
 dt = 2e-6
 end_time = 0.06
 gravity = [0.0, 0.0, -9.81]
-
-[[material]]
-name = "ore"
-young = 6.25e10
-poisson = 0.2
-density = 2367.0
-
-[[material]]
-name = "steel"
-young = 2.1e11
-poisson = 0.29
-density = 7860.0
-
-[[interaction]]
-materials = ["ore", "ore"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-
-[[interaction]]
-materials = ["ore", "steel"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-
+)" + gfem::test::kOreAndSteelToml + R"(
 [[sphere]]
 material = "ore"
 radius = 0.01

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "input_support.hpp"
+#include "support.hpp"
 #include "solver/shell_quad.hpp"
 
 namespace {
@@ -12,31 +13,7 @@ using namespace gfem::test::input;
 const std::string kWalls = R"([run]
 dt = 1e-6
 end_time = 1e-4
-
-[[material]]
-name = "ore"
-young = 6.25e10
-poisson = 0.2
-density = 2367.0
-
-[[material]]
-name = "steel"
-young = 2.1e11
-poisson = 0.29
-density = 7860.0
-
-[[interaction]]
-materials = ["ore", "ore"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-
-[[interaction]]
-materials = ["ore", "steel"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-
+)" + gfem::test::kOreAndSteelToml + R"(
 [[sphere]]
 material = "ore"
 radius = 0.01
