@@ -1,5 +1,6 @@
 # The per-step flow graph, thread control, stage timers and the run loop.
 add_library(gfem_tasks
+  atomic_file.cpp
   checkpoint.cpp
   particle_output.cpp
   run_driver.cpp

@@ -1,8 +1,8 @@
 #include "tasks/checkpoint.hpp"
 
-#include <fcntl.h>
+#include "tasks/atomic_file.hpp"
+
 #include <fmt/format.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <cstring>
@@ -23,8 +23,9 @@ class Writer {
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const char*>(&value);
-    bytes.insert(bytes.end(), p, p + sizeof(T));
+    const std::size_t at = bytes.size();
+    bytes.resize(at + sizeof(T));
+    std::memcpy(bytes.data() + at, &value, sizeof(T));
   }
   void put(const Vec3& v) {
     for (int k = 0; k < 3; ++k) put(v[k]);
@@ -105,15 +106,6 @@ PairList get_pairs(Reader& r, std::size_t first_limit, std::size_t second_limit,
   return pairs;
 }
 
-void write_all(int fd, const char* data, std::size_t size, const std::string& file) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
-    if (n < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", file, std::strerror(errno)));
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-}
-
 constexpr std::size_t kFacetContactBytes = kPairBytes + 1 + 4 * 4 + 3 * 8;
 
 void put_facet_contacts(Writer& w, const FacetContactList& list) {
@@ -186,27 +178,10 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   header.put(static_cast<std::uint64_t>(payload.bytes.size()));
   header.put(static_cast<std::uint32_t>(crc32_of({payload.bytes.data(), payload.bytes.size()})));
 
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
-  try {
-    write_all(fd, header.bytes.data(), header.bytes.size(), temporary.string());
-    write_all(fd, payload.bytes.data(), payload.bytes.size(), temporary.string());
-    if (::fsync(fd) != 0)
-      throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
-  } catch (...) {
-    ::close(fd);
-    std::filesystem::remove(temporary);
-    throw;
-  }
-  ::close(fd);
-  std::filesystem::rename(temporary, path);
-  // Make the rename itself durable.
-  const int dir = ::open(path.parent_path().empty() ? "." : path.parent_path().c_str(), O_RDONLY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  write_file_atomically(path, [&](std::FILE* f) {
+    std::fwrite(header.bytes.data(), 1, header.bytes.size(), f);
+    std::fwrite(payload.bytes.data(), 1, payload.bytes.size(), f);
+  });
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scenario_crc, const Model& model) {

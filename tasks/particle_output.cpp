@@ -1,10 +1,10 @@
 #include "tasks/particle_output.hpp"
 
+#include "tasks/atomic_file.hpp"
+
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -23,10 +23,6 @@ std::vector<ParticleStress> particle_stresses(const Simulation& sim, const Synch
 }
 
 namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
 
 void write_rows(std::FILE* f, const Simulation& sim, const SynchronisedState& state,
                 const std::vector<ParticleStress>& stress) {
@@ -51,23 +47,7 @@ void write_rows(std::FILE* f, const Simulation& sim, const SynchronisedState& st
 
 void write_particles_csv(const std::filesystem::path& dir, const Simulation& sim, const SynchronisedState& state) {
   const std::vector<ParticleStress> stress = particle_stresses(sim, state);
-  const std::filesystem::path final_path = dir / "particles.csv";
-  const std::filesystem::path tmp_path = dir / "particles.csv.tmp";
-  {
-    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp_path.c_str(), "w"));
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp_path.string()));
-    write_rows(f.get(), sim, state, stress);
-    // On the disk before the rename, or a crash could leave the new name on
-    // an empty file.
-    const bool ok = std::fflush(f.get()) == 0 && !std::ferror(f.get()) && ::fsync(::fileno(f.get())) == 0 &&
-                    std::fclose(f.release()) == 0;
-    if (!ok) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp_path, ignored);
-      throw std::runtime_error(fmt::format("cannot write {} (is the disk full?)", tmp_path.string()));
-    }
-  }
-  std::filesystem::rename(tmp_path, final_path);  // atomic within one directory (POSIX rename)
+  write_file_atomically(dir / "particles.csv", [&](std::FILE* f) { write_rows(f, sim, state, stress); });
 }
 
 }  // namespace gfem
