@@ -143,7 +143,12 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   est.critical_contact_step = std::isfinite(critical_step) ? critical_step : 0.0;
   if (model.shells.size() > 0) {
     est.shell_step = shell_stable_time_step(model.shells, model.materials, model.nodes);
-    check(est.shell_step, fmt::format("the stable step {:.4g} s of the smallest shell element", est.shell_step));
+    // L_s / c is the textbook estimate; the one-point element's highest mode
+    // reaches omega dt = 2.28 at dt = L_s / c on a lone square element
+    // (docs/shells.md), so the step allowed is 0.85 of it.
+    check(0.85 * est.shell_step,
+          fmt::format("the shells' stable step {:.4g} s (0.85 L_s/c of the smallest shell element)",
+                      0.85 * est.shell_step));
   }
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
