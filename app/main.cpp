@@ -38,7 +38,7 @@ int check(const std::string& file) {
   fmt::print("scenario: {}\n", file);
   fmt::print("spheres: {}\nnodes: {}\nplanes: {}\nmaterials: {}\n", s.model.spheres.size(), s.model.nodes.size(),
              s.model.planes.size(), s.model.materials.size());
-  fmt::print("total_mass_kg: {:.6g}\n", mass);
+  fmt::print("sphere_mass_kg: {:.6g}\n", mass);
   fmt::print("dt_s: {}\nsteps: {}\n", s.run.dt, gfem::steps_to_reach(s.run.end_time, s.run.dt));
   fmt::print("rayleigh_step_s: {:.6g} (sphere {}; dt is {:.3g} of it)\n", ts.rayleigh_step, ts.rayleigh_sphere,
              s.run.dt / ts.rayleigh_step);
@@ -47,9 +47,15 @@ int check(const std::string& file) {
                ts.smallest_contact_time / s.run.dt);
   else
     fmt::print("contact_time_s: none estimated (no hooke law, and the spheres start at rest)\n");
+  if (s.model.facets.size() > 0) {
+    double wall_mass = 0.0;
+    for (const auto& w : s.walls)
+      for (std::uint32_t v = w.first_node; v < w.first_node + w.node_count; ++v) wall_mass += s.model.nodes.mass[v];
+    fmt::print("walls: {} ({} facets, {:.6g} kg)\n", s.walls.size(), s.model.facets.size(), wall_mass);
+  }
   if (ts.shell_step > 0.0)
-    fmt::print("shell_elements: {}\nfacets: {}\nshell_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.shells.size(),
-               s.model.facets.size(), ts.shell_step, s.run.dt / ts.shell_step);
+    fmt::print("shell_elements: {}\nshell_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.shells.size(), ts.shell_step,
+               s.run.dt / ts.shell_step);
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);
