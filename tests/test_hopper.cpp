@@ -49,7 +49,9 @@ TEST_CASE("a short hopper run loses nothing, stays finite and falls freely", "[h
   INFO(r.failure);
   REQUIRE_FALSE(r.failed);
   CHECK(r.census.lost == 0);
-  CHECK(r.census.in_region[0] + r.census.in_region[1] + r.census.elsewhere == 8768);
+  std::uint32_t counted = r.census.elsewhere;
+  for (const std::uint32_t n : r.census.in_region) counted += n;
+  CHECK(counted == 8768);
   const auto& nodes = sim.model().nodes;
   double mean_drop = 0.0;
   for (std::size_t v = 0; v < nodes.size(); ++v) {
