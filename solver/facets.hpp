@@ -13,8 +13,8 @@ namespace gfem {
 struct Facets {
   std::vector<std::array<std::uint32_t, 4>> nodes;  // corners; a triangle's nodes[3] is kNoNode
   // m: the contact surface lies this far off the facet on either side (half
-  // a shell's thickness; 0 for a rigid triangle), so spheres touch the shell's
-  // faces, not its mid-surface.
+  // the wall's thickness, for shells and rigid walls alike: a mesh is the
+  // wall's mid-surface), so spheres touch the wall's faces.
   std::vector<double> half_thickness;
   std::vector<std::uint16_t> material;
 
