@@ -5,6 +5,7 @@ add_library(gfem_tasks
   particle_output.cpp
   run_driver.cpp
   run_output.cpp
+  shell_output.cpp
   simulation.cpp
   step_graph.cpp
 )

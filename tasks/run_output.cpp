@@ -1,5 +1,7 @@
 #include "tasks/run_output.hpp"
 
+#include "tasks/shell_output.hpp"
+
 #include <fmt/format.h>
 #include <fmt/os.h>
 
@@ -26,10 +28,12 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
       dir_(dir) {
   std::filesystem::create_directories(dir);
   const bool resuming = resume_bytes.size() == probed_.size() + 1;
-  if (!resuming) {  // a fresh run that fails must not leave an older run's particles.csv
+  if (!resuming) {  // a fresh run that fails must not leave an older run's tables
     std::error_code ignored;
     std::filesystem::remove(dir / "particles.csv", ignored);
     std::filesystem::remove(dir / "particles.csv.tmp", ignored);
+    std::filesystem::remove(dir / "shells.csv", ignored);
+    std::filesystem::remove(dir / "shells.csv.tmp", ignored);
   }
   auto open = [&](const std::filesystem::path& path, std::size_t index, const char* header) {
     std::error_code ec;
@@ -95,6 +99,7 @@ void RunOutput::flush() {
 void RunOutput::write_particles(const Simulation& sim) {
   sim.synchronised(state_);
   write_particles_csv(dir_, sim, state_);
+  write_shells_csv(dir_, sim);
 }
 
 std::vector<std::uint64_t> RunOutput::bytes_written() const {

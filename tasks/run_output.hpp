@@ -33,7 +33,8 @@ class RunOutput {
   void flush();
   // Bytes in each file (series.csv, then the probes), after a flush.
   std::vector<std::uint64_t> bytes_written() const;
-  // Writes particles.csv (tasks/particle_output.hpp) for the step just taken.
+  // Writes particles.csv (tasks/particle_output.hpp) and, with shells,
+  // shells.csv (tasks/shell_output.hpp) for the step just taken.
   void write_particles(const Simulation& sim);
 
  private:

@@ -6,7 +6,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "support.hpp"
 
@@ -75,4 +79,29 @@ TEST_CASE("a plate under pressure relaxes to Timoshenko's deflection in the runn
   CHECK(w == Approx(expected).epsilon(0.03));
   // At rest: the velocity is gone to a part in a thousand of w per period.
   CHECK(sim.model().nodes.velocity[centre].norm() < 1e-3 * expected * omega);
+}
+
+TEST_CASE("a run with shells ends with shells.csv, one row per element", "[shell]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / fmt::format("gfem_shells_{}", ::getpid());
+  std::filesystem::remove_all(dir);
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(loaded_plate("clamped", 1000.0, 600.0)));
+  gfem::RunPlan plan;
+  plan.end_time = 0.01;
+  plan.output_dir = dir;
+  REQUIRE_FALSE(gfem::run_to_end(sim, plan).failed);
+  std::ifstream in(dir / "shells.csv");
+  std::string header, line;
+  std::getline(in, header);
+  CHECK(header.rfind("element,cx,cy,cz,nxx", 0) == 0);
+  std::size_t rows = 0;
+  double largest_von_mises = 0.0;
+  while (std::getline(in, line)) {
+    ++rows;
+    const double top = std::stod(line.substr(line.rfind(',') + 1));
+    largest_von_mises = std::max(largest_von_mises, top);
+  }
+  CHECK(rows == 256);
+  CHECK(largest_von_mises > 0.0);  // the pressure bends the plate
+  CHECK_FALSE(std::filesystem::exists(dir / "shells.csv.tmp"));
+  std::filesystem::remove_all(dir);
 }
