@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the tests: build a scenario from TOML text, run it, and
 // read the probe of one sphere.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,21 @@ inline Track track_sphere(Simulation& sim, std::uint32_t id, double end_time) {
     track.f.push_back(sim.model().nodes.contact_force[node]);
   }
   return track;
+}
+
+// The largest differences between two tracks of the same steps: contact
+// force (N), position (m) and spin (rad/s).
+struct TrackDifference {
+  double force = 0.0, position = 0.0, spin = 0.0;
+};
+inline TrackDifference largest_difference(const Track& a, const Track& b) {
+  TrackDifference d;
+  for (std::size_t n = 0; n < a.t.size() && n < b.t.size(); ++n) {
+    d.force = std::max(d.force, (a.f[n] - b.f[n]).norm());
+    d.position = std::max(d.position, (a.x[n] - b.x[n]).norm());
+    d.spin = std::max(d.spin, (a.w[n] - b.w[n]).norm());
+  }
+  return d;
 }
 
 }  // namespace gfem::test

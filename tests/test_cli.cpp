@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario_texts.hpp"
+
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
@@ -234,38 +236,6 @@ point = [0.0, 0.06, 0.0]
 normal = [0.0, -1.0, 0.0]
 )";
 
-// Two hooke spheres with a stiffness far too small for their speed: they
-// pass through each other and the overlap soon exceeds half a radius.
-const std::string kThrough = R"([run]
-dt = 2e-6
-end_time = 2e-3
-probe_every = 1e-5
-
-[[material]]
-name = "glass"
-young = 4.8e10
-poisson = 0.2
-density = 2800.0
-
-[[interaction]]
-materials = ["glass", "glass"]
-normal = "hooke"
-stiffness = 1.0
-restitution = 0.9
-
-[[sphere]]
-material = "glass"
-radius = 0.01
-position = [-0.0101, 0.0, 0.0]
-velocity = [5.0, 0.0, 0.0]
-probe = true
-
-[[sphere]]
-material = "glass"
-radius = 0.01
-position = [0.0101, 0.0, 0.0]
-velocity = [-5.0, 0.0, 0.0]
-)";
 
 // The value of `key=` in a `done steps=... state_hash=...` line.
 std::string field(const std::string& line, const std::string& key) {
@@ -442,7 +412,7 @@ TEST_CASE("gfem run gives the same state hash on 1 and 2 threads", "[cli]") {
 
 TEST_CASE("a run that goes numerically wrong exits 3, names the step and spheres, and keeps its output", "[cli]") {
   const TempDir dir("run_fails");
-  write_file(dir / "through.toml", kThrough);
+  write_file(dir / "through.toml", test_scenarios::kPassingSpheres);
   const Result r = gfem(dir, "run through.toml --out " + quoted(dir / "out"));
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
   CHECK(r.status == 3);

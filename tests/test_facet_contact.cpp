@@ -73,18 +73,13 @@ TEST_CASE("a sphere bouncing and rolling over a flat facet mesh moves as it does
   // paths, passes near vertices): the position varies continuously.
   const gfem::Vec3 travel = plane.x.back() - plane.x.front();
   CHECK(std::max(std::abs(travel.x()), std::abs(travel.y())) > 0.025);
-  double worst_force = 0.0, worst_position = 0.0, worst_spin = 0.0;
-  for (std::size_t n = 0; n < plane.t.size(); ++n) {
-    worst_force = std::max(worst_force, (mesh.f[n] - plane.f[n]).norm());
-    worst_position = std::max(worst_position, (mesh.x[n] - plane.x[n]).norm());
-    worst_spin = std::max(worst_spin, (mesh.w[n] - plane.w[n]).norm());
-  }
-  CAPTURE(largest_force, worst_force, worst_position, worst_spin);
+  const auto worst = gfem::test::largest_difference(mesh, plane);
+  CAPTURE(largest_force, worst.force, worst.position, worst.spin);
   // The closest point on a facet is computed differently from a plane's
   // signed distance, so the two agree to round-off, not to the bit.
-  CHECK(worst_force < 1e-7 * largest_force);
-  CHECK(worst_position < 1e-10);
-  CHECK(worst_spin < 1e-6);
+  CHECK(worst.force < 1e-7 * largest_force);
+  CHECK(worst.position < 1e-10);
+  CHECK(worst.spin < 1e-6);
 }
 
 TEST_CASE("the contact force on a sphere rolling across facet edges has no jump", "[facet]") {

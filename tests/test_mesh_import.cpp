@@ -367,19 +367,14 @@ normal = [0.0, 0.0, 1.0]
   const gfem::Vec3 start = plane.x.front(), end = plane.x.back();
   REQUIRE(start.y() > start.x());
   REQUIRE(end.y() < end.x());
-  double worst_force = 0.0, worst_position = 0.0, worst_spin = 0.0;
-  for (std::size_t n = 0; n < plane.t.size(); ++n) {
-    worst_force = std::max(worst_force, (stl.f[n] - plane.f[n]).norm());
-    worst_position = std::max(worst_position, (stl.x[n] - plane.x[n]).norm());
-    worst_spin = std::max(worst_spin, (stl.w[n] - plane.w[n]).norm());
-  }
-  CAPTURE(largest_force, worst_force, worst_position, worst_spin);
+  const auto worst = gfem::test::largest_difference(stl, plane);
+  CAPTURE(largest_force, worst.force, worst.position, worst.spin);
   // A facet's closest point is computed otherwise than a plane's distance:
   // agreement to round-off, as for generated facet floors
   // (test_facet_contact.cpp).
-  CHECK(worst_force < 1e-7 * largest_force);
-  CHECK(worst_position < 1e-10);
-  CHECK(worst_spin < 1e-6);
+  CHECK(worst.force < 1e-7 * largest_force);
+  CHECK(worst.position < 1e-10);
+  CHECK(worst.spin < 1e-6);
 }
 
 TEST_CASE("a .vtu shell wall is deformable, with supports chosen by box", "[import]") {

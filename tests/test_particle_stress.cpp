@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "solver/particle_stress.hpp"
+#include "scenario_texts.hpp"
 #include "support.hpp"
 #include "tasks/particle_output.hpp"
 #include "tasks/thread_limit.hpp"
@@ -505,34 +506,8 @@ TEST_CASE("a failed run writes no particles.csv and leaves no older one behind",
   // other: the overlap passes half a radius and the step fails.
   TempDir dir("failed");
   { std::ofstream(dir.path / "particles.csv") << "an older run's table\n"; }
-  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(R"([run]
-dt = 2e-6
-end_time = 2e-3
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(test_scenarios::kPassingSpheres));
 
-[[material]]
-name = "glass"
-young = 4.8e10
-poisson = 0.2
-density = 2800.0
-
-[[interaction]]
-materials = ["glass", "glass"]
-normal = "hooke"
-stiffness = 1.0
-restitution = 0.9
-
-[[sphere]]
-material = "glass"
-radius = 0.01
-position = [-0.0101, 0.0, 0.0]
-velocity = [5.0, 0.0, 0.0]
-
-[[sphere]]
-material = "glass"
-radius = 0.01
-position = [0.0101, 0.0, 0.0]
-velocity = [-5.0, 0.0, 0.0]
-)"));
   gfem::RunPlan plan;
   plan.end_time = 2e-3;
   plan.output_dir = dir.path;
