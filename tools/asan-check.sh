@@ -9,5 +9,9 @@ jobs=${GFEM_JOBS:-$(nproc)}
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFEM_SANITIZE=address,undefined
 cmake --build "$build" -j "$jobs"
+# The full-size hopper run (8768 spheres and 5668 shells for 5000 steps) is
+# left to the Release suite: under ASan it takes over 20 minutes on two cores,
+# and the same kernels run here in the smaller [facet], [shell] and [stress]
+# tests. Everything else runs.
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-  ctest --test-dir "$build" --output-on-failure -j "$jobs"
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "a short hopper run"
