@@ -119,10 +119,5 @@ SizeClasses classify_sizes(const SphereElements& spheres) {
   return c;
 }
 
-double max_sphere_radius(const Model& model) {
-  double r = 0.0;
-  for (const double ri : model.spheres.radius) r = std::max(r, ri);
-  return r;
-}
 
 }  // namespace gfem

@@ -55,9 +55,6 @@ void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std
 double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
                                 std::size_t begin, std::size_t end);
 
-// Largest sphere radius (m).
-double max_sphere_radius(const Model& model);
-
 // Whether sphere i and j (radii ri, rj) are within the skin of touching.
 inline bool within_range(const Vec3& xi, double ri, const Vec3& xj, double rj, double skin) {
   const double range = ri + rj + skin;
