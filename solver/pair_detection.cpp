@@ -119,5 +119,4 @@ SizeClasses classify_sizes(const SphereElements& spheres) {
   return c;
 }
 
-
 }  // namespace gfem
