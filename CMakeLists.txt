@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GFEM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GFEM_RENDER "Build PNG frames (OSMesa + VTK) and VTK XML output (render/)" ON)
 option(GFEM_FUZZ "Build the libFuzzer targets (clang; see bench/fuzz_parser.sh)" OFF)
 set(GFEM_SANITIZE "" CACHE STRING
     "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
@@ -46,10 +47,33 @@ find_package(ZLIB REQUIRED)
 # dependencies, Qt5 among them, which libvtk9-dev does not install, and
 # reports VTK as not found. With these five it configures without a warning.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOGeometry)
+if(GFEM_RENDER)
+  # Debian's VTK::mpi target links MPI::MPI_C, which must exist first.
+  find_package(MPI COMPONENTS C)
+  set(GFEM_RENDER_VTK_MODULES VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::CommonExecutionModel
+      VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation VTK::IOImage
+      VTK::IOXML VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+      VTK::InteractionStyle)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonSystem CommonExecutionModel
+               RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage IOXML ChartsCore
+               ViewsContext2D RenderingContext2D RenderingContextOpenGL2 InteractionStyle)
+  find_library(GFEM_OSMESA_LIBRARY OSMesa)
+  find_path(GFEM_OSMESA_INCLUDE GL/osmesa.h)
+  if(NOT GFEM_OSMESA_LIBRARY OR NOT GFEM_OSMESA_INCLUDE)
+    message(FATAL_ERROR "GFEM_RENDER needs OSMesa (Debian: libosmesa6-dev; tools/gfem.sh installs it), "
+                        "or configure with -DGFEM_RENDER=OFF")
+  endif()
+  add_library(OSMesa::OSMesa UNKNOWN IMPORTED)
+  set_target_properties(OSMesa::OSMesa PROPERTIES IMPORTED_LOCATION ${GFEM_OSMESA_LIBRARY}
+                        INTERFACE_INCLUDE_DIRECTORIES ${GFEM_OSMESA_INCLUDE})
+endif()
 
 add_subdirectory(solver)
 add_subdirectory(tasks)
 add_subdirectory(scenarios)
+if(GFEM_RENDER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(app)
 
 if(GFEM_FUZZ)
