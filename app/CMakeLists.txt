@@ -1,3 +1,7 @@
 # The gfem command line program.
-add_executable(gfem main.cpp progress.cpp)
+add_executable(gfem main.cpp frame_output.cpp movie.cpp progress.cpp render_command.cpp)
 target_link_libraries(gfem PRIVATE gfem::scenarios gfem::tasks CLI11::CLI11 fmt::fmt)
+if(GFEM_RENDER)
+  target_link_libraries(gfem PRIVATE gfem::render)
+  target_compile_definitions(gfem PRIVATE GFEM_WITH_RENDER)
+endif()

@@ -1,4 +1,4 @@
-// gfem: the command line program (`gfem run`, `gfem check`).
+// gfem: the command line program (`gfem run`, `gfem check`, `gfem render`).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -9,7 +9,10 @@
 #include <fstream>
 #include <optional>
 
+#include "app/frame_output.hpp"
+#include "app/movie.hpp"
 #include "app/progress.hpp"
+#include "app/render_command.hpp"
 #include "scenarios/scenario.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/run_driver.hpp"
@@ -88,6 +91,8 @@ struct RunOptions {
   std::string restart;
   bool force = false;
   double max_memory_mb = 0.0;  // 0: what /proc/meminfo says is available
+  bool movie = false;
+  int movie_fps = 25;
 };
 
 int run(const std::string& file, const RunOptions& o) {
@@ -130,6 +135,8 @@ int run(const std::string& file, const RunOptions& o) {
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
+  gfem::FrameOutput frames(s, plan, resume.has_value());
+  frames.attach(plan);
   const std::size_t particles = s.model.spheres.size();
   std::vector<gfem::WallSource> walls;
   for (const auto& w : s.walls)
@@ -142,6 +149,13 @@ int run(const std::string& file, const RunOptions& o) {
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
   const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
   progress.finish();
+  frames.finish();
+  if (o.movie && frames.active()) {
+    const std::filesystem::path frames_dir = *plan.output_dir / "frames";
+    const std::string problem = gfem::make_movie(frames_dir, *plan.output_dir / "movie.mp4", o.movie_fps);
+    if (problem.empty()) fmt::print("movie: {}\n", (*plan.output_dir / "movie.mp4").string());
+    else fmt::print(stderr, "{}: warning: {}\n", file, problem);
+  }
   std::string stages;
   for (std::size_t k = 0; k < gfem::kStageCount; ++k)
     stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
@@ -203,6 +217,35 @@ int main(int argc, char** argv) {
                       "memory in MB the run may plan for (default: what the machine has available)")
       ->check(CLI::PositiveNumber & finite);
 
+  run_cmd->add_flag("--movie", options.movie, "also encode the frames as DIR/movie.mp4 (needs ffmpeg on the PATH)");
+  run_cmd->add_option("--movie-fps", options.movie_fps, "frames per second of the movie (default 25)")
+      ->check(CLI::Range(1, 240));
+
+  gfem::RenderOptions render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "redraw a run's frames from its VTK files, with another camera or colouring");
+  render_cmd->add_option("dir", render.run_dir, "the run's output folder (holds particles.pvd)")->required();
+  render_cmd->add_option("--frames", render.frames_dir, "folder for the frames (default: DIR/redrawn)");
+  render_cmd->add_option("--width", render.width, "frame width in pixels (default 1920)")->check(CLI::Range(16, 8192));
+  render_cmd->add_option("--height", render.height, "frame height in pixels (default 1080)")->check(CLI::Range(16, 8192));
+  render_cmd->add_option("--colour-by", render.colour_by, "speed (default), layer or uniform")
+      ->check(CLI::IsMember({"speed", "layer", "uniform"}));
+  render_cmd->add_option("--wall-colour-by", render.wall_colour_by, "plain (default) or von_mises")
+      ->check(CLI::IsMember({"plain", "von_mises"}));
+  render_cmd->add_option("--wall-opacity", render.wall_opacity, "0 < opacity <= 1 (default 0.3)")
+      ->check(CLI::Range(1e-3, 1.0));
+  render_cmd->add_option("--camera-direction", render.camera_direction, "X Y Z: the direction the camera looks in")
+      ->expected(3);
+  render_cmd->add_option("--camera-up", render.camera_up, "X Y Z: up on the frame (default +z)")->expected(3);
+  render_cmd->add_option("--zoom", render.zoom, "> 1 comes closer than the fit of the whole scene (default 1)")
+      ->check(CLI::PositiveNumber & finite);
+  render_cmd->add_option("--speed-max", render.speed_max,
+                         "m/s, top of the speed colour scale (default: the largest speed in the series)")
+      ->check(CLI::PositiveNumber & finite);
+  render_cmd->add_flag("--movie", render.movie, "also encode the frames as movie.mp4 (needs ffmpeg on the PATH)");
+  render_cmd->add_option("--movie-fps", render.movie_fps, "frames per second of the movie (default 25)")
+      ->check(CLI::Range(1, 240));
+
   std::string check_file;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario and print its counts and estimates");
   check_cmd->add_option("file", check_file, "scenario file (TOML)")->required();
@@ -215,6 +258,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return run(file, options);
+    if (*render_cmd) return gfem::render_run(render);
     return check(check_file);
   } catch (const gfem::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());

@@ -2,6 +2,7 @@
 add_library(gfem_tasks
   atomic_file.cpp
   checkpoint.cpp
+  output_schedule.cpp
   particle_output.cpp
   run_driver.cpp
   run_output.cpp

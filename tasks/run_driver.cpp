@@ -2,6 +2,7 @@
 
 #include <tbb/tick_count.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -42,6 +43,9 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     write_checkpoint(*plan.checkpoint_path, sim, plan.scenario_crc, bytes);
     ++summary.checkpoints;
   };
+  // Steps before `first` were handed out by the run that wrote the checkpoint.
+  auto next_snapshot = std::lower_bound(plan.snapshot_steps.begin(), plan.snapshot_steps.end(), first);
+  SynchronisedState snapshot_state;
   const auto start = tbb::tick_count::now();
   // Report progress about every 1 % of the run.
   const std::uint64_t progress_every = std::max<std::uint64_t>(1, total / 100);
@@ -54,6 +58,13 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     }
     const std::uint64_t n = sim.steps() - 1;  // rows describe step n
     if (output && n % rows_every == 0) output->write_rows(sim);
+    if (next_snapshot != plan.snapshot_steps.end() && *next_snapshot == n) {
+      if (plan.on_snapshot) {
+        sim.synchronised(snapshot_state);
+        plan.on_snapshot(sim, snapshot_state, n);
+      }
+      ++next_snapshot;
+    }
     if (checkpoint_every && sim.steps() % checkpoint_every == 0) checkpoint();
     if (on_progress && (sim.steps() - first) % progress_every == 0)
       on_progress({sim.steps() - first, total, (tbb::tick_count::now() - start).seconds()});

@@ -26,6 +26,12 @@ struct RunPlan {
   std::optional<std::filesystem::path> checkpoint_path;
   std::uint64_t scenario_crc = 0;
   std::function<bool()> stop_requested;
+  // Snapshots for frames and VTK files (tasks/output_schedule.hpp): at each
+  // of these steps (sorted) on_snapshot gets the synchronised state of that
+  // step, between steps, on the calling thread. It must copy what it needs
+  // and return: the model moves on as soon as it does.
+  std::vector<std::uint64_t> snapshot_steps;
+  std::function<void(const Simulation&, const SynchronisedState&, std::uint64_t step)> on_snapshot;
   // Resuming: the output files' lengths at the checkpoint.
   std::vector<std::uint64_t> resume_output_bytes;
 };

@@ -13,89 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "program_support.hpp"
 #include "scenario_texts.hpp"
 
 namespace fs = std::filesystem;
+using namespace gfem_test;
 using Catch::Matchers::Contains;
 
 namespace {
-
-// A fresh folder under the system's temporary one, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& test_name)
-      : path_(fs::temp_directory_path() / fmt::format("gfem_cli_{}_{}", test_name, ::getpid())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  REQUIRE(out);
-  out << text;
-}
-
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::vector<double> fields_of(const std::string& csv_row) {
-  std::vector<double> out;
-  std::istringstream in(csv_row);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(std::stod(item));
-  return out;
-}
-
-// For the shell; the temporary paths hold no quote.
-std::string quoted(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
-
-struct Result {
-  int status = -1;  // exit status
-  std::string out, err;
-};
-
-// Runs `gfem <arguments>` in `dir`, capturing stdout and stderr.
-Result gfem(const TempDir& dir, const std::string& arguments) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = fmt::format("cd {} && {} {} > {} 2> {}", quoted(dir.path()), quoted(GFEM_EXECUTABLE),
-                                          arguments, quoted(out), quoted(err));
-  INFO("command: " << command);
-  const int raw = std::system(command.c_str());
-  REQUIRE(raw != -1);
-  REQUIRE(WIFEXITED(raw));
-  Result r;
-  r.status = WEXITSTATUS(raw);
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
 
 // The 1-based line of the only occurrence of `needle`.
 int line_of(const std::string& text, const std::string& needle) {

@@ -1,0 +1,119 @@
+#include "render/frame_capture.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "solver/shell_quad.hpp"
+#include "tasks/particle_output.hpp"
+
+namespace gfem::render {
+
+namespace {
+Point3 point(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+}  // namespace
+
+std::vector<std::uint32_t> initial_layers(const Model& model, const Vec3& gravity) {
+  const SphereElements& spheres = model.spheres;
+  const Vec3 up = gravity.norm() > 0.0 ? Vec3(-gravity.normalized()) : Vec3(0.0, 0.0, 1.0);
+  std::vector<double> height(spheres.size());
+  for (std::size_t s = 0; s < spheres.size(); ++s) height[s] = model.nodes.position[spheres.node[s]].dot(up);
+  std::vector<std::uint32_t> order(spheres.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return height[a] < height[b]; });
+  std::vector<std::uint32_t> layer(spheres.size(), 0);
+  std::uint32_t current = 0;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const std::uint32_t a = order[k - 1], b = order[k];
+    if (height[b] - height[a] > 0.5 * std::min(spheres.radius[a], spheres.radius[b])) ++current;
+    layer[b] = current;
+  }
+  return layer;
+}
+
+FrameCapture::FrameCapture(const Model& initial_model, const Vec3& gravity, bool with_contacts)
+    : with_contacts_(with_contacts), layer_(initial_layers(initial_model, gravity)) {
+  for (const std::uint32_t l : layer_) layer_count_ = std::max(layer_count_, l + 1);
+  const Facets& facets = initial_model.facets;
+  std::map<std::uint32_t, std::uint32_t> point_of_node;  // node -> wall point, in node order
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (std::size_t c = 0; c < facets.corner_count(f); ++c) point_of_node.emplace(facets.nodes[f][c], 0);
+  for (auto& [node, index] : point_of_node) {
+    index = static_cast<std::uint32_t>(wall_node_.size());
+    wall_node_.push_back(node);
+    wall_start_.push_back(point(initial_model.nodes.position[node]));
+  }
+  // A shell facet has its element's corners (scenarios/wall_input.cpp makes both).
+  std::map<std::array<std::uint32_t, 4>, std::uint32_t> element_of_corners;
+  for (std::size_t e = 0; e < initial_model.shells.size(); ++e)
+    element_of_corners.emplace(initial_model.shells.nodes[e], static_cast<std::uint32_t>(e));
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    std::array<std::uint32_t, 4> cell{kNoCorner, kNoCorner, kNoCorner, kNoCorner};
+    for (std::size_t c = 0; c < facets.corner_count(f); ++c) cell[c] = point_of_node.at(facets.nodes[f][c]);
+    wall_cell_.push_back(cell);
+    const auto e = element_of_corners.find(facets.nodes[f]);
+    cell_element_.push_back(e == element_of_corners.end() ? kNoCorner : e->second);
+  }
+}
+
+FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& state, std::uint64_t step) const {
+  const Model& model = sim.model();
+  FrameData frame;
+  frame.step = step;
+  frame.time = static_cast<double>(step) * sim.dt();
+
+  ParticleFrame& p = frame.particles;
+  const std::size_t n = model.spheres.size();
+  const std::vector<ParticleStress> stress = particle_stresses(sim, state);
+  p.id.resize(n);
+  p.position.resize(n);
+  p.velocity.resize(n);
+  p.angular_velocity.resize(n);
+  p.radius = model.spheres.radius;
+  p.stress.resize(n);
+  p.contacts.assign(n, 0);
+  p.initial_layer = layer_;
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t node = model.spheres.node[s];
+    p.id[s] = static_cast<std::uint32_t>(s);
+    p.position[s] = point(state.position[node]);
+    p.velocity[s] = point(state.velocity[node]);
+    p.angular_velocity[s] = point(state.angular_velocity[node]);
+    const Mat3 lw = 0.5 * (stress[s].love_weber + stress[s].love_weber.transpose());  // as particles.csv
+    p.stress[s] = {lw(0, 0), lw(1, 1), lw(2, 2), lw(0, 1), lw(1, 2), lw(2, 0)};
+  }
+  const ContactState& contacts = sim.contacts();
+  const PairList& pairs = contacts.sphere_pairs;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!pairs.record[k].touching) continue;
+    ++p.contacts[pairs.first[k]];
+    ++p.contacts[pairs.second[k]];
+    if (!with_contacts_) continue;
+    const Vec3 branch = state.position[model.spheres.node[pairs.second[k]]] -
+                        state.position[model.spheres.node[pairs.first[k]]];
+    const double length = branch.norm();
+    frame.contacts.pair.push_back({pairs.first[k], pairs.second[k]});
+    frame.contacts.normal_force.push_back(length > 0.0 ? std::abs(pairs.record[k].force.dot(branch)) / length : 0.0);
+  }
+  for (const PairList* list : {&contacts.plane_pairs, &contacts.facet_contacts.pairs})
+    for (std::size_t k = 0; k < list->size(); ++k)
+      if (list->record[k].touching) ++p.contacts[list->first[k]];
+
+  WallFrame& w = frame.walls;
+  w.position.resize(wall_node_.size());
+  w.displacement.resize(wall_node_.size());
+  for (std::size_t i = 0; i < wall_node_.size(); ++i) {
+    w.position[i] = point(state.position[wall_node_[i]]);
+    for (int d = 0; d < 3; ++d) w.displacement[i][d] = w.position[i][d] - wall_start_[i][d];
+  }
+  w.cells = wall_cell_;
+  w.von_mises.assign(wall_cell_.size(), 0.0);
+  for (std::size_t c = 0; c < wall_cell_.size(); ++c) {
+    if (cell_element_[c] == kNoCorner) continue;
+    const ShellStress s = shell_stress(model.shells, cell_element_[c], model.materials);
+    w.von_mises[c] = *std::max_element(s.von_mises.begin(), s.von_mises.end());
+  }
+  return frame;
+}
+
+}  // namespace gfem::render
