@@ -3,6 +3,13 @@ include(Catch)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gfem_tests main.cpp ${test_sources})
 target_link_libraries(gfem_tests PRIVATE gfem::scenarios gfem::tasks Catch2::Catch2)
+if(GFEM_RENDER)
+  # tests/render/: the render library's tests, which read its files back
+  # with VTK's own readers.
+  file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
+  target_sources(gfem_tests PRIVATE ${render_test_sources})
+  target_link_libraries(gfem_tests PRIVATE gfem::render VTK::IOXML VTK::CommonDataModel VTK::CommonCore)
+endif()
 # End-to-end tests run the real program.
 target_compile_definitions(gfem_tests PRIVATE GFEM_EXECUTABLE="$<TARGET_FILE:gfem>"
                                               GFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
