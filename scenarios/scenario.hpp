@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/output_settings.hpp"
 #include "scenarios/scenario_error.hpp"
 #include "solver/census.hpp"
 #include "solver/model.hpp"
@@ -57,6 +58,7 @@ struct Scenario {
   std::uint64_t source_crc = 0;  // CRC-32 of the file's text: checkpoints name it
   Model model;
   RunSettings run;
+  OutputSettings output;  // [output]; defaults (no frames, no VTK files) without it
   std::vector<std::uint32_t> probed_spheres;
   std::vector<SphereSource> sphere_sources;
   std::vector<WallSource> walls;

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
@@ -37,7 +38,7 @@ struct Parser {
   std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "region"});
+    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "region"});
     if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
@@ -272,6 +273,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   Parser p{root, file_name, out, limits, {}, {}, {}};
   p.read_top_level();
   p.read_run();
+  read_output(root, file_name, out);
   p.read_materials();
   p.read_interactions();
   p.read_spheres();

@@ -60,6 +60,21 @@ void TableReader::fail(std::string_view key, const std::string& message) const {
   throw ScenarioError(where(key), fmt::format("{}.{}: {}", name_, key, message));
 }
 
+void TableReader::fail_at(std::string_view key, std::size_t index, const std::string& message) const {
+  const toml::array* array = table_.get(key) ? table_.get(key)->as_array() : nullptr;
+  if (!array || index >= array->size()) fail(key, message);
+  throw ScenarioError(location_of(array->get(index)->source(), file_),
+                      fmt::format("{}.{}[{}]: {}", name_, key, index, message));
+}
+
+double TableReader::element_number(std::string_view key, const toml::array& array, std::size_t index) const {
+  const toml::node& item = *array.get(index);
+  if (!item.is_number()) fail_at(key, index, fmt::format("expected a number, found {}", type_name(item)));
+  const double value = *item.value<double>();
+  if (!std::isfinite(value)) fail_at(key, index, "expected a finite number");
+  return value;
+}
+
 const toml::node& TableReader::require(std::string_view key) const {
   const toml::node* node = table_.get(key);
   if (!node) throw ScenarioError(where(), fmt::format("{} is missing the required key '{}'", name_, key));
@@ -108,17 +123,7 @@ Vec3 TableReader::vector(std::string_view key) const {
   if (!array || array->size() != 3)
     fail(key, "expected an array of three numbers [x, y, z]");
   Vec3 v;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const toml::node& item = *array->get(k);
-    if (!item.is_number())
-      throw ScenarioError(location_of(item.source(), file_),
-                          fmt::format("{}.{}[{}]: expected a number, found {}", name_, key, k,
-                                      type_name(item)));
-    v[static_cast<Eigen::Index>(k)] = *item.value<double>();
-    if (!std::isfinite(v[static_cast<Eigen::Index>(k)]))
-      throw ScenarioError(location_of(item.source(), file_),
-                          fmt::format("{}.{}[{}]: expected a finite number", name_, key, k));
-  }
+  for (std::size_t k = 0; k < 3; ++k) v[static_cast<Eigen::Index>(k)] = element_number(key, *array, k);
   return v;
 }
 
@@ -146,6 +151,26 @@ std::vector<std::string> TableReader::strings(std::string_view key, std::size_t 
     fail(key, fmt::format("expected an array of {} strings", count));
   std::vector<std::string> out;
   for (const auto& item : *array) out.push_back(*item.value<std::string>());
+  return out;
+}
+
+std::vector<double> TableReader::numbers(std::string_view key) const {
+  const toml::array* array = require(key).as_array();
+  if (!array) fail(key, fmt::format("expected an array of numbers, found {}", type_name(*table_.get(key))));
+  std::vector<double> out;
+  for (std::size_t k = 0; k < array->size(); ++k) out.push_back(element_number(key, *array, k));
+  return out;
+}
+
+std::vector<std::int64_t> TableReader::integers(std::string_view key, std::size_t count) const {
+  const toml::array* array = require(key).as_array();
+  if (!array || array->size() != count) fail(key, fmt::format("expected an array of {} integers", count));
+  std::vector<std::int64_t> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    const toml::node& item = *array->get(k);
+    if (!item.is_integer()) fail_at(key, k, fmt::format("expected an integer, found {}", type_name(item)));
+    out.push_back(*item.value<std::int64_t>());
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 // refused, each with the file, line and column of the offending text.
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <span>
@@ -40,16 +41,21 @@ class TableReader {
   std::string string(std::string_view key) const;
   bool boolean(std::string_view key, bool fallback) const;
   std::vector<std::string> strings(std::string_view key, std::size_t count) const;
+  std::vector<double> numbers(std::string_view key) const;  // required, an array of any length
+  std::vector<std::int64_t> integers(std::string_view key, std::size_t count) const;  // required, exactly count
 
   // Where the key's value (or, if absent, the table) is, for later errors.
   SourceLocation where(std::string_view key) const;
   SourceLocation where() const;
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // At element `index` of the array under `key`, as "name.key[index]: message".
+  [[noreturn]] void fail_at(std::string_view key, std::size_t index, const std::string& message) const;
   const std::string& name() const { return name_; }
 
  private:
   const toml::node& require(std::string_view key) const;
   double as_number(std::string_view key, const toml::node& node) const;
+  double element_number(std::string_view key, const toml::array& array, std::size_t index) const;
 
   const toml::table& table_;
   std::string name_;

@@ -139,8 +139,9 @@ TEST_CASE("an unknown key at the top level is refused", "[input]") {
     require_refused(toml, spot_of(toml, "title"), {"unknown key 'title'", "the scenario", "expected one of"});
   }
   SECTION("a table") {
-    const std::string toml = kValid + "\n[output]\nformat = \"csv\"\n";
-    require_refused(toml, spot_of(toml, "[output]"), {"unknown key 'output'", "the scenario"}, Column::ignore);
+    // [output] is a table of the scenario (test_output_settings.cpp); a misspelling of it is not.
+    const std::string toml = kValid + "\n[outputs]\nframes_every = 1e-5\n";
+    require_refused(toml, spot_of(toml, "[outputs]"), {"unknown key 'outputs'", "the scenario"}, Column::ignore);
   }
   SECTION("a misspelt array of tables") {
     const std::string toml = with(kValid, "[[plane]]", "[[planes]]");
