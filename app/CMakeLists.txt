@@ -2,6 +2,7 @@
 add_executable(gfem main.cpp frame_output.cpp movie.cpp progress.cpp render_command.cpp)
 target_link_libraries(gfem PRIVATE gfem::scenarios gfem::tasks CLI11::CLI11 fmt::fmt)
 if(GFEM_RENDER)
-  target_link_libraries(gfem PRIVATE gfem::render)
+  # render_command.cpp reads VTK files through headers that name VTK types.
+  target_link_libraries(gfem PRIVATE gfem::render VTK::CommonCore VTK::CommonDataModel)
   target_compile_definitions(gfem PRIVATE GFEM_WITH_RENDER)
 endif()

@@ -14,11 +14,6 @@ endif()
 target_compile_definitions(gfem_tests PRIVATE GFEM_EXECUTABLE="$<TARGET_FILE:gfem>"
                                               GFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gfem_tests gfem)
-if(GFEM_RENDER)
-  file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_*.cpp)
-  target_sources(gfem_tests PRIVATE ${render_test_sources})
-  target_link_libraries(gfem_tests PRIVATE gfem::render)
-endif()
 catch_discover_tests(gfem_tests)
 # GCC 12 warns inside libstdc++'s <regex> as Catch2's main instantiates it
 # (a false positive, seen under the sanitizers); not our code.

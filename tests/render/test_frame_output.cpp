@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// 27 grains falling onto a pinned steel plate: 1000 steps of 2e-5 s.
+// 27 grains falling onto a pinned plate of 4 x 4 shells: 1000 steps of 2e-5 s.
 std::string grains_on_plate(const std::string& output_table) {
   return R"([run]
 dt = 2e-5
@@ -31,7 +31,7 @@ density = 2500.0
 name = "steel"
 young = 2.1e11
 poisson = 0.3
-density = 7860.0
+density = 7.86e5  # a hundred times steel, as the hopper's: stable at this dt
 
 [[interaction]]
 materials = ["grain", "grain"]
@@ -59,7 +59,7 @@ name = "plate"
 shape = "plate"
 material = "steel"
 thickness = 0.002
-element_size = 0.01
+element_size = 0.0175
 corner = [-0.02, -0.02, 0.0]
 edge_a = [0.07, 0.0, 0.0]
 edge_b = [0.0, 0.07, 0.0]
@@ -110,7 +110,7 @@ std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension
 TEST_CASE("a run draws a frame at each scheduled time and writes VTK files at each frame and period", "[render]") {
   TempDir dir("frames_schedule");
   write_file(dir / "plate.toml", grains_on_plate(kOutput));
-  const Result r = gfem(dir, "run plate.toml --out out --threads 2");
+  const Result r = gfem_test::gfem(dir, "run plate.toml --out out --threads 2");
   INFO(r.err);
   REQUIRE(r.status == 0);
 
@@ -140,8 +140,8 @@ TEST_CASE("drawing frames and writing VTK files leaves the state hash unchanged"
   TempDir dir("frames_hash");
   write_file(dir / "with.toml", grains_on_plate(kOutput));
   write_file(dir / "without.toml", grains_on_plate(""));
-  const Result with = gfem(dir, "run with.toml --out with --threads 2");
-  const Result without = gfem(dir, "run without.toml --out without --threads 2");
+  const Result with = gfem_test::gfem(dir, "run with.toml --out with --threads 2");
+  const Result without = gfem_test::gfem(dir, "run without.toml --out without --threads 2");
   INFO(with.err << without.err);
   REQUIRE(with.status == 0);
   REQUIRE(without.status == 0);
@@ -152,8 +152,8 @@ TEST_CASE("drawing frames and writing VTK files leaves the state hash unchanged"
 TEST_CASE("gfem render redraws every saved instant with another colouring", "[render]") {
   TempDir dir("frames_redraw");
   write_file(dir / "plate.toml", grains_on_plate(kOutput));
-  REQUIRE(gfem(dir, "run plate.toml --out out --threads 1").status == 0);
-  const Result r = gfem(dir, "render out --colour-by layer --wall-colour-by von_mises --width 200 --height 100");
+  REQUIRE(gfem_test::gfem(dir, "run plate.toml --out out --threads 1").status == 0);
+  const Result r = gfem_test::gfem(dir, "render out --colour-by layer --wall-colour-by von_mises --width 200 --height 100");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const std::vector<fs::path> frames = files_in(dir / "out" / "redrawn", ".png");
@@ -164,7 +164,7 @@ TEST_CASE("gfem render redraws every saved instant with another colouring", "[re
 TEST_CASE("gfem render on a folder without VTK files says what is missing", "[render]") {
   TempDir dir("frames_missing");
   fs::create_directories(dir / "empty");
-  const Result r = gfem(dir, "render empty");
+  const Result r = gfem_test::gfem(dir, "render empty");
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Matchers::Contains("particles.pvd"));
 }
