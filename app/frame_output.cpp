@@ -9,6 +9,7 @@
 #include "render/frame_capture.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/output_pipeline.hpp"
+#include "render/series_plot.hpp"
 #endif
 #include "tasks/output_schedule.hpp"
 
@@ -21,6 +22,8 @@ struct FrameOutput::Impl {
   std::vector<std::uint64_t> steps;
   std::unique_ptr<render::OutputPipeline> pipeline;
   std::size_t frames_due = 0, vtk_due = 0;
+  std::filesystem::path dir;
+  bool plot = false;
   Impl(const Model& model, bool contacts) : capture(model, model.gravity, contacts) {}
 };
 
@@ -70,6 +73,8 @@ FrameOutput::FrameOutput(const Scenario& s, const RunPlan& plan, bool resuming) 
   std::merge(p.frame_steps.begin(), p.frame_steps.end(), p.vtk_steps.begin(), p.vtk_steps.end(),
              std::back_inserter(impl_->steps));
   impl_->steps.erase(std::unique(impl_->steps.begin(), impl_->steps.end()), impl_->steps.end());
+  impl_->dir = p.dir;
+  impl_->plot = o.wants_frames();
   impl_->frames_due = p.frame_steps.size();
   impl_->vtk_due = p.vtk_steps.size();
   impl_->pipeline = std::make_unique<render::OutputPipeline>(std::move(p));
@@ -88,6 +93,10 @@ void FrameOutput::finish() {
   const render::PipelineReport r = impl_->pipeline->finish();
   fmt::print("output: {} frames (median {:.3f} s each), {} VTK snapshots; the run waited {:.3f} s for them\n",
              r.frames, r.median_frame_s, r.vtk_outputs, r.waited_s);
+  if (impl_->plot && std::filesystem::exists(impl_->dir / "series.csv")) {
+    render::plot_series(impl_->dir / "series.csv", impl_->dir / "series.png");
+    fmt::print("plot: {}\n", (impl_->dir / "series.png").string());
+  }
 }
 
 #else  // built without render/

@@ -11,6 +11,7 @@
 #include "render/frame_renderer.hpp"
 #include "render/output_pipeline.hpp"
 #include "render/pvd_collection.hpp"
+#include "render/series_plot.hpp"
 #include "render/vtk_files.hpp"
 #endif
 
@@ -77,6 +78,10 @@ int render_run(const RenderOptions& o) {
     renderer.draw_png(k == 0 ? first : instant(k), render::frame_file(out, k));
   }
   fmt::print("redrew {} frames into {}\n", particles.size(), out.string());
+  if (fs::exists(run_dir / "series.csv")) {
+    render::plot_series(run_dir / "series.csv", out / "series.png");
+    fmt::print("plot: {}\n", (out / "series.png").string());
+  }
   if (o.movie) {
     const std::string problem = make_movie(out, out / "movie.mp4", o.movie_fps);
     if (problem.empty()) fmt::print("movie: {}\n", (out / "movie.mp4").string());

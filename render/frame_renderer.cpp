@@ -160,7 +160,7 @@ struct FrameRenderer::Scene {
     if (s.wall_colour == WallColouring::von_mises) {
       wall_lut->SetHueRange(0.667, 0.0);
       wall_lut->Build();
-      configure_scalar_bar(wall_bar, wall_lut, "walls: von Mises (MPa)", 0.80, font_px);
+      configure_scalar_bar(wall_bar, wall_lut, "wall von Mises (MPa)", 0.02, font_px);  // left: the particles' bar is on the right
     } else {
       wall_mapper->ScalarVisibilityOff();
       wall_actor->GetProperty()->SetColor(0.55, 0.60, 0.68);

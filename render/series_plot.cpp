@@ -126,6 +126,9 @@ void plot_series(const std::filesystem::path& series_csv, const std::filesystem:
   vtkNew<vtkChartMatrix> matrix;
   const int panels = census.empty() ? 2 : 3;
   matrix->SetSize(vtkVector2i(1, panels));
+  // Room for the axis labels and titles (pixels), and between the panels.
+  matrix->SetBorders(width / 14, height / 24, width / 40, height / 30);
+  matrix->SetGutter(vtkVector2f(0.0f, static_cast<float>(height) / 10.0f));
   view->GetScene()->AddItem(matrix);
   const int font_px = std::max(10, height / 60);
 

@@ -96,11 +96,13 @@ std::pair<int, int> png_size(const fs::path& file) {
   return {be32(16), be32(20)};
 }
 
+// The files of `dir` with this extension, but for the run plot series.png.
 std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension) {
   std::vector<fs::path> files;
   if (!fs::exists(dir)) return files;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == extension) files.push_back(e.path().filename());
+    if (e.path().extension() == extension && e.path().filename().string() != "series.png")
+      files.push_back(e.path().filename());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -132,6 +134,7 @@ TEST_CASE("a run draws a frame at each scheduled time and writes VTK files at ea
   }
   CHECK(gfem::render::read_pvd(dir / "out" / "walls.pvd").size() == steps.size());
   CHECK(gfem::render::read_pvd(dir / "out" / "contacts.pvd").size() == steps.size());
+  CHECK(png_size(dir / "out" / "series.png") == std::pair<int, int>(1600, 1200));
   CHECK(files_in(dir / "out" / "vtk", ".tmp").empty());
   CHECK(files_in(dir / "out" / "frames", ".tmp").empty());
 }
@@ -159,6 +162,7 @@ TEST_CASE("gfem render redraws every saved instant with another colouring", "[re
   const std::vector<fs::path> frames = files_in(dir / "out" / "redrawn", ".png");
   CHECK(frames.size() == 5);  // one per VTK instant
   for (const auto& f : frames) CHECK(png_size(dir / "out" / "redrawn" / f) == std::pair<int, int>(200, 100));
+  CHECK(fs::exists(dir / "out" / "redrawn" / "series.png"));
 }
 
 TEST_CASE("gfem render on a folder without VTK files says what is missing", "[render]") {
