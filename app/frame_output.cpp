@@ -86,6 +86,7 @@ void FrameOutput::attach(RunPlan& plan) {
   plan.on_snapshot = [this](const Simulation& sim, const SynchronisedState& state, std::uint64_t step) {
     impl_->pipeline->submit(impl_->capture.capture(sim, state, step));
   };
+  plan.before_checkpoint = [this] { impl_->pipeline->drain(); };
 }
 
 void FrameOutput::finish() {

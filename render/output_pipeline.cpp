@@ -66,6 +66,12 @@ void OutputPipeline::submit(FrameData frame) {
   changed_.notify_all();
 }
 
+void OutputPipeline::drain() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.empty() || !failure_.empty(); });
+  if (!failure_.empty()) throw std::runtime_error(failure_);
+}
+
 PipelineReport OutputPipeline::finish() {
   {
     std::lock_guard lock(mutex_);

@@ -53,6 +53,10 @@ class OutputPipeline {
   bool wants(std::uint64_t step) const;
   // Queues a copy; throws std::runtime_error if an earlier frame or file failed.
   void submit(FrameData frame);
+  // Waits until everything queued so far is written, and takes more after;
+  // throws the first failure. Before a checkpoint: a run resumed from it
+  // then finds every earlier frame and file in place.
+  void drain();
   // Waits until everything queued is written; throws the first failure.
   PipelineReport finish();
 

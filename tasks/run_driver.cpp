@@ -35,6 +35,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   summary.particles = sim.model().spheres.size();
   auto checkpoint = [&] {
     if (!plan.checkpoint_path) return;
+    if (plan.before_checkpoint) plan.before_checkpoint();
     std::vector<std::uint64_t> bytes;
     if (output) {
       output->flush();  // the files end on a complete row, the one the checkpoint names

@@ -32,6 +32,8 @@ struct RunPlan {
   // and return: the model moves on as soon as it does.
   std::vector<std::uint64_t> snapshot_steps;
   std::function<void(const Simulation&, const SynchronisedState&, std::uint64_t step)> on_snapshot;
+  // Called before each checkpoint, to finish writing what on_snapshot was given.
+  std::function<void()> before_checkpoint;
   // Resuming: the output files' lengths at the checkpoint.
   std::vector<std::uint64_t> resume_output_bytes;
 };

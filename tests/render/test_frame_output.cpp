@@ -172,3 +172,21 @@ TEST_CASE("gfem render on a folder without VTK files says what is missing", "[re
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Matchers::Contains("particles.pvd"));
 }
+
+TEST_CASE("a run resumed from a checkpoint continues its frames and VTK series", "[render][checkpoint]") {
+  TempDir dir("frames_restart");
+  write_file(dir / "plate.toml", grains_on_plate(kOutput));
+  REQUIRE(gfem_test::gfem(dir, "run plate.toml --out out --until 0.01 --checkpoint-every 0.01").status == 0);
+  const Result resumed = gfem_test::gfem(dir, "run plate.toml --out out --restart out/checkpoint.gfem");
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  const std::vector<fs::path> expected_frames{"frame_00000.png", "frame_00001.png", "frame_00002.png"};
+  CHECK(files_in(dir / "out" / "frames", ".png") == expected_frames);
+  // The series holds the first run's instants, then the resumed run's, in time order, to the end.
+  const auto series = gfem::render::read_pvd(dir / "out" / "particles.pvd");
+  REQUIRE(series.size() >= 5);
+  for (std::size_t k = 1; k < series.size(); ++k) CHECK(series[k].time_s > series[k - 1].time_s);
+  CHECK(series.front().time_s == 0.0);
+  CHECK(series.back().time_s == 999 * 2e-5);
+  for (const auto& e : series) CHECK(fs::exists(e.file));
+}
