@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -74,10 +75,17 @@ int render_run(const RenderOptions& o) {
   const fs::path out = o.frames_dir.empty() ? run_dir / "redrawn" : fs::path(o.frames_dir);
   fs::create_directories(out);
   render::FrameRenderer renderer(style, fitted);
+  std::vector<double> seconds;  // to draw and write each frame, reading the files not included
   for (std::size_t k = 0; k < particles.size(); ++k) {
-    renderer.draw_png(k == 0 ? first : instant(k), render::frame_file(out, k));
+    const render::FrameData frame = k == 0 ? first : instant(k);
+    const auto start = std::chrono::steady_clock::now();
+    renderer.draw_png(frame, render::frame_file(out, k));
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  fmt::print("redrew {} frames into {}\n", particles.size(), out.string());
+  std::vector<double> sorted = seconds;
+  std::sort(sorted.begin(), sorted.end());
+  fmt::print("redrew {} frames into {}: {}x{} pixels, median {:.3f} s per frame (first {:.3f} s)\n", particles.size(),
+             out.string(), o.width, o.height, sorted[sorted.size() / 2], seconds.front());
   if (fs::exists(run_dir / "series.csv")) {
     render::plot_series(run_dir / "series.csv", out / "series.png");
     fmt::print("plot: {}\n", (out / "series.png").string());

@@ -131,14 +131,17 @@ struct FrameRenderer::Scene {
         configure_scalar_bar(particle_bar, particle_lut, "speed (m/s)", 0.90, font_px);
         break;
       case ParticleColouring::layer: {
-        const std::uint32_t n = std::max<std::uint32_t>(1, s.layer_count);
+        // One colour per layer; over [0, n - 1] with n bins each whole layer
+        // number falls in its own bin, and the labels are whole numbers.
+        const std::uint32_t n = std::max<std::uint32_t>(2, s.layer_count);
         particle_lut->SetNumberOfTableValues(n);
         particle_lut->SetHueRange(0.667, 0.0);
-        particle_lut->SetTableRange(-0.5, n - 0.5);
+        particle_lut->SetTableRange(0.0, n - 1.0);
         particle_lut->Build();
-        particle_mapper->SetScalarRange(-0.5, n - 0.5);
+        particle_mapper->SetScalarRange(0.0, n - 1.0);
         configure_scalar_bar(particle_bar, particle_lut, "initial layer", 0.90, font_px);
-        particle_bar->SetNumberOfLabels(static_cast<int>(std::min<std::uint32_t>(n, 8)));
+        particle_bar->SetNumberOfLabels(static_cast<int>(n <= 14 ? n : 7));
+        particle_bar->SetLabelFormat("%.0f");
         break;
       }
       case ParticleColouring::uniform:
@@ -160,7 +163,8 @@ struct FrameRenderer::Scene {
     if (s.wall_colour == WallColouring::von_mises) {
       wall_lut->SetHueRange(0.667, 0.0);
       wall_lut->Build();
-      configure_scalar_bar(wall_bar, wall_lut, "wall von Mises (MPa)", 0.02, font_px);  // left: the particles' bar is on the right
+      configure_scalar_bar(wall_bar, wall_lut, "walls: von Mises (MPa)", 0.05, font_px);  // left: the particles' bar is on the right
+      wall_bar->SetLabelFormat("%.3g");
     } else {
       wall_mapper->ScalarVisibilityOff();
       wall_actor->GetProperty()->SetColor(0.55, 0.60, 0.68);
