@@ -16,34 +16,6 @@ void clear(TangentialHistory& history, ForceRecord& record) {
 
 }  // namespace
 
-// Evaluates the law for one touching pair and updates its history.
-double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
-               TangentialHistory& history, ForceRecord& record) {
-  const double normal_speed = k.relative_velocity.dot(k.normal);  // > 0 approaching
-  const NormalResponse normal =
-      normal_response(law, {k.overlap, normal_speed, k.r_eff, k.m_eff, k.r1, k.r2});
-
-  Vec3 tangential = Vec3::Zero();
-  double tangential_energy = 0.0;
-  if (law.friction > 0.0) {
-    const double kt = tangential_stiffness(law, k.r_eff, k.overlap);
-    const Vec3 slip_velocity = k.relative_velocity - normal_speed * k.normal;
-    const Vec3 corotated = corotate_tangential(history, k.normal, k.twist_rate * dt);
-    const double bound = law.friction * std::max(normal.force, 0.0);
-    tangential = tangential_force(corotated, slip_velocity * dt, kt, bound);
-    if (kt > 0.0) tangential_energy = 0.5 * tangential.squaredNorm() / kt;
-  }
-  history.force = tangential;
-  history.normal = k.normal;
-
-  record.force = -normal.force * k.normal + tangential;
-  record.torque_first = (k.lever_first * k.normal).cross(tangential);
-  record.torque_second = (k.lever_second * k.normal).cross(tangential);
-  record.elastic_energy = normal.elastic_energy + tangential_energy;
-  record.touching = true;
-  return normal.force;
-}
-
 ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double dt,
                                      std::size_t begin, std::size_t end) {
   const auto& s = model.spheres;

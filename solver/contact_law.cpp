@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/contact_response.hpp"
 #include "solver/overlap_volume.hpp"
 #include "solver/restitution.hpp"
 
@@ -90,13 +91,48 @@ double tangential_stiffness(const ContactLaw& law, double r_eff, double delta) {
   return 8.0 * law.effective_shear * std::sqrt(r_eff * delta);
 }
 
+namespace {
+
+// sin and cos of the small angles a step turns a contact through (|omega dt|
+// is about 1e-4 rad): their series to the terms that keep double precision
+// below 1e-2 rad (the first dropped terms are 2e-16 and 2.5e-21 relative
+// there), libm's above. Saves the sincos call that dominated the co-rotation.
+void sin_cos(double angle, double& s, double& c) {
+  if (std::abs(angle) < 1e-2) {
+    const double a2 = angle * angle;
+    s = angle * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0));
+    c = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0));
+    return;
+  }
+  s = std::sin(angle);
+  c = std::cos(angle);
+}
+
+}  // namespace
+
 Vec3 corotate_tangential(const TangentialHistory& history, const Vec3& normal,
                          double twist_angle) {
   const double length = history.force.norm();
   if (length == 0.0 || history.normal.isZero()) return Vec3::Zero();
-  const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(history.normal, normal);
-  const Eigen::AngleAxisd twist(twist_angle, normal);
-  Vec3 rotated = twist * (tilt * history.force);
+  // The smallest rotation taking the old normal a onto the new one b
+  // (Rodrigues, no trigonometry): with k = a x b and c = a . b,
+  //   R v = c v + k x v + k (k . v) / (1 + c).
+  // A normal that turned by more than about 150 degrees in one step is no
+  // contact worth the shortcut; Eigen's general construction handles it.
+  const Vec3& a = history.normal;
+  const double c = a.dot(normal);
+  Vec3 tilted;
+  if (c > -0.85) {
+    const Vec3 k = a.cross(normal);
+    const Vec3& f = history.force;
+    tilted = c * f + k.cross(f) + k * (k.dot(f) / (1.0 + c));
+  } else {
+    tilted = Eigen::Quaterniond::FromTwoVectors(a, normal) * history.force;
+  }
+  // Then the twist about the (unit) new normal, Rodrigues again.
+  double s, co;
+  sin_cos(twist_angle, s, co);
+  Vec3 rotated = co * tilted + s * normal.cross(tilted) + ((1.0 - co) * normal.dot(tilted)) * normal;
   rotated -= rotated.dot(normal) * normal;  // remove round-off out of the plane
   const double rotated_length = rotated.norm();
   if (rotated_length == 0.0) return Vec3::Zero();
@@ -109,6 +145,35 @@ Vec3 tangential_force(const Vec3& corotated_force, const Vec3& slip_increment, d
   const double trial_length = trial.norm();
   if (trial_length <= coulomb_bound) return trial;
   return trial * (coulomb_bound / trial_length);
+}
+
+// The law applied to one touching pair (solver/contact_response.hpp); here,
+// in the law's own file, so that the compiler inlines the law into it.
+double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
+               TangentialHistory& history, ForceRecord& record) {
+  const double normal_speed = k.relative_velocity.dot(k.normal);  // > 0 approaching
+  const NormalResponse normal =
+      normal_response(law, {k.overlap, normal_speed, k.r_eff, k.m_eff, k.r1, k.r2});
+
+  Vec3 tangential = Vec3::Zero();
+  double tangential_energy = 0.0;
+  if (law.friction > 0.0) {
+    const double kt = tangential_stiffness(law, k.r_eff, k.overlap);
+    const Vec3 slip_velocity = k.relative_velocity - normal_speed * k.normal;
+    const Vec3 corotated = corotate_tangential(history, k.normal, k.twist_rate * dt);
+    const double bound = law.friction * std::max(normal.force, 0.0);
+    tangential = tangential_force(corotated, slip_velocity * dt, kt, bound);
+    if (kt > 0.0) tangential_energy = 0.5 * tangential.squaredNorm() / kt;
+  }
+  history.force = tangential;
+  history.normal = k.normal;
+
+  record.force = -normal.force * k.normal + tangential;
+  record.torque_first = (k.lever_first * k.normal).cross(tangential);
+  record.torque_second = (k.lever_second * k.normal).cross(tangential);
+  record.elastic_energy = normal.elastic_energy + tangential_energy;
+  record.touching = true;
+  return normal.force;
 }
 
 }  // namespace gfem
