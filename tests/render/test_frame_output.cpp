@@ -190,3 +190,21 @@ TEST_CASE("a run resumed from a checkpoint continues its frames and VTK series",
   CHECK(series.back().time_s == 999 * 2e-5);
   for (const auto& e : series) CHECK(fs::exists(e.file));
 }
+
+TEST_CASE("--movie encodes the frames when ffmpeg is on the PATH, and warns when it is not", "[render]") {
+  TempDir dir("frames_movie");
+  write_file(dir / "plate.toml", grains_on_plate(kOutput));
+  const Result r = gfem_test::gfem(dir, "run plate.toml --out out --movie");
+  INFO(r.err);
+  REQUIRE(r.status == 0);  // a movie is an extra: the run itself succeeded either way
+  const bool have_ffmpeg = std::system("command -v ffmpeg > /dev/null 2>&1") == 0;
+  CAPTURE(have_ffmpeg);
+  if (have_ffmpeg) {
+    const std::string mp4 = read_file(dir / "out" / "movie.mp4");
+    REQUIRE(mp4.size() > 12);
+    CHECK(mp4.substr(4, 4) == "ftyp");  // an ISO media file
+  } else {
+    CHECK(!fs::exists(dir / "out" / "movie.mp4"));
+    CHECK_THAT(r.err, Catch::Matchers::Contains("ffmpeg is not on the PATH"));
+  }
+}
