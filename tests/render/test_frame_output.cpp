@@ -191,7 +191,7 @@ TEST_CASE("a run resumed from a checkpoint continues its frames and VTK series",
   for (const auto& e : series) CHECK(fs::exists(e.file));
 }
 
-TEST_CASE("--movie encodes the frames when ffmpeg is on the PATH, and warns when it is not", "[render]") {
+TEST_CASE("a movie is encoded from the frames when ffmpeg is on the PATH, and warns when it is not", "[render]") {
   TempDir dir("frames_movie");
   write_file(dir / "plate.toml", grains_on_plate(kOutput));
   const Result r = gfem_test::gfem(dir, "run plate.toml --out out --movie");
