@@ -16,6 +16,7 @@
 #include "scenarios/scenario.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/run_driver.hpp"
+#include "tasks/run_profile.hpp"
 #include "tasks/simulation.hpp"
 #include "tasks/thread_limit.hpp"
 
@@ -93,6 +94,7 @@ struct RunOptions {
   double max_memory_mb = 0.0;  // 0: what /proc/meminfo says is available
   bool movie = false;
   int movie_fps = 25;
+  bool profile = false;  // the full table of time per stage instead of the short line
 };
 
 int run(const std::string& file, const RunOptions& o) {
@@ -156,11 +158,16 @@ int run(const std::string& file, const RunOptions& o) {
     if (problem.empty()) fmt::print("movie: {}\n", (*plan.output_dir / "movie.mp4").string());
     else fmt::print(stderr, "{}: warning: {}\n", file, problem);
   }
-  std::string stages;
-  for (std::size_t k = 0; k < gfem::kStageCount; ++k)
-    stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
-                          sim.graph().stage_seconds()[k]);
-  fmt::print(stderr, "stage wall seconds: {}\n", stages);
+  if (o.profile) {
+    fmt::print(stderr, "{}", gfem::format_profile({sim.graph().stage_seconds(), r.output_s, r.wall_s, r.steps,
+                                                   r.particles, sim.model().shells.size()}));
+  } else {
+    std::string stages;
+    for (std::size_t k = 0; k < gfem::kStageCount; ++k)
+      stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
+                            sim.graph().stage_seconds()[k]);
+    fmt::print(stderr, "stage wall seconds: {}\n", stages);
+  }
   if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
                            plan.output_dir->string());
   if (r.interrupted)
@@ -220,6 +227,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--movie", options.movie, "also encode the frames as DIR/movie.mp4 (needs ffmpeg on the PATH)");
   run_cmd->add_option("--movie-fps", options.movie_fps, "frames per second of the movie (default 25)")
       ->check(CLI::Range(1, 240));
+  run_cmd->add_flag("--profile", options.profile,
+                    "print, at the end, wall seconds per stage of the step graph and for output (stderr)");
 
   gfem::RenderOptions render;
   CLI::App* render_cmd =

@@ -5,6 +5,7 @@ add_library(gfem_tasks
   output_schedule.cpp
   particle_output.cpp
   run_driver.cpp
+  run_profile.cpp
   run_output.cpp
   shell_output.cpp
   simulation.cpp

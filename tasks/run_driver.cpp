@@ -33,6 +33,13 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
 
   RunSummary summary;
   summary.particles = sim.model().spheres.size();
+  // Output work is timed apart from the steps (`gfem run --profile`): rows,
+  // snapshots handed to the frame pipeline, checkpoints, the final tables.
+  auto timed_output = [&](auto&& work) {
+    const auto t0 = tbb::tick_count::now();
+    work();
+    summary.output_s += (tbb::tick_count::now() - t0).seconds();
+  };
   auto checkpoint = [&] {
     if (!plan.checkpoint_path) return;
     if (plan.before_checkpoint) plan.before_checkpoint();
@@ -58,27 +65,29 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       break;
     }
     const std::uint64_t n = sim.steps() - 1;  // rows describe step n
-    if (output && n % rows_every == 0) output->write_rows(sim);
+    if (output && n % rows_every == 0) timed_output([&] { output->write_rows(sim); });
     if (next_snapshot != plan.snapshot_steps.end() && *next_snapshot == n) {
-      if (plan.on_snapshot) {
-        sim.synchronised(snapshot_state);
-        plan.on_snapshot(sim, snapshot_state, n);
-      }
+      if (plan.on_snapshot) timed_output([&] {
+          sim.synchronised(snapshot_state);
+          plan.on_snapshot(sim, snapshot_state, n);
+        });
       ++next_snapshot;
     }
-    if (checkpoint_every && sim.steps() % checkpoint_every == 0) checkpoint();
+    if (checkpoint_every && sim.steps() % checkpoint_every == 0) timed_output(checkpoint);
     if (on_progress && (sim.steps() - first) % progress_every == 0)
       on_progress({sim.steps() - first, total, (tbb::tick_count::now() - start).seconds()});
     if (plan.stop_requested && plan.stop_requested()) {
-      checkpoint();
+      timed_output(checkpoint);
       summary.interrupted = true;
       break;
     }
   }
-  if (output) output->flush();
-  // The particle table of the last good step, at the end or on a stop
-  // request; a failed step's state is not worth a table.
-  if (output && !summary.failed && sim.steps() > first) output->write_particles(sim);
+  timed_output([&] {
+    if (output) output->flush();
+    // The particle table of the last good step, at the end or on a stop
+    // request; a failed step's state is not worth a table.
+    if (output && !summary.failed && sim.steps() > first) output->write_particles(sim);
+  });
   summary.wall_s = (tbb::tick_count::now() - start).seconds();
   summary.steps = sim.steps() - first;
   summary.particle_steps_per_s =

@@ -48,6 +48,9 @@ struct RunSummary {
   std::uint64_t steps = 0;
   std::size_t particles = 0;
   double wall_s = 0.0;
+  // Of wall_s: writing rows, handing out snapshots, checkpoints and the final
+  // tables (the rest is the steps and the loop itself).
+  double output_s = 0.0;
   double particle_steps_per_s = 0.0;
   std::uint64_t state_hash = 0;
   std::uint64_t rebuilds = 0;

@@ -8,6 +8,7 @@
 #include "scenarios/scenario.hpp"
 #include "tasks/run_driver.hpp"
 #include "tasks/simulation.hpp"
+#include "tasks/thread_limit.hpp"
 
 namespace gfem::test {
 
@@ -84,7 +85,52 @@ velocity = [0.3, -0.2, -0.5]
 
 inline Scenario scenario_from(const std::string& toml) { return parse_scenario(toml, "test.toml"); }
 
+// The frictional grains poured into a deforming bin of shell elements (or,
+// with rigid, a fixed bin of the same facets), 0.05 s: spheres, shells and
+// sphere-facet contacts with history in one step.
+inline std::string pile_in_shell_bin_toml(bool rigid = false) {
+  return frictional_grains_toml("0.05", "[0.06, 0.06, 0.08]") + R"(
+[[material]]
+name = "sheet"        # soft enough for the grains' dt: L / c = 0.02 m / 370 m/s
+young = 1e9
+poisson = 0.29
+density = 7860.0
+
+[[interaction]]
+materials = ["grain", "sheet"]
+normal = "hertz"
+restitution = 0.6
+friction = 0.4
+
+[[shell_mesh]]
+name = "bin"
+shape = "open_box"
+material = "sheet"
+thickness = 0.001
+element_size = 0.02
+floor_centre = [0.03, 0.03, -0.002]
+width_x = 0.08
+width_y = 0.08
+height = 0.1
+rigid = )" + std::string(rigid ? "true" : "false") + R"(
+
+[[shell_mesh.support]]
+node_set = "floor_edges"
+fix = "clamped"
+)";
+}
+
 inline Simulation simulation_from(Scenario s) { return Simulation(std::move(s.model), s.run.dt, s.run.skin); }
+
+// Runs a scenario with the run driver (no output files) on `threads` worker
+// threads until end_time; the summary holds its state_hash.
+inline RunSummary run_on_threads(const Scenario& scenario, int threads, double end_time) {
+  const ThreadLimit limit(threads);
+  Simulation sim = simulation_from(scenario);
+  RunPlan plan;
+  plan.end_time = end_time;
+  return run_to_end(sim, plan);
+}
 
 // One sphere's synchronised state after every step (time of the state in t).
 struct Track {

@@ -243,49 +243,14 @@ TEST_CASE("gfem refuses a run that needs more memory than allowed, unless --forc
   CHECK(run("--max-memory 1000 --until 1e-4") == 0);
 }
 
-namespace {
-
 // The pile poured into a deforming bin of shell elements instead: the
 // checkpoint must carry the shells' resultants and the sphere-facet
 // contacts' history, feature and point.
-std::string pile_in_shell_bin() {
-  return gfem::test::frictional_grains_toml("0.05", "[0.06, 0.06, 0.08]") + R"(
-[[material]]
-name = "sheet"        # soft enough for the grains' dt: L / c = 0.02 m / 370 m/s
-young = 1e9
-poisson = 0.29
-density = 7860.0
-
-[[interaction]]
-materials = ["grain", "sheet"]
-normal = "hertz"
-restitution = 0.6
-friction = 0.4
-
-[[shell_mesh]]
-name = "bin"
-shape = "open_box"
-material = "sheet"
-thickness = 0.001
-element_size = 0.02
-floor_centre = [0.03, 0.03, -0.002]
-width_x = 0.08
-width_y = 0.08
-height = 0.1
-
-[[shell_mesh.support]]
-node_set = "floor_edges"
-fix = "clamped"
-)";
-}
-
-}  // namespace
-
 TEST_CASE("a run with shell walls resumes from a checkpoint to the same bits on any thread count", "[checkpoint][determinism][shell]") {
   const std::uint64_t restart_step = GENERATE(1ull, 1800ull);
   CAPTURE(restart_step);
   const TempDir dir("restart_shells");
-  const gfem::Scenario scenario = gfem::test::scenario_from(pile_in_shell_bin());
+  const gfem::Scenario scenario = gfem::test::scenario_from(gfem::test::pile_in_shell_bin_toml());
   REQUIRE(scenario.model.shells.size() > 0);
   std::uint64_t one_thread = 0;
   for (const int threads : {1, 2}) {

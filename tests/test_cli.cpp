@@ -266,6 +266,34 @@ TEST_CASE("gfem check prints a time-step warning on stderr and still passes", "[
   CHECK_THAT(r.err, Contains(fmt::format("warn.toml:{}:6: warning:", dt_line)) && Contains("Rayleigh"));
 }
 
+TEST_CASE("gfem run --profile prints time per stage and for output; a plain run prints the short line", "[cli]") {
+  const TempDir dir("run_profile");
+  write_file(dir / "good.toml", kTiny);
+  const Result plain = gfem(dir, "run good.toml --out " + quoted(dir / "plain"));
+  REQUIRE(plain.status == 0);
+  CHECK_THAT(plain.err, Contains("stage wall seconds: bin cells "));
+  CHECK_THAT(plain.err, !Contains("ns/p-step"));
+  const Result r = gfem(dir, "run good.toml --profile --out " + quoted(dir / "out"));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(summary_line(r.out).empty());  // the summary line stays as it is
+  CHECK_THAT(r.err, Contains("profile: 100 steps, 10 particles"));
+  CHECK_THAT(r.err, !Contains("stage wall seconds"));
+  for (const char* row : {"bin cells", "detect pairs", "contact forces", "element internal forces", "gather",
+                          "update nodes", "step graph (sum)", "output", "other", "total"}) {
+    CAPTURE(row);
+    CHECK_THAT(r.err, Contains(fmt::format("\n  {} ", row)));
+  }
+  // The total row: the run's wall time at 100 %.
+  const std::size_t total = r.err.find("\n  total ");
+  REQUIRE(total != std::string::npos);
+  std::istringstream row(r.err.substr(total + 1, r.err.find('\n', total + 1) - total - 1));
+  std::string name, seconds, percent;
+  row >> name >> seconds >> percent;
+  CHECK(name == "total");
+  CHECK(percent == "100.0");
+}
+
 TEST_CASE("gfem run writes series.csv and the probes, and prints a summary", "[cli]") {
   const TempDir dir("run_good");
   write_file(dir / "good.toml", kTiny);
@@ -363,7 +391,22 @@ TEST_CASE("gfem check accepts every scenario shipped in the repository", "[cli]"
     for (const auto& entry : fs::directory_iterator(folder))
       if (entry.path().extension() == ".toml") files.push_back(entry.path());
   REQUIRE_FALSE(files.empty());
+  // scenarios/hopper_rigid.toml names hopper.stl and bin.stl, which
+  // ../shared/peers/mkstl.py writes (they are not in the repository): it is
+  // checked as a copy next to freshly written meshes, where the peers are.
+  const fs::path mkstl = fs::path(GFEM_SOURCE_DIR) / ".." / "shared" / "peers" / "mkstl.py";
+  for (fs::path& file : files) {
+    if (file.filename() != "hopper_rigid.toml" || fs::exists(file.parent_path() / "hopper.stl")) continue;
+    if (!fs::exists(mkstl) || std::system(fmt::format("cd {} && python3 {} > /dev/null", quoted(dir.path()), quoted(mkstl)).c_str()) != 0) {
+      WARN("hopper_rigid.toml not checked: no " << mkstl.string() << " (or no python3) to write its meshes");
+      file.clear();
+      continue;
+    }
+    fs::copy_file(file, dir / "hopper_rigid.toml");
+    file = dir / "hopper_rigid.toml";
+  }
   for (const fs::path& file : files) {
+    if (file.empty()) continue;
     const Result r = gfem(dir, "check " + quoted(file));
     INFO(file.string() << "\nstderr: " << r.err);
     CHECK(r.status == 0);

@@ -1,0 +1,299 @@
+#!/usr/bin/env bash
+# gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
+#   bench/compare.sh [dense|hopper_rigid|hopper|empty|scale|all] [--steps N]
+#
+#   dense         scenarios/dense.toml vs ../shared/peers/dense.in, 5000 steps
+#   hopper_rigid  scenarios/hopper_rigid.toml vs hopper.in (rigid STL walls), 20000 steps (0.2 s)
+#   hopper        scenarios/hopper.toml (deformable shells, frames, VTK) vs hopper.in, 20000 steps
+#   empty         the step graph on 8 spheres without contacts, 100000 steps: microseconds per step
+#   scale         the dense bed at about 1e4, 1e5 and 1e6 spheres, 200 steps: ns per
+#                 particle-step and peak memory per particle
+#   all           each of the above in turn
+#
+# --steps N (or GFEM_BENCH_STEPS=N) replaces the default step count of the
+# chosen benchmark(s); the full hopper schedule is --steps 150000 (1.5 s).
+# GFEM_BENCH_SCALE_SIZES="10000 100000 1000000" chooses the scale sizes.
+# GFEM_BENCH_KEEP=1 keeps the scratch folder (its path is printed).
+#
+# LIGGGHTS runs as `mpirun -np 2` and gfem as `--threads 2`, then gfem again
+# with `--threads 1`, one after the other. The machine is shared: only ratios
+# taken in one invocation mean anything, not the absolute times.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${GFEM_BUILD_DIR:-$here/build}
+gfem=$build_dir/app/gfem
+peers=${GFEM_PEERS_DIR:-$here/../shared/peers}
+dt=1e-5  # every benchmark scenario's dt, and the peers'
+
+usage() {
+  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|empty|scale|all] [--steps N]" >&2
+  exit 2
+}
+
+mode=dense
+steps_override=${GFEM_BENCH_STEPS:-}
+mode_given=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    dense|hopper_rigid|hopper|empty|scale|all)
+      [ "$mode_given" -eq 0 ] || { echo "compare.sh: give one benchmark, not '$mode' and '$1'" >&2; usage; }
+      mode=$1; mode_given=1; shift ;;
+    --steps)
+      [ $# -ge 2 ] || { echo "compare.sh: --steps needs a number" >&2; usage; }
+      steps_override=$2; shift 2 ;;
+    --steps=*) steps_override=${1#--steps=}; shift ;;
+    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
+  esac
+done
+if [ -n "$steps_override" ] && ! [[ "$steps_override" =~ ^[1-9][0-9]*$ ]]; then
+  echo "compare.sh: --steps must be a positive whole number, not '$steps_override'" >&2
+  exit 2
+fi
+scale_sizes=${GFEM_BENCH_SCALE_SIZES:-10000 100000 1000000}
+for n in $scale_sizes; do
+  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "compare.sh: GFEM_BENCH_SCALE_SIZES: '$n' is not a positive whole number" >&2; exit 2; }
+done
+
+# --- set-up -----------------------------------------------------------------
+
+sudo_=()
+[ "$(id -u)" -eq 0 ] || sudo_=(sudo)
+# Installs the Debian packages named that are missing (as tools/gfem.sh does).
+install_missing() {
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "compare.sh: installing ${missing[*]}" >&2
+  "${sudo_[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq "${missing[@]}" >&2
+}
+
+# Configures Release if the build folder is not Release, then builds gfem
+# (a no-op when it is up to date).
+build_gfem() {
+  local type=""
+  [ -f "$build_dir/CMakeCache.txt" ] && type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build_dir/CMakeCache.txt")
+  if [ "$type" != "Release" ]; then
+    echo "compare.sh: configuring $build_dir as Release (was '${type:-none}')" >&2
+    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >&2
+  fi
+  cmake --build "$build_dir" -j "$(nproc)" --target gfem >&2
+}
+
+need_peers() {
+  for f in dense.in hopper.in mkstl.py; do
+    [ -f "$peers/$f" ] || { echo "compare.sh: no $peers/$f (set GFEM_PEERS_DIR to the LIGGGHTS peer files)" >&2; exit 1; }
+  done
+}
+
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/gfem-bench.XXXXXX")
+if [ "${GFEM_BENCH_KEEP:-0}" = 1 ]; then
+  echo "compare.sh: scratch folder $scratch (kept)" >&2
+else
+  trap 'rm -rf "$scratch"' EXIT
+fi
+
+# --- runs -------------------------------------------------------------------
+
+# The value of key= on gfem's summary line.
+field() { sed -n "s/.* $2=\([^ ]*\).*/\1/p" "$1" | head -n 1; }
+
+# liggghts_run NAME IN_FILE STEPS: sets lg_wall, lg_atoms, lg_steps from
+# "Loop time of T on 2 procs for N steps with M atoms".
+liggghts_run() {
+  local dir=$scratch/liggghts_$1
+  mkdir -p "$dir"
+  cp "$peers/$2" "$peers/mkstl.py" "$dir/"
+  (cd "$dir" && python3 mkstl.py)
+  (cd "$dir" && mpirun --allow-run-as-root -np 2 liggghts -var nsteps "$3" -in "$2" -log none) > "$dir/stdout.txt" 2>&1 ||
+    { tail -n 20 "$dir/stdout.txt" >&2; echo "compare.sh: LIGGGHTS failed on $2" >&2; exit 1; }
+  local line
+  line=$(grep -m 1 "^Loop time of" "$dir/stdout.txt") ||
+    { tail -n 20 "$dir/stdout.txt" >&2; echo "compare.sh: no 'Loop time of' line from LIGGGHTS" >&2; exit 1; }
+  read -r lg_wall lg_steps lg_atoms < <(echo "$line" | awk '{print $4, $9, $12}')
+}
+
+# gfem_run NAME TOML THREADS STEPS [WRAPPER...]: sets g_wall, g_particles,
+# g_steps, g_hash; the --profile table is in $scratch/gfem_NAME_THREADS/stderr.txt.
+gfem_run() {
+  local name=$1 toml=$2 threads=$3 steps=$4
+  shift 4
+  local dir=$scratch/gfem_${name}_$threads
+  mkdir -p "$dir"
+  local until
+  until=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.12g", n * dt }')
+  "$@" "$gfem" run "$toml" --threads "$threads" --until "$until" --out "$dir/out" --profile \
+    > "$dir/stdout.txt" 2> "$dir/stderr.txt" ||
+    { tail -n 20 "$dir/stderr.txt" >&2; echo "compare.sh: gfem failed on $toml" >&2; exit 1; }
+  g_wall=$(field "$dir/stdout.txt" wall_s)
+  g_particles=$(field "$dir/stdout.txt" particles)
+  g_steps=$(field "$dir/stdout.txt" steps)
+  g_hash=$(field "$dir/stdout.txt" state_hash)
+  [ -n "$g_wall" ] || { cat "$dir/stdout.txt" >&2; echo "compare.sh: no summary line from gfem" >&2; exit 1; }
+}
+
+profile_of() { sed -n '/^profile:/,$p' "$scratch/gfem_$1_$2/stderr.txt"; }
+
+row() {  # code threads particles steps wall
+  awk -v c="$1" -v t="$2" -v p="$3" -v n="$4" -v w="$5" \
+    'BEGIN { r = p * n / w; printf "| %-26s | %7d | %9d | %6d | %8.3f | %10.4g | %10.4g |\n", c, t, p, n, w, r, r / t }'
+}
+header() {
+  echo "| code                       | threads | particles |  steps |   wall s | p-steps/s  |  per core  |"
+  echo "|----------------------------|---------|-----------|--------|----------|------------|------------|"
+}
+
+# compare NAME TOML PEER_IN DEFAULT_STEPS: LIGGGHTS -np 2, gfem 2 threads,
+# gfem 1 thread, then the table and ratios.
+compare() {
+  local name=$1 toml=$2 peer=$3 steps=${steps_override:-$4}
+  need_peers
+  echo "== $name: $steps steps, LIGGGHTS mpirun -np 2, then gfem --threads 2 and --threads 1 =="
+  liggghts_run "$name" "$peer" "$steps"
+  gfem_run "$name" "$toml" 2 "$steps"
+  local w2=$g_wall p2=$g_particles n2=$g_steps h2=$g_hash
+  gfem_run "$name" "$toml" 1 "$steps"
+  local w1=$g_wall p1=$g_particles n1=$g_steps h1=$g_hash
+  header
+  row "LIGGGHTS ($peer)" 2 "$lg_atoms" "$lg_steps" "$lg_wall"
+  row "gfem ($(basename "$toml"))" 2 "$p2" "$n2" "$w2"
+  row "gfem ($(basename "$toml"))" 1 "$p1" "$n1" "$w1"
+  awk -v lw="$lg_wall" -v la="$lg_atoms" -v ln="$lg_steps" -v w2="$w2" -v p2="$p2" -v n2="$n2" -v w1="$w1" \
+    'BEGIN {
+       lr = la * ln / lw; r2 = p2 * n2 / w2
+       printf "gfem/LIGGGHTS throughput (particle-steps/s, 2 threads vs -np 2): %.3f\n", r2 / lr
+       printf "gfem/LIGGGHTS wall time (2 threads vs -np 2; particles %d vs %d): %.3f\n", p2, la, w2 / lw
+       printf "gfem speedup, 2 threads vs 1: %.3f\n", w1 / w2
+     }'
+  [ "$h1" = "$h2" ] && echo "state_hash, 1 and 2 threads: $h2 (the same)" ||
+    echo "state_hash DIFFERS: 1 thread $h1, 2 threads $h2"
+  echo "gfem --profile, 2 threads:"
+  profile_of "$name" 2
+  echo "gfem --profile, 1 thread:"
+  profile_of "$name" 1
+}
+
+bench_dense() { compare dense "$here/scenarios/dense.toml" dense.in 5000; }
+
+# The rigid-wall hopper needs hopper.stl and bin.stl beside it: a copy of the
+# scenario goes into the scratch folder with the meshes mkstl.py writes.
+bench_hopper_rigid() {
+  need_peers
+  local dir=$scratch/hopper_rigid_scenario
+  mkdir -p "$dir"
+  cp "$here/scenarios/hopper_rigid.toml" "$peers/mkstl.py" "$dir/"
+  (cd "$dir" && python3 mkstl.py)
+  compare hopper_rigid "$dir/hopper_rigid.toml" hopper.in 20000
+}
+
+bench_hopper() {
+  compare hopper "$here/scenarios/hopper.toml" hopper.in 20000
+  local dir=$scratch/gfem_hopper_2 elements
+  elements=$("$gfem" check "$here/scenarios/hopper.toml" 2>/dev/null | sed -n 's/^shell_elements: //p')
+  awk -v e="$elements" -v n="$g_steps" -v w2="$(field "$dir/stdout.txt" wall_s)" \
+    'BEGIN { printf "shell elements %d: %.4g shell element-steps/s per core (2 threads, the whole step counted)\n", e, e * n / w2 / 2 }'
+}
+
+bench_empty() {
+  local steps=${steps_override:-100000} toml=$scratch/empty.toml
+  # Eight spheres 10 cm apart, no gravity, no walls: no contacts, so the
+  # time is the graph's own (six stages, their parallel_fors, the loop).
+  cat > "$toml" <<EOF
+[run]
+dt = $dt
+end_time = 1.0
+probe_every = 1.0
+
+[[material]]
+name = "ore"
+young = 6.25e10
+poisson = 0.2
+density = 2367.0
+
+[[interaction]]
+materials = ["ore", "ore"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+
+[[sphere_block]]
+material = "ore"
+radius = 0.01
+lattice = "cubic"
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.2]
+gap = 0.08
+EOF
+  echo "== empty: 8 spheres, no contacts, $steps steps, gfem --threads 2 then --threads 1 =="
+  echo "| threads | particles |  steps |   wall s | us per step |"
+  echo "|---------|-----------|--------|----------|-------------|"
+  local t
+  for t in 2 1; do
+    gfem_run empty "$toml" "$t" "$steps"
+    awk -v t="$t" -v p="$g_particles" -v n="$g_steps" -v w="$g_wall" \
+      'BEGIN { printf "| %7d | %9d | %6d | %8.3f | %11.2f |\n", t, p, n, w, w / n * 1e6 }'
+  done
+  for t in 2 1; do
+    echo "gfem --profile, $t thread(s):"
+    profile_of empty "$t"
+  done
+}
+
+# The dense bed grown sideways to about N spheres: the same 13 hcp layers
+# (so the same load per sphere) on a square of side L, walls 1 cm off.
+scale_toml() {
+  local n=$1 out=$2
+  awk -v n="$n" 'BEGIN {
+    side = sqrt(n * 0.02 * 0.02 * sqrt(3) / 2 / 13); h = side / 2; w = h + 0.01
+    printf "[run]\ndt = 1e-5\nend_time = 1.0\ngravity = [0.0, 0.0, -9.81]\nprobe_every = 1.0\nskin = 0.002\n\n"
+    printf "[[material]]\nname = \"ore\"\nyoung = 6.25e10\npoisson = 0.2\ndensity = 2367.0\n\n"
+    printf "[[interaction]]\nmaterials = [\"ore\", \"ore\"]\nnormal = \"hertz\"\nrestitution = 0.5\nfriction = 0.5\n\n"
+    printf "[[sphere_block]]\nmaterial = \"ore\"\nradius = 0.01\nlattice = \"hcp\"\n"
+    printf "min = [%.6f, %.6f, 0.00633]\nmax = [%.6f, %.6f, 0.225]\ngap = 0.0\n\n", -h, -h, h, h
+    printf "[[plane]]\nmaterial = \"ore\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n\n"
+    printf "[[plane]]\nmaterial = \"ore\"\npoint = [%.6f, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\n\n", -w
+    printf "[[plane]]\nmaterial = \"ore\"\npoint = [%.6f, 0.0, 0.0]\nnormal = [-1.0, 0.0, 0.0]\n\n", w
+    printf "[[plane]]\nmaterial = \"ore\"\npoint = [0.0, %.6f, 0.0]\nnormal = [0.0, 1.0, 0.0]\n\n", -w
+    printf "[[plane]]\nmaterial = \"ore\"\npoint = [0.0, %.6f, 0.0]\nnormal = [0.0, -1.0, 0.0]\n", w
+  }' > "$out"
+}
+
+bench_scale() {
+  install_missing time
+  local steps=${steps_override:-200}
+  echo "== scale: the dense bed at $scale_sizes spheres (asked), $steps steps each, gfem --threads 2 =="
+  echo "| particles |  steps |   wall s | ns per particle-step | peak RSS MB | bytes per particle |"
+  echo "|-----------|--------|----------|----------------------|-------------|--------------------|"
+  local n
+  for n in $scale_sizes; do
+    scale_toml "$n" "$scratch/scale_$n.toml"
+    gfem_run "scale_$n" "$scratch/scale_$n.toml" 2 "$steps" /usr/bin/time -v -o "$scratch/time_$n.txt"
+    local rss_kb
+    rss_kb=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$scratch/time_$n.txt")
+    awk -v p="$g_particles" -v n="$g_steps" -v w="$g_wall" -v kb="$rss_kb" \
+      'BEGIN { printf "| %9d | %6d | %8.3f | %20.1f | %11.1f | %18.0f |\n", p, n, w, w * 1e9 / (p * n), kb / 1024, kb * 1024 / p }'
+  done
+  echo "(peak RSS is the whole process: set-up, scenario parsing and output buffers included)"
+  for n in $scale_sizes; do
+    echo "gfem --profile, $n asked:"
+    profile_of "scale_$n" 2
+  done
+}
+
+case "$mode" in
+  dense|hopper_rigid|hopper|all) install_missing liggghts openmpi-bin ;;
+esac
+build_gfem
+echo "compare.sh: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- . 2>/dev/null || echo '+changes'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+case "$mode" in
+  dense) bench_dense ;;
+  hopper_rigid) bench_hopper_rigid ;;
+  hopper) bench_hopper ;;
+  empty) bench_empty ;;
+  scale) bench_scale ;;
+  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_empty; bench_scale ;;
+esac
