@@ -266,7 +266,7 @@ TEST_CASE("gfem check prints a time-step warning on stderr and still passes", "[
   CHECK_THAT(r.err, Contains(fmt::format("warn.toml:{}:6: warning:", dt_line)) && Contains("Rayleigh"));
 }
 
-TEST_CASE("gfem run --profile prints time per stage and for output; a plain run prints the short line", "[cli]") {
+TEST_CASE("gfem run --profile prints time per stage and for output, a plain run the short line", "[cli]") {
   const TempDir dir("run_profile");
   write_file(dir / "good.toml", kTiny);
   const Result plain = gfem(dir, "run good.toml --out " + quoted(dir / "plain"));
