@@ -69,7 +69,9 @@ install_missing() {
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "compare.sh: installing ${missing[*]}" >&2
   "${sudo_[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq "${missing[@]}" >&2
+  # No recommends: liggghts recommends paraview, whose own VTK conflicts with
+  # libvtk9-dev, and apt would remove gfem's VTK to install it (seen here).
+  DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
 # Configures Release if the build folder is not Release, then builds gfem
