@@ -35,5 +35,6 @@ fi
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFEM_SANITIZE=thread \
   -DTBB_DIR="$deps/install/lib/cmake/TBB"
 cmake --build "$build" -j "$jobs" --target gfem gfem_tests
-TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  "$build/tests/gfem_tests" "[determinism],[detection],[energy],[cli]"
+# Races reported inside Mesa's llvmpipe (render/) are suppressed: tools/tsan.supp says why.
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tools/tsan.supp" \
+  "$build/tests/gfem_tests" "[determinism],[detection],[energy],[cli],[scaling],[render]"
