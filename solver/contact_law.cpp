@@ -112,8 +112,8 @@ void sin_cos(double angle, double& s, double& c) {
 
 Vec3 corotate_tangential(const TangentialHistory& history, const Vec3& normal,
                          double twist_angle) {
-  const double length = history.force.norm();
-  if (length == 0.0 || history.normal.isZero()) return Vec3::Zero();
+  const double length_squared = history.force.squaredNorm();
+  if (length_squared == 0.0 || history.normal.isZero()) return Vec3::Zero();
   // The smallest rotation taking the old normal a onto the new one b
   // (Rodrigues, no trigonometry): with k = a x b and c = a . b,
   //   R v = c v + k x v + k (k . v) / (1 + c).
@@ -134,17 +134,18 @@ Vec3 corotate_tangential(const TangentialHistory& history, const Vec3& normal,
   sin_cos(twist_angle, s, co);
   Vec3 rotated = co * tilted + s * normal.cross(tilted) + ((1.0 - co) * normal.dot(tilted)) * normal;
   rotated -= rotated.dot(normal) * normal;  // remove round-off out of the plane
-  const double rotated_length = rotated.norm();
-  if (rotated_length == 0.0) return Vec3::Zero();
-  return rotated * (length / rotated_length);
+  // Back to the stored length: one square root (the kernel waits on each).
+  const double rotated_squared = rotated.squaredNorm();
+  if (rotated_squared == 0.0) return Vec3::Zero();
+  return rotated * std::sqrt(length_squared / rotated_squared);
 }
 
 Vec3 tangential_force(const Vec3& corotated_force, const Vec3& slip_increment, double kt,
                       double coulomb_bound) {
   const Vec3 trial = corotated_force - kt * slip_increment;
-  const double trial_length = trial.norm();
-  if (trial_length <= coulomb_bound) return trial;
-  return trial * (coulomb_bound / trial_length);
+  const double trial_squared = trial.squaredNorm();
+  if (trial_squared <= coulomb_bound * coulomb_bound) return trial;  // sticking: no square root
+  return trial * (coulomb_bound / std::sqrt(trial_squared));
 }
 
 // The law applied to one touching pair (solver/contact_response.hpp); here,
