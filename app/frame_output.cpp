@@ -21,7 +21,7 @@ struct FrameOutput::Impl {
   render::FrameCapture capture;
   std::vector<std::uint64_t> steps;
   std::unique_ptr<render::OutputPipeline> pipeline;
-  std::size_t frames_due = 0, vtk_due = 0;
+  std::size_t frames_due = 0, vtk_due = 0;  // as scheduled for the whole run
   std::filesystem::path dir;
   bool plot = false;
   Impl(const Model& model, bool contacts) : capture(model, model.gravity, contacts) {}
@@ -92,8 +92,10 @@ void FrameOutput::attach(RunPlan& plan) {
 void FrameOutput::finish() {
   if (!impl_) return;
   const render::PipelineReport r = impl_->pipeline->finish();
-  fmt::print("output: {} frames (median {:.3f} s each), {} VTK snapshots; the run waited {:.3f} s for them\n",
-             r.frames, r.median_frame_s, r.vtk_outputs, r.waited_s);
+  // Fewer than scheduled: the run stopped early (a failure, a signal), or resumed past some.
+  fmt::print("output: {} of {} frames (median {:.3f} s each), {} of {} VTK snapshots; the run waited {:.3f} s for "
+             "them\n",
+             r.frames, impl_->frames_due, r.median_frame_s, r.vtk_outputs, impl_->vtk_due, r.waited_s);
   if (impl_->plot && std::filesystem::exists(impl_->dir / "series.csv")) {
     render::plot_series(impl_->dir / "series.csv", impl_->dir / "series.png");
     fmt::print("plot: {}\n", (impl_->dir / "series.png").string());
