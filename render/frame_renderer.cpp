@@ -31,6 +31,7 @@
 #include <stdexcept>
 
 #include "render/osmesa_context.hpp"
+#include "render/vtk_serial.hpp"
 #include "tasks/atomic_file.hpp"
 
 namespace gfem::render {
@@ -93,6 +94,7 @@ struct FrameRenderer::Scene {
   std::size_t vert_count = 0;
 
   Scene(const FrameStyle& s, const ExplicitCamera& camera) : style(s), context(s.width, s.height) {
+    keep_vtk_on_calling_thread();
     context.make_current();
     window->SetSize(s.width, s.height);
     window->SetOffScreenRendering(1);

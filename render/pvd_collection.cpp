@@ -1,5 +1,7 @@
 #include "render/pvd_collection.hpp"
 
+#include "render/vtk_serial.hpp"
+
 #include <fmt/format.h>
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
@@ -138,6 +140,7 @@ void PvdCollection::write() const {
 }
 
 std::vector<PvdEntry> read_pvd(const std::filesystem::path& pvd_file) {
+  keep_vtk_on_calling_thread();
   std::vector<PvdEntry> entries = parse_pvd(pvd_file);
   const std::filesystem::path folder = pvd_file.parent_path();
   for (PvdEntry& entry : entries)

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "render/osmesa_context.hpp"
+#include "render/vtk_serial.hpp"
 #include "tasks/atomic_file.hpp"
 
 namespace gfem::render {
@@ -90,6 +91,7 @@ void style_chart(vtkChartXY* chart, const char* title, const char* y_label, int 
 }  // namespace
 
 void plot_series(const std::filesystem::path& series_csv, const std::filesystem::path& png, int width, int height) {
+  keep_vtk_on_calling_thread();
   const Columns c = read_series(series_csv);
   const std::size_t rows = c.value[0].size();
   vtkNew<vtkTable> table;

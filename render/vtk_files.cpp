@@ -1,5 +1,7 @@
 #include "render/vtk_files.hpp"
 
+#include "render/vtk_serial.hpp"
+
 #include <fmt/format.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -87,22 +89,27 @@ std::filesystem::path numbered(const char* kind, std::size_t index, const char* 
 }  // namespace
 
 void write_vtk_file(vtkPolyData& data, const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   write_atomically<vtkXMLPolyDataWriter>(data, file);
 }
 
 void write_vtk_file(vtkUnstructuredGrid& data, const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   write_atomically<vtkXMLUnstructuredGridWriter>(data, file);
 }
 
 ParticleFrame read_particles_file(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   return particles_from_vtk(read_dataset<vtkXMLPolyDataReader, vtkPolyData>(file), file.string());
 }
 
 WallFrame read_walls_file(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   return walls_from_vtk(read_dataset<vtkXMLUnstructuredGridReader, vtkUnstructuredGrid>(file), file.string());
 }
 
 ContactNetwork read_contacts_file(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   return contacts_from_vtk(read_dataset<vtkXMLPolyDataReader, vtkPolyData>(file), file.string());
 }
 
