@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../program_support.hpp"
 #include "render/output_pipeline.hpp"
 #include "render/vtk_files.hpp"
 
@@ -43,25 +44,14 @@ PipelineSettings small_settings(const fs::path& dir) {
   return s;
 }
 
-struct TempFolder {
-  fs::path path = fs::temp_directory_path() / fmt::format("gfem_pipeline_{}", ::getpid());
-  TempFolder() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
 
 }  // namespace
 
 TEST_CASE("the pipeline draws the scheduled frames and writes the scheduled VTK files", "[render]") {
-  TempFolder tmp;
+  const gfem_test::TempDir tmp("pipeline");
   const std::size_t max_queued = GENERATE(1, 3);  // 1: the run waits for every frame
   CAPTURE(max_queued);
-  PipelineSettings settings = small_settings(tmp.path);
+  PipelineSettings settings = small_settings(tmp.path());
   settings.max_queued = max_queued;
   OutputPipeline pipeline(settings);
   for (std::uint64_t step = 0; step <= 6; ++step)
@@ -69,10 +59,10 @@ TEST_CASE("the pipeline draws the scheduled frames and writes the scheduled VTK 
   const PipelineReport report = pipeline.finish();
   CHECK(report.frames == 2);
   CHECK(report.vtk_outputs == 3);
-  CHECK(fs::exists(frame_file(tmp.path / "frames", 0)));
-  CHECK(fs::exists(frame_file(tmp.path / "frames", 1)));
-  CHECK(!fs::exists(frame_file(tmp.path / "frames", 2)));
-  const std::vector<PvdEntry> series = read_pvd(tmp.path / "particles.pvd");
+  CHECK(fs::exists(frame_file(tmp.path() / "frames", 0)));
+  CHECK(fs::exists(frame_file(tmp.path() / "frames", 1)));
+  CHECK(!fs::exists(frame_file(tmp.path() / "frames", 2)));
+  const std::vector<PvdEntry> series = read_pvd(tmp.path() / "particles.pvd");
   REQUIRE(series.size() == 3);
   CHECK(series[1].time_s == 3e-3);
   // The particle that moves is where that step put it.
@@ -80,21 +70,21 @@ TEST_CASE("the pipeline draws the scheduled frames and writes the scheduled VTK 
 }
 
 TEST_CASE("a fresh run removes an older run's frames and VTK files first", "[render]") {
-  TempFolder tmp;
-  fs::create_directories(tmp.path / "frames");
-  std::ofstream(tmp.path / "frames" / "frame_00007.png") << "old";
-  std::ofstream(tmp.path / "particles.pvd") << "old";
-  OutputPipeline pipeline(small_settings(tmp.path));
+  const gfem_test::TempDir tmp("pipeline");
+  fs::create_directories(tmp.path() / "frames");
+  std::ofstream(tmp.path() / "frames" / "frame_00007.png") << "old";
+  std::ofstream(tmp.path() / "particles.pvd") << "old";
+  OutputPipeline pipeline(small_settings(tmp.path()));
   pipeline.submit(frame_at(0, 1e-3));
   pipeline.finish();
-  CHECK(!fs::exists(tmp.path / "frames" / "frame_00007.png"));
-  CHECK(read_pvd(tmp.path / "particles.pvd").size() == 1);
+  CHECK(!fs::exists(tmp.path() / "frames" / "frame_00007.png"));
+  CHECK(read_pvd(tmp.path() / "particles.pvd").size() == 1);
 }
 
 TEST_CASE("a pipeline that cannot write says which file, and takes no more frames", "[render]") {
-  TempFolder tmp;
-  std::ofstream(tmp.path / "not_a_folder") << "a file where the output folder should be";
-  PipelineSettings settings = small_settings(tmp.path / "not_a_folder" / "out");
+  const gfem_test::TempDir tmp("pipeline");
+  std::ofstream(tmp.path() / "not_a_folder") << "a file where the output folder should be";
+  PipelineSettings settings = small_settings(tmp.path() / "not_a_folder" / "out");
   settings.fresh_run = false;
   OutputPipeline pipeline(settings);
   pipeline.submit(frame_at(0, 1e-3));
