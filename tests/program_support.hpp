@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 class TempDir {
  public:
   explicit TempDir(const std::string& test_name)
-      : path_(fs::temp_directory_path() / fmt::format("gfem_cli_{}_{}", test_name, ::getpid())) {
+      : path_(fs::temp_directory_path() / fmt::format("gfem_test_{}_{}", test_name, ::getpid())) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }

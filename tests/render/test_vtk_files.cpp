@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "../program_support.hpp"
 #include "render/vtk_files.hpp"
 
 namespace {
@@ -41,27 +42,8 @@ namespace fs = std::filesystem;
 using namespace gfem::render;
 using Catch::Matchers::Contains;
 
-// A fresh folder under the system's temporary one, removed at the end of the
-// test. The name carries the test's name and the process id, so that
-// parallel ctest runs of the suite do not share one.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / fmt::format("gfem_vtk_{}_{}", name, ::getpid())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+// A fresh folder per test, removed at its end (tests/program_support.hpp).
+using TempFolder = gfem_test::TempDir;
 
 // Every regular file under `dir`, relative to it, sorted.
 std::vector<std::string> files_under(const fs::path& dir) {
