@@ -5,3 +5,7 @@ add_library(gfem_solver ${solver_sources})
 add_library(gfem::solver ALIAS gfem_solver)
 target_include_directories(gfem_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gfem_solver PUBLIC Eigen3::Eigen)
+# The kernels never read errno: without it std::sqrt is one instruction,
+# which the shell kernel's lanes (solver/lanes.hpp) and the contact law need
+# to vectorise and to skip a branch per root.
+target_compile_options(gfem_solver PRIVATE -fno-math-errno)

@@ -9,6 +9,8 @@
 
 namespace gfem {
 
+inline constexpr double kShellShearFactor = 5.0 / 6.0;  // transverse shear correction
+
 // Layout of ShellState::resultant: generalised stresses in the element's
 // corotational local frame (e1, e2 in the plane, e3 the normal), conjugate to
 // the generalised strains of the same index (shell_quad.hpp).

@@ -3,65 +3,64 @@
 // stiffness (shell_stiffness.cpp), so that both are the same element.
 #include <cmath>
 
+#include "solver/shell_kinematics.hpp"
 #include "solver/shell_quad.hpp"
 
 namespace gfem {
 
+namespace {
+
+shell::Frame<double> frame_of(const ShellGeometry& g) {
+  shell::Frame<double> f;
+  f.e1 = {g.rotation(0, 0), g.rotation(0, 1), g.rotation(0, 2)};
+  f.e2 = {g.rotation(1, 0), g.rotation(1, 1), g.rotation(1, 2)};
+  f.e3 = {g.rotation(2, 0), g.rotation(2, 1), g.rotation(2, 2)};
+  for (int i = 0; i < 4; ++i) {
+    f.cx[i] = g.corner[i].x();
+    f.cy[i] = g.corner[i].y();
+    f.warp[i] = g.warp[i];
+    f.b1[i] = g.b1[i];
+    f.b2[i] = g.b2[i];
+    f.gamma[i] = g.gamma[i];
+  }
+  f.area = g.area;
+  f.xi_x = g.x_xi.x();
+  f.xi_y = g.x_xi.y();
+  f.eta_x = g.x_eta.x();
+  f.eta_y = g.x_eta.y();
+  f.inverted = g.inverted;
+  return f;
+}
+
+}  // namespace
+
 ShellGeometry shell_geometry(const std::array<Vec3, 4>& x) {
+  shell::V3<double> corner[4];
+  for (int i = 0; i < 4; ++i) corner[i] = {x[i].x(), x[i].y(), x[i].z()};
+  const shell::Frame<double> f = shell::frame(corner);
   ShellGeometry g;
-  const Vec3 normal = (x[2] - x[0]).cross(x[3] - x[1]);
-  const double twice_area = normal.norm();
-  const Vec3 e3 = normal / twice_area;
-  Vec3 e1 = x[1] - x[0];
-  e1 -= e1.dot(e3) * e3;
-  e1.normalize();
-  const Vec3 e2 = e3.cross(e1);
-  g.rotation.row(0) = e1.transpose();
-  g.rotation.row(1) = e2.transpose();
-  g.rotation.row(2) = e3.transpose();
-  const Vec3 centroid = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  g.rotation << f.e1.x, f.e1.y, f.e1.z, f.e2.x, f.e2.y, f.e2.z, f.e3.x, f.e3.y, f.e3.z;
   for (int i = 0; i < 4; ++i) {
-    g.corner[i] = Eigen::Vector2d(e1.dot(x[i] - centroid), e2.dot(x[i] - centroid));
-    g.warp[i] = e3.dot(x[i] - centroid);
+    g.corner[i] = Eigen::Vector2d(f.cx[i], f.cy[i]);
+    g.warp[i] = f.warp[i];
+    g.b1[i] = f.b1[i];
+    g.b2[i] = f.b2[i];
+    g.gamma[i] = f.gamma[i];
   }
-  g.area = 0.5 * twice_area;
-
-  // Centre derivatives of the bilinear shape functions (BLT eq. for B1, B2).
-  const auto& c = g.corner;
-  const double inv = 1.0 / twice_area;
-  g.b1 = {inv * (c[1].y() - c[3].y()), inv * (c[2].y() - c[0].y()), inv * (c[3].y() - c[1].y()),
-          inv * (c[0].y() - c[2].y())};
-  g.b2 = {inv * (c[3].x() - c[1].x()), inv * (c[0].x() - c[2].x()), inv * (c[1].x() - c[3].x()),
-          inv * (c[2].x() - c[0].x())};
-  // Flanagan-Belytschko hourglass vector: h minus its linear part, so that a
-  // linear field (rigid motion, constant strain) has no hourglass component.
-  const std::array<double, 4> h{1.0, -1.0, 1.0, -1.0};
-  double hx = 0.0, hy = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    hx += h[i] * c[i].x();
-    hy += h[i] * c[i].y();
-  }
-  for (int i = 0; i < 4; ++i) g.gamma[i] = 0.25 * (h[i] - hx * g.b1[i] - hy * g.b2[i]);
-  g.x_xi = 0.25 * (-c[0] + c[1] + c[2] - c[3]);
-  g.x_eta = 0.25 * (-c[0] - c[1] + c[2] + c[3]);
-
-  // Convex and non-degenerate: every corner turns counter-clockwise.
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector2d next = c[(i + 1) % 4] - c[i], prev = c[(i + 3) % 4] - c[i];
-    if (next.x() * prev.y() - next.y() * prev.x() <= 1e-12 * twice_area) g.inverted = true;
-  }
-  if (!(twice_area > 0.0) || !std::isfinite(twice_area)) g.inverted = true;
+  g.area = f.area;
+  g.x_xi = Eigen::Vector2d(f.xi_x, f.xi_y);
+  g.x_eta = Eigen::Vector2d(f.eta_x, f.eta_y);
+  g.inverted = f.inverted;
   return g;
 }
 
 namespace {
 
-// DOF columns of node i in the 24-vector.
-constexpr int ux(int i) { return 6 * i; }
-constexpr int uy(int i) { return 6 * i + 1; }
-constexpr int uz(int i) { return 6 * i + 2; }
-constexpr int rx(int i) { return 6 * i + 3; }
-constexpr int ry(int i) { return 6 * i + 4; }
+using shell::rx;
+using shell::ry;
+using shell::ux;
+using shell::uy;
+using shell::uz;
 
 // Adds s times the covariant transverse shear strain of edge i -> j (MITC4
 // tying point at the edge midpoint): (1/2) [w_j - w_i + phi_mid . (x_j - x_i)],
@@ -80,6 +79,23 @@ Eigen::Matrix3d plane_stress(double nu) {
   Eigen::Matrix3d q;
   q << 1.0, nu, 0.0, nu, 1.0, 0.0, 0.0, 0.0, 0.5 * (1.0 - nu);
   return q / (1.0 - nu * nu);
+}
+
+ShellMaterialMatrix shell_material_matrix(const ShellGeometry& g, double t, const Material& m) {
+  const double e = m.young, nu = m.poisson, shear = kShellShearFactor * m.shear_modulus() * t;
+  const shell::HourglassShape<double> h = shell::hourglass_shape(frame_of(g));
+  Eigen::Matrix2d mode;
+  mode << h.mode_xx, h.mode_xy, h.mode_xy, h.mode_yy;
+  ShellMaterialMatrix c = ShellMaterialMatrix::Zero();
+  c.block<3, 3>(kShellMembrane, kShellMembrane) = e * t * plane_stress(nu);
+  c.block<3, 3>(kShellBending, kShellBending) = e * t * t * t / 12.0 * plane_stress(nu);
+  c(kShellShear, kShellShear) = shear;
+  c(kShellShear + 1, kShellShear + 1) = shear;
+  c.block<2, 2>(kShellMembraneHourglass, kShellMembraneHourglass) = e * t * mode;
+  c.block<2, 2>(kShellBendingHourglass, kShellBendingHourglass) = e * t * t * t / 12.0 * mode;
+  c(kShellShearHourglass, kShellShearHourglass) = shear * h.shear_xi;
+  c(kShellShearHourglass + 1, kShellShearHourglass + 1) = shear * h.shear_eta;
+  return c;
 }
 
 }  // namespace
@@ -134,32 +150,32 @@ ShellOperator shell_operator(const ShellGeometry& g, double t, const Material& m
     b.col(rx(i)) += g.warp[i] * b.col(uy(i));
   }
 
-  const double e = m.young, nu = m.poisson, shear = kShellShearFactor * m.shear_modulus() * t;
-  ShellMaterialMatrix& c = op.material;
-  c.setZero();
-  c.block<3, 3>(kShellMembrane, kShellMembrane) = e * t * plane_stress(nu);
-  c.block<3, 3>(kShellBending, kShellBending) = e * t * t * t / 12.0 * plane_stress(nu);
-  c(kShellShear, kShellShear) = shear;
-  c(kShellShear + 1, kShellShear + 1) = shear;
-  // Hourglass: the energy of the xi*eta displacement mode u = q xi eta with
-  // only its normal strains along xi and eta kept (the shear strain of the
-  // mode is the parasitic one that locks), uniaxial modulus E: exact for pure
-  // in-plane bending of a rectangle (docs/shells.md). Bending: the same for
-  // every layer z, integrated through the thickness (t^3/12 instead of t).
-  const double lxi2 = g.x_xi.squaredNorm(), leta2 = g.x_eta.squaredNorm();
-  const Eigen::Matrix2d mode = (g.area / 3.0) * (g.x_xi * g.x_xi.transpose() / (lxi2 * lxi2) +
-                                                 g.x_eta * g.x_eta.transpose() / (leta2 * leta2));
-  c.block<2, 2>(kShellMembraneHourglass, kShellMembraneHourglass) = e * t * mode;
-  c.block<2, 2>(kShellBendingHourglass, kShellBendingHourglass) = e * t * t * t / 12.0 * mode;
-  // Shear: kappa G t times the integral of the linear part of the assumed
-  // shear, grad(xi) eta Delta_xi + grad(eta) xi Delta_eta, squared over the
-  // element: (A/3) (g^11 Delta_xi^2 + g^22 Delta_eta^2).
-  c(kShellShearHourglass, kShellShearHourglass) = shear * g.area / 3.0 * leta2 / (det * det);
-  c(kShellShearHourglass + 1, kShellShearHourglass + 1) = shear * g.area / 3.0 * lxi2 / (det * det);
-
+  op.material = shell_material_matrix(g, t, m);
   op.weight.setOnes();
   op.weight.head<8>().setConstant(g.area);
   return op;
+}
+
+ShellResultantVector shell_strain_times(const ShellGeometry& g, const ShellDofVector& v) {
+  double dofs[24], e[kShellResultantCount];
+  for (int k = 0; k < 24; ++k) dofs[k] = v[k];
+  shell::strain(frame_of(g), dofs, e);
+  return Eigen::Map<const ShellResultantVector>(e);
+}
+
+ShellDofVector shell_strain_transpose_times(const ShellGeometry& g, const ShellResultantVector& s) {
+  double resultant[kShellResultantCount], f[24];
+  for (std::size_t k = 0; k < kShellResultantCount; ++k) resultant[k] = s[k];
+  shell::strain_transpose(frame_of(g), resultant, f);
+  return Eigen::Map<const ShellDofVector>(f);
+}
+
+ShellResultantVector shell_material_times(const ShellGeometry& g, double t, const Material& m,
+                                          const ShellResultantVector& strain) {
+  double e[kShellResultantCount], r[kShellResultantCount];
+  for (std::size_t k = 0; k < kShellResultantCount; ++k) e[k] = strain[k];
+  shell::material(frame_of(g), shell::Moduli<double>{m.young, m.poisson, t}, e, r);
+  return Eigen::Map<const ShellResultantVector>(r);
 }
 
 }  // namespace gfem

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/lanes.hpp"
+#include "solver/shell_kinematics.hpp"
 #include "solver/shell_quad.hpp"
 
 namespace gfem {
@@ -32,47 +34,128 @@ void add_shell_lumped_mass(const ShellElements& shells, const std::vector<Materi
   }
 }
 
+namespace {
+
+// Elements per block of the explicit kernel: Lanes<4> is two SSE2 or one
+// AVX register per value, and four elements' square roots and divisions in
+// flight at once.
+constexpr int kBlock = 4;
+using Block = Lanes<kBlock>;
+
+GFEM_ALWAYS_INLINE shell::V3<Block> block_vector(const std::array<Vec3, kBlock>& v) {
+  shell::V3<Block> r;
+  for (int l = 0; l < kBlock; ++l) {
+    r.x.v[l] = v[l].x();
+    r.y.v[l] = v[l].y();
+    r.z.v[l] = v[l].z();
+  }
+  return r;
+}
+
+// a in the frame's axes (local = rotation * global).
+GFEM_ALWAYS_INLINE shell::V3<Block> to_local(const shell::Frame<Block>& g, const shell::V3<Block>& a) {
+  return {dot(g.e1, a), dot(g.e2, a), dot(g.e3, a)};
+}
+
+// Minus rotation^T (fx, fy, fz) of lane l: the local load turned global and
+// negated (internal forces act against the deformation).
+GFEM_ALWAYS_INLINE Vec3 global_reaction(const shell::Frame<Block>& g, const Block& fx, const Block& fy, const Block& fz, int l) {
+  return -Vec3(g.e1.x.v[l] * fx.v[l] + g.e2.x.v[l] * fy.v[l] + g.e3.x.v[l] * fz.v[l],
+               g.e1.y.v[l] * fx.v[l] + g.e2.y.v[l] * fy.v[l] + g.e3.y.v[l] * fz.v[l],
+               g.e1.z.v[l] * fx.v[l] + g.e2.z.v[l] * fy.v[l] + g.e3.z.v[l] * fz.v[l]);
+}
+
+}  // namespace
+
 ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Material>& materials,
                                  const NodeStore& nodes, double dt_s, std::size_t begin, std::size_t end,
                                  ShellCornerLoads& out) {
   ShellTally tally;
-  for (std::size_t e = begin; e < end; ++e) {
-    const auto& n = shells.nodes[e];
-    const Material& material = materials[shells.material[e]];
-    const double t = shells.thickness[e];
-    std::array<Vec3, 4> x_now = corners(nodes, n), x_mid;
-    for (int i = 0; i < 4; ++i) x_mid[i] = x_now[i] - 0.5 * dt_s * nodes.velocity[n[i]];
+  for (std::size_t first = begin; first < end; first += kBlock) {
+    // A short last block repeats its last element in the spare lanes, whose
+    // results are not stored.
+    const int count = static_cast<int>(std::min<std::size_t>(kBlock, end - first));
+    std::array<std::size_t, kBlock> element;
+    for (int l = 0; l < kBlock; ++l) element[l] = first + static_cast<std::size_t>(std::min(l, count - 1));
 
-    // Strain rates on the mid-step geometry: a rigid rotation then has an
-    // exactly skew velocity gradient (Cayley), so it makes no strain.
-    const ShellGeometry mid = shell_geometry(x_mid);
-    const ShellGeometry now = shell_geometry(x_now);
-    if (mid.inverted || now.inverted) {
-      ++tally.inverted;
-      out.force[e].fill(Vec3::Zero());
-      out.moment[e].fill(Vec3::Zero());
-      continue;
-    }
-    ShellDofVector rate;  // local velocities, m/s and rad/s
+    shell::V3<Block> x_now[4], x_mid[4], velocity[4], spin[4];
+    shell::Moduli<Block> moduli;
     for (int i = 0; i < 4; ++i) {
-      rate.segment<3>(6 * i) = mid.rotation * nodes.velocity[n[i]];
-      rate.segment<3>(6 * i + 3) = mid.rotation * nodes.angular_velocity[n[i]];
+      std::array<Vec3, kBlock> x, v, w;
+      for (int l = 0; l < kBlock; ++l) {
+        const std::uint32_t node = shells.nodes[element[l]][i];
+        x[l] = nodes.position[node];
+        v[l] = nodes.velocity[node];
+        w[l] = nodes.angular_velocity[node];
+      }
+      x_now[i] = block_vector(x);
+      velocity[i] = block_vector(v);
+      spin[i] = block_vector(w);
+      // Strain rates on the mid-step geometry x(n) - dt/2 v(n-1/2): a rigid
+      // rotation then has an exactly skew velocity gradient (Cayley), so it
+      // makes no strain.
+      x_mid[i] = x_now[i] - Block(0.5 * dt_s) * velocity[i];
     }
-    const ShellOperator op_mid = shell_operator(mid, t, material);
-    Eigen::Map<ShellResultantVector> sigma(shells.state[e].resultant.data());
-    sigma += dt_s * (op_mid.material * (op_mid.strain * rate));
+    for (int l = 0; l < kBlock; ++l) {
+      const Material& m = materials[shells.material[element[l]]];
+      moduli.young.v[l] = m.young;
+      moduli.poisson.v[l] = m.poisson;
+      moduli.thickness.v[l] = shells.thickness[element[l]];
+    }
+    const shell::Frame<Block> mid = shell::frame(x_mid);
+    const shell::Frame<Block> now = shell::frame(x_now);
 
-    const ShellOperator op_now = shell_operator(now, t, material);
-    const ShellDofVector internal = op_now.strain.transpose() * op_now.weight.cwiseProduct(sigma);
-    bool finite = internal.allFinite();
+    Block rate[24];  // local velocities, m/s and rad/s
     for (int i = 0; i < 4; ++i) {
-      out.force[e][i] = -(now.rotation.transpose() * internal.segment<3>(6 * i));
-      out.moment[e][i] = -(now.rotation.transpose() * internal.segment<3>(6 * i + 3));
+      const shell::V3<Block> v = to_local(mid, velocity[i]), w = to_local(mid, spin[i]);
+      rate[shell::ux(i)] = v.x;
+      rate[shell::uy(i)] = v.y;
+      rate[shell::uz(i)] = v.z;
+      rate[shell::rx(i)] = w.x;
+      rate[shell::ry(i)] = w.y;
+      rate[shell::rz(i)] = w.z;
     }
-    if (!finite) {
-      ++tally.non_finite;
-      out.force[e].fill(Vec3::Zero());
-      out.moment[e].fill(Vec3::Zero());
+    Block strain_rate[kShellResultantCount], resultant_rate[kShellResultantCount];
+    shell::strain(mid, rate, strain_rate);
+    shell::material(mid, moduli, strain_rate, resultant_rate);
+
+    Block sigma[kShellResultantCount];
+    for (std::size_t k = 0; k < kShellResultantCount; ++k)
+      for (int l = 0; l < kBlock; ++l) sigma[k].v[l] = shells.state[element[l]].resultant[k];
+    Block weighted[kShellResultantCount];
+    for (std::size_t k = 0; k < kShellResultantCount; ++k) {
+      sigma[k] += Block(dt_s) * resultant_rate[k];
+      // B^T W sigma: the centre point's resultants (per unit length) weigh
+      // with the area, the hourglass ones (per element) with one.
+      weighted[k] = k < kShellMembraneHourglass ? sigma[k] * now.area : sigma[k];
+    }
+    Block internal[24];
+    shell::strain_transpose(now, weighted, internal);
+
+    for (int l = 0; l < count; ++l) {
+      const std::size_t e = element[l];
+      if (mid.inverted.lane[l] || now.inverted.lane[l]) {
+        ++tally.inverted;  // the resultants stay as they were
+        out.force[e].fill(Vec3::Zero());
+        out.moment[e].fill(Vec3::Zero());
+        continue;
+      }
+      for (std::size_t k = 0; k < kShellResultantCount; ++k) shells.state[e].resultant[k] = sigma[k].v[l];
+      // A NaN or infinity anywhere makes the sum one.
+      double sum = 0.0;
+      for (const Block& f : internal) sum += f.v[l];
+      if (std::isfinite(sum)) {
+        for (int i = 0; i < 4; ++i) {
+          out.force[e][i] = global_reaction(now, internal[shell::ux(i)], internal[shell::uy(i)],
+                                            internal[shell::uz(i)], l);
+          out.moment[e][i] = global_reaction(now, internal[shell::rx(i)], internal[shell::ry(i)],
+                                             internal[shell::rz(i)], l);
+        }
+      } else {
+        ++tally.non_finite;
+        out.force[e].fill(Vec3::Zero());
+        out.moment[e].fill(Vec3::Zero());
+      }
     }
   }
   return tally;

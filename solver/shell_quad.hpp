@@ -24,8 +24,6 @@
 
 namespace gfem {
 
-inline constexpr double kShellShearFactor = 5.0 / 6.0;
-
 // Geometry of one element in its local frame.
 struct ShellGeometry {
   Mat3 rotation;                           // rows e1, e2, e3: local = rotation * global
@@ -54,6 +52,15 @@ struct ShellOperator {
 };
 // B, C and the weights W: internal local force = B^T W sigma, stiffness B^T W C B.
 ShellOperator shell_operator(const ShellGeometry& g, double thickness_m, const Material& m);
+
+// The same operator applied without forming it, for the explicit kernel: B is
+// 14 x 24 with about 90 non-zeros and C is block-diagonal, so the dense
+// products cost ten times the arithmetic (shell_operator.cpp derives both
+// forms from the same strain definitions; tests compare them).
+ShellResultantVector shell_strain_times(const ShellGeometry& g, const ShellDofVector& v);         // B v
+ShellDofVector shell_strain_transpose_times(const ShellGeometry& g, const ShellResultantVector& s);  // B^T s
+ShellResultantVector shell_material_times(const ShellGeometry& g, double thickness_m, const Material& m,
+                                          const ShellResultantVector& strain);                    // C e
 
 // Adds rho t A / 4 to each corner node's mass and m (A/8 + t^2/12) to its
 // rotary inertia (docs/shells.md: keeps the rotational DOFs inside the
