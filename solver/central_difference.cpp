@@ -1,5 +1,7 @@
 #include "solver/central_difference.hpp"
 
+#include <cmath>
+
 namespace gfem {
 
 bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end) {
@@ -9,19 +11,32 @@ bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin
   bool finite = true;
   for (std::size_t v = begin; v < end; ++v) {
     const DofMask fixed = nodes.fixed[v];
-    const Vec3 acceleration = nodes.force[v] / nodes.mass[v] + p.gravity;
-    Vec3& velocity = nodes.velocity[v];
-    for (int k = 0; k < 3; ++k)
-      velocity[k] = (fixed & (1u << k)) ? 0.0 : scale * (keep * velocity[k] + kick * acceleration[k]);
-    nodes.position[v] += p.dt * velocity;
+    // One division per node, not one per component; new values are built
+    // whole: storing components one by one and reading them back as a pair
+    // stalls on store forwarding.
+    const auto advance = [&](double rate, double change, int bit) {
+      return (fixed & (1u << bit)) ? 0.0 : scale * (keep * rate + kick * change);
+    };
+    const double inverse_mass = 1.0 / nodes.mass[v];
+    const Vec3& f = nodes.force[v];
+    const Vec3& u = nodes.velocity[v];
+    const Vec3 velocity(advance(u.x(), inverse_mass * f.x() + p.gravity.x(), 0),
+                        advance(u.y(), inverse_mass * f.y() + p.gravity.y(), 1),
+                        advance(u.z(), inverse_mass * f.z() + p.gravity.z(), 2));
+    const Vec3 position = nodes.position[v] + p.dt * velocity;
+    nodes.velocity[v] = velocity;
+    nodes.position[v] = position;
 
-    Vec3& spin = nodes.angular_velocity[v];
+    Vec3 spin = nodes.angular_velocity[v];
     if (nodes.rotary_inertia[v] > 0.0) {
-      const Vec3 angular_acceleration = nodes.torque[v] / nodes.rotary_inertia[v];
-      for (int k = 0; k < 3; ++k)
-        spin[k] = (fixed & (1u << (k + 3))) ? 0.0 : scale * (keep * spin[k] + kick * angular_acceleration[k]);
+      const double inverse_inertia = 1.0 / nodes.rotary_inertia[v];
+      const Vec3& t = nodes.torque[v];
+      spin = Vec3(advance(spin.x(), inverse_inertia * t.x(), 3), advance(spin.y(), inverse_inertia * t.y(), 4),
+                  advance(spin.z(), inverse_inertia * t.z(), 5));
+      nodes.angular_velocity[v] = spin;
     }
-    finite = finite && nodes.position[v].allFinite() && velocity.allFinite() && spin.allFinite();
+    // A NaN or infinity in any of them makes the sum one.
+    finite = finite && std::isfinite(position.sum() + velocity.sum() + spin.sum());
   }
   return finite;
 }

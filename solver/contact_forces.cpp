@@ -9,9 +9,13 @@ namespace gfem {
 
 namespace {
 
-void clear(TangentialHistory& history, ForceRecord& record) {
-  history = TangentialHistory{};
-  record = ForceRecord{};
+// A pair in range but apart: its history and record are cleared, written
+// only if they are not clear already (most pairs of a Verlet list).
+void separate(PairList& pairs, std::size_t p) {
+  if (!pairs.engaged[p]) return;
+  pairs.history[p] = TangentialHistory{};
+  pairs.record[p] = ForceRecord{};
+  pairs.engaged[p] = 0;
 }
 
 }  // namespace
@@ -25,11 +29,13 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     const std::uint32_t i = pairs.first[p], j = pairs.second[p];
     const std::uint32_t ni = s.node[i], nj = s.node[j];
     const Vec3 d = n.position[nj] - n.position[ni];
-    const double distance = d.norm();
     const double ri = s.radius[i], rj = s.radius[j];
-    const double overlap = ri + rj - distance;
+    const double distance_sq = d.squaredNorm(), reach = ri + rj;
+    // Apart (the square root only for pairs that may touch), or coincident.
+    const double distance = distance_sq < reach * reach ? std::sqrt(distance_sq) : reach;
+    const double overlap = reach - distance;
     if (overlap <= 0.0 || distance == 0.0) {
-      clear(pairs.history[p], pairs.record[p]);
+      separate(pairs, p);
       if (distance == 0.0) ++tally.excessive_overlaps;  // coincident centres: no normal exists
       continue;
     }
@@ -47,6 +53,7 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     k.r2 = rj;
     respond(model.interactions.get(s.material[i], s.material[j]), k, dt, pairs.history[p],
             pairs.record[p]);
+    pairs.engaged[p] = 1;
     ++tally.touching;
     if (overlap > 0.5 * std::min(ri, rj)) ++tally.excessive_overlaps;
   }
@@ -65,7 +72,7 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     const double ri = s.radius[i];
     const double overlap = ri - plane.signed_distance(n.position[ni]);
     if (overlap <= 0.0) {
-      clear(pairs.history[p], pairs.record[p]);
+      separate(pairs, p);
       continue;
     }
     ContactKinematics k;
@@ -81,6 +88,7 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     k.r2 = 0.0;
     respond(model.interactions.get(s.material[i], plane.material), k, dt, pairs.history[p],
             pairs.record[p]);
+    pairs.engaged[p] = 1;
     ++tally.touching;
     if (overlap > 0.5 * ri) ++tally.excessive_overlaps;
   }

@@ -22,18 +22,26 @@ void build_incidence(NodeIncidence& incidence, const PairList& pairs, const Sphe
 namespace {
 void add_records(const NodeIncidence& incidence, const PairList& pairs, std::size_t node, Vec3& force,
                  Vec3& torque) {
-  for (std::uint32_t e = incidence.start[node]; e < incidence.start[node + 1]; ++e) {
-    const std::uint32_t entry = incidence.entry[e];
-    const ForceRecord& r = pairs.record[entry >> 1];
-    if (!r.touching) continue;
-    if ((entry & 1u) == 0) {
-      force += r.force;
-      torque += r.torque_first;
+  // Plain pointers and local sums: through the references the compiler must
+  // assume that every += may move the vectors' data, and reloads them.
+  const std::uint32_t* entry = incidence.entry.data();
+  const std::uint8_t* engaged = pairs.engaged.data();
+  const ForceRecord* record = pairs.record.data();
+  Vec3 f = force, t = torque;
+  for (std::uint32_t e = incidence.start[node], last = incidence.start[node + 1]; e < last; ++e) {
+    const std::uint32_t pair = entry[e] >> 1;
+    if (!engaged[pair]) continue;  // == !record.touching, from a denser array
+    const ForceRecord& r = record[pair];
+    if ((entry[e] & 1u) == 0) {
+      f += r.force;
+      t += r.torque_first;
     } else {
-      force -= r.force;
-      torque += r.torque_second;
+      f -= r.force;
+      t += r.torque_second;
     }
   }
+  force = f;
+  torque = t;
 }
 }  // namespace
 

@@ -11,6 +11,8 @@ void carry_history(const PairList& previous, PairList& fresh) {
     } else {
       fresh.history[i] = TangentialHistory{};
     }
+    fresh.record[i] = ForceRecord{};
+    fresh.engaged[i] = !fresh.history[i].normal.isZero();
   }
 }
 

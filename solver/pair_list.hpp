@@ -30,6 +30,12 @@ struct PairList {
   std::vector<std::uint32_t> second;  // sphere id (first < second) or plane index
   std::vector<TangentialHistory> history;
   std::vector<ForceRecord> record;
+  // Sphere and plane lists: 1 where the pair touched at its last contact
+  // stage, 0 where its record and history are known to be clear, so that the
+  // many pairs of a Verlet list that are in range but apart cost the contact
+  // stage no writes and the gather no reads of their records. After the
+  // contact stage engaged[p] == record[p].touching. Facet lists leave it 0.
+  std::vector<std::uint8_t> engaged;
 
   std::size_t size() const { return key.size(); }
   void resize(std::size_t n) {
@@ -38,11 +44,13 @@ struct PairList {
     second.resize(n);
     history.resize(n);
     record.resize(n);
+    engaged.resize(n);
   }
 };
 
 // Gives each pair of `fresh` (keys filled, sorted) the history its key had in
-// `previous` (sorted), or none: one merge over both lists.
+// `previous` (sorted), or none: one merge over both lists. Clears the records
+// (resize keeps stale ones) and marks the pairs with history engaged.
 void carry_history(const PairList& previous, PairList& fresh);
 
 }  // namespace gfem

@@ -117,3 +117,72 @@ TEST_CASE("history is carried by pair key across a rebuild", "[detection]") {
   CHECK(fresh.history[2].force.x() == 3.0);
   CHECK(fresh.history[3].force.isZero());
 }
+
+TEST_CASE("a rebuild clears stale records and engages exactly the pairs that carry history", "[detection]") {
+  // The contact stage skips pairs that are apart and not engaged, and the
+  // gather skips their records: a fresh list must hold nothing stale there.
+  gfem::PairList previous, fresh;
+  previous.resize(1);
+  previous.key = {gfem::pair_key(0, 1)};
+  previous.history[0].normal = gfem::Vec3::UnitX();
+  previous.history[0].force = gfem::Vec3(0.0, 2.0, 0.0);
+  fresh.resize(2);
+  fresh.key = {gfem::pair_key(0, 1), gfem::pair_key(1, 2)};
+  for (std::size_t p = 0; p < 2; ++p) {  // what a reused slot may hold from an older list
+    fresh.record[p].force = gfem::Vec3(5.0, 5.0, 5.0);
+    fresh.record[p].touching = true;
+    fresh.engaged[p] = 1;
+  }
+  gfem::carry_history(previous, fresh);
+  CHECK(fresh.engaged[0] == 1);
+  CHECK(fresh.engaged[1] == 0);
+  for (std::size_t p = 0; p < 2; ++p) {
+    CAPTURE(p);
+    CHECK_FALSE(fresh.record[p].touching);
+    CHECK(fresh.record[p].force.isZero());
+  }
+}
+
+TEST_CASE("two spheres that touch and part leave their pair clear and disengaged", "[detection][contact]") {
+  // An oblique impact, so that the pair builds up tangential history too.
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(R"(
+[run]
+dt = 1e-6
+end_time = 1.0
+gravity = [0.0, 0.0, 0.0]
+[[material]]
+name = "steel"
+young = 2.1e11
+poisson = 0.3
+density = 7800.0
+[[interaction]]
+materials = ["steel", "steel"]
+normal = "hertz"
+restitution = 0.8
+friction = 0.5
+[[sphere]]
+material = "steel"
+radius = 0.01
+position = [-0.0101, -0.002, 0.0]
+velocity = [0.5, 0.3, 0.0]
+[[sphere]]
+material = "steel"
+radius = 0.01
+position = [0.0101, 0.002, 0.0]
+velocity = [-0.5, -0.3, 0.0]
+)"));
+  bool touched = false, parted = false;
+  for (int step = 0; step < 20000 && !parted; ++step) {
+    sim.step();
+    const gfem::PairList& pairs = sim.contacts().sphere_pairs;
+    REQUIRE(pairs.size() == 1);
+    CHECK(pairs.engaged[0] == pairs.record[0].touching);
+    parted = touched && !pairs.record[0].touching;
+    touched = touched || pairs.record[0].touching;
+  }
+  const gfem::PairList& pairs = sim.contacts().sphere_pairs;
+  REQUIRE(parted);
+  CHECK(pairs.engaged[0] == 0);
+  CHECK(pairs.history[0].normal.isZero());
+  CHECK(pairs.history[0].force.isZero());
+}
