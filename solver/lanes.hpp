@@ -1,10 +1,14 @@
 #pragma once
-// L doubles side by side, one per element of a block, with element-wise
-// arithmetic. A kernel written once for a scalar type T (double for one
-// element, the stiffness and the tests) runs on T = Lanes<L> over L elements
-// at a time: the compiler turns the element-wise loops into SIMD
-// instructions, and the latency chains of L elements (square roots,
-// divisions) run side by side instead of one after the other.
+// L doubles side by side, one per element or contact of a block, with
+// element-wise arithmetic. A kernel written once for a scalar type T (double
+// for one item: the stiffness, the tests, the odd cases) runs on T = Lanes<L>
+// over L items at a time: the compiler turns the element-wise loops into
+// SIMD instructions, and the latency chains of L items (square roots,
+// divisions) run side by side instead of one after the other. Each lane does
+// the very operations the scalar code does, in the same order, so a lane's
+// result has the bits of the scalar one: results do not depend on which
+// items happened to share a block (DESIGN.md: the same bits on any number of
+// threads).
 #include <cmath>
 #include <limits>
 
@@ -18,9 +22,27 @@ namespace gfem {
 template <int L>
 struct LaneMask {
   bool lane[L];
-  LaneMask& operator|=(const LaneMask& o) {
-    for (int l = 0; l < L; ++l) lane[l] = lane[l] || o.lane[l];
-    return *this;
+
+  friend GFEM_ALWAYS_INLINE LaneMask operator|(const LaneMask& a, const LaneMask& b) {
+    LaneMask m;
+    for (int l = 0; l < L; ++l) m.lane[l] = a.lane[l] || b.lane[l];
+    return m;
+  }
+  friend GFEM_ALWAYS_INLINE LaneMask operator&(const LaneMask& a, const LaneMask& b) {
+    LaneMask m;
+    for (int l = 0; l < L; ++l) m.lane[l] = a.lane[l] && b.lane[l];
+    return m;
+  }
+  friend GFEM_ALWAYS_INLINE LaneMask operator!(const LaneMask& a) {
+    LaneMask m;
+    for (int l = 0; l < L; ++l) m.lane[l] = !a.lane[l];
+    return m;
+  }
+  LaneMask& operator|=(const LaneMask& o) { return *this = *this | o; }
+  bool any() const {
+    bool r = false;
+    for (int l = 0; l < L; ++l) r = r || lane[l];
+    return r;
   }
 };
 
@@ -30,19 +52,19 @@ struct Lanes {
 
   Lanes() = default;
   // Implicit: constants of the scalar code mix with lanes.
-  Lanes(double a) {  // NOLINT(google-explicit-constructor)
+  GFEM_ALWAYS_INLINE Lanes(double a) {  // NOLINT(google-explicit-constructor)
     for (int l = 0; l < L; ++l) v[l] = a;
   }
 
-#define GFEM_LANES_OP(op)                                              \
-  friend Lanes operator op(const Lanes& a, const Lanes& b) {           \
-    Lanes r;                                                           \
-    for (int l = 0; l < L; ++l) r.v[l] = a.v[l] op b.v[l];             \
-    return r;                                                          \
-  }                                                                    \
-  Lanes& operator op##=(const Lanes& b) {                              \
-    for (int l = 0; l < L; ++l) v[l] = v[l] op b.v[l];                 \
-    return *this;                                                      \
+#define GFEM_LANES_OP(op)                                                     \
+  friend GFEM_ALWAYS_INLINE Lanes operator op(const Lanes& a, const Lanes& b) { \
+    Lanes r;                                                                  \
+    for (int l = 0; l < L; ++l) r.v[l] = a.v[l] op b.v[l];                    \
+    return r;                                                                 \
+  }                                                                           \
+  GFEM_ALWAYS_INLINE Lanes& operator op##=(const Lanes& b) {                  \
+    for (int l = 0; l < L; ++l) v[l] = v[l] op b.v[l];                        \
+    return *this;                                                             \
   }
   GFEM_LANES_OP(+)
   GFEM_LANES_OP(-)
@@ -50,33 +72,88 @@ struct Lanes {
   GFEM_LANES_OP(/)
 #undef GFEM_LANES_OP
 
-  friend Lanes operator-(const Lanes& a) {
+#define GFEM_LANES_COMPARE(op)                                                        \
+  friend GFEM_ALWAYS_INLINE LaneMask<L> operator op(const Lanes& a, const Lanes& b) { \
+    LaneMask<L> m;                                                                    \
+    for (int l = 0; l < L; ++l) m.lane[l] = a.v[l] op b.v[l];                         \
+    return m;                                                                         \
+  }
+  GFEM_LANES_COMPARE(<)
+  GFEM_LANES_COMPARE(<=)
+  GFEM_LANES_COMPARE(>)
+  GFEM_LANES_COMPARE(==)
+#undef GFEM_LANES_COMPARE
+
+  friend GFEM_ALWAYS_INLINE Lanes operator-(const Lanes& a) {
     Lanes r;
     for (int l = 0; l < L; ++l) r.v[l] = -a.v[l];
     return r;
   }
-  friend Lanes sqrt(const Lanes& a) {
+  friend GFEM_ALWAYS_INLINE Lanes sqrt(const Lanes& a) {
     Lanes r;
     for (int l = 0; l < L; ++l) r.v[l] = std::sqrt(a.v[l]);
     return r;
   }
-  friend LaneMask<L> operator<=(const Lanes& a, const Lanes& b) {
-    LaneMask<L> m;
-    for (int l = 0; l < L; ++l) m.lane[l] = a.v[l] <= b.v[l];
-    return m;
+  friend GFEM_ALWAYS_INLINE Lanes abs(const Lanes& a) {
+    Lanes r;
+    for (int l = 0; l < L; ++l) r.v[l] = std::abs(a.v[l]);
+    return r;
+  }
+  // m ? a : b lane by lane.
+  friend GFEM_ALWAYS_INLINE Lanes select(const LaneMask<L>& m, const Lanes& a, const Lanes& b) {
+    Lanes r;
+    for (int l = 0; l < L; ++l) r.v[l] = m.lane[l] ? a.v[l] : b.v[l];
+    return r;
   }
   // True where the value is not a positive finite number (NaN included).
-  friend LaneMask<L> not_positive_finite(const Lanes& a) {
+  friend GFEM_ALWAYS_INLINE LaneMask<L> not_positive_finite(const Lanes& a) {
     LaneMask<L> m;
     for (int l = 0; l < L; ++l) m.lane[l] = !(a.v[l] > 0.0 && a.v[l] <= std::numeric_limits<double>::max());
     return m;
   }
 };
 
-inline bool not_positive_finite(double a) { return !(a > 0.0 && a <= std::numeric_limits<double>::max()); }
+GFEM_ALWAYS_INLINE double select(bool m, double a, double b) { return m ? a : b; }
+GFEM_ALWAYS_INLINE bool not_positive_finite(double a) {
+  return !(a > 0.0 && a <= std::numeric_limits<double>::max());
+}
 
 // bool for double, LaneMask<L> for Lanes<L>.
 template <class T>
 using MaskOf = decltype(T{} <= T{});
+
+// A 3-vector of T: one vector, or one per lane.
+template <class T>
+struct Vec3Of {
+  T x, y, z;
+};
+template <class T>
+GFEM_ALWAYS_INLINE Vec3Of<T> operator+(const Vec3Of<T>& a, const Vec3Of<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+GFEM_ALWAYS_INLINE Vec3Of<T> operator-(const Vec3Of<T>& a, const Vec3Of<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+GFEM_ALWAYS_INLINE Vec3Of<T> operator-(const Vec3Of<T>& a) {
+  return {-a.x, -a.y, -a.z};
+}
+template <class T>
+GFEM_ALWAYS_INLINE Vec3Of<T> operator*(const T& s, const Vec3Of<T>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+GFEM_ALWAYS_INLINE T dot(const Vec3Of<T>& a, const Vec3Of<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+GFEM_ALWAYS_INLINE Vec3Of<T> cross(const Vec3Of<T>& a, const Vec3Of<T>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T, class M>
+GFEM_ALWAYS_INLINE Vec3Of<T> select(const M& m, const Vec3Of<T>& a, const Vec3Of<T>& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
 
 }  // namespace gfem

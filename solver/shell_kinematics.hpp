@@ -12,31 +12,10 @@
 
 namespace gfem::shell {
 
-template <class T>
-struct V3 {
-  T x, y, z;
-};
-template <class T>
-GFEM_ALWAYS_INLINE V3<T> operator-(const V3<T>& a, const V3<T>& b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-template <class T>
-GFEM_ALWAYS_INLINE V3<T> operator*(const T& s, const V3<T>& a) {
-  return {s * a.x, s * a.y, s * a.z};
-}
-template <class T>
-GFEM_ALWAYS_INLINE T dot(const V3<T>& a, const V3<T>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-template <class T>
-GFEM_ALWAYS_INLINE V3<T> cross(const V3<T>& a, const V3<T>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 // Local frame and centre derivatives of one element (or of L elements).
 template <class T>
 struct Frame {
-  V3<T> e1, e2, e3;           // local axes in global components (rows of the rotation)
+  Vec3Of<T> e1, e2, e3;           // local axes in global components (rows of the rotation)
   T cx[4], cy[4];             // m, corners in the local plane, about the centroid
   T warp[4];                  // m, local z of the corners off the mean plane
   T area;                     // m2, |d13 x d24| / 2
@@ -47,15 +26,15 @@ struct Frame {
 };
 
 template <class T>
-Frame<T> frame(const V3<T> (&x)[4]) {
+Frame<T> frame(const Vec3Of<T> (&x)[4]) {
   Frame<T> g;
-  const V3<T> normal = cross(x[2] - x[0], x[3] - x[1]);
+  const Vec3Of<T> normal = cross(x[2] - x[0], x[3] - x[1]);
   const T normal2 = dot(normal, normal);
   // e1 along edge 1-2 less its normal part, scaled by |normal|^2 so that it
   // needs no square root of the normal's: the two square roots and
   // divisions, the latency of the kernel, then run side by side.
-  const V3<T> edge12 = x[1] - x[0];
-  const V3<T> e1_scaled = normal2 * edge12 - dot(edge12, normal) * normal;
+  const Vec3Of<T> edge12 = x[1] - x[0];
+  const Vec3Of<T> e1_scaled = normal2 * edge12 - dot(edge12, normal) * normal;
   using std::sqrt;
   const T twice_area = sqrt(normal2);
   const T inv = T(1.0) / twice_area;
@@ -63,10 +42,10 @@ Frame<T> frame(const V3<T> (&x)[4]) {
   g.e1 = (T(1.0) / sqrt(dot(e1_scaled, e1_scaled))) * e1_scaled;
   g.e2 = cross(g.e3, g.e1);
   const T quarter(0.25);
-  const V3<T> centroid{quarter * (x[0].x + x[1].x + x[2].x + x[3].x), quarter * (x[0].y + x[1].y + x[2].y + x[3].y),
+  const Vec3Of<T> centroid{quarter * (x[0].x + x[1].x + x[2].x + x[3].x), quarter * (x[0].y + x[1].y + x[2].y + x[3].y),
                        quarter * (x[0].z + x[1].z + x[2].z + x[3].z)};
   for (int i = 0; i < 4; ++i) {
-    const V3<T> r = x[i] - centroid;
+    const Vec3Of<T> r = x[i] - centroid;
     g.cx[i] = dot(g.e1, r);
     g.cy[i] = dot(g.e2, r);
     g.warp[i] = dot(g.e3, r);

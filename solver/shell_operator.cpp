@@ -35,7 +35,7 @@ shell::Frame<double> frame_of(const ShellGeometry& g) {
 }  // namespace
 
 ShellGeometry shell_geometry(const std::array<Vec3, 4>& x) {
-  shell::V3<double> corner[4];
+  Vec3Of<double> corner[4];
   for (int i = 0; i < 4; ++i) corner[i] = {x[i].x(), x[i].y(), x[i].z()};
   const shell::Frame<double> f = shell::frame(corner);
   ShellGeometry g;

@@ -42,8 +42,8 @@ namespace {
 constexpr int kBlock = 4;
 using Block = Lanes<kBlock>;
 
-GFEM_ALWAYS_INLINE shell::V3<Block> block_vector(const std::array<Vec3, kBlock>& v) {
-  shell::V3<Block> r;
+GFEM_ALWAYS_INLINE Vec3Of<Block> block_vector(const std::array<Vec3, kBlock>& v) {
+  Vec3Of<Block> r;
   for (int l = 0; l < kBlock; ++l) {
     r.x.v[l] = v[l].x();
     r.y.v[l] = v[l].y();
@@ -53,7 +53,7 @@ GFEM_ALWAYS_INLINE shell::V3<Block> block_vector(const std::array<Vec3, kBlock>&
 }
 
 // a in the frame's axes (local = rotation * global).
-GFEM_ALWAYS_INLINE shell::V3<Block> to_local(const shell::Frame<Block>& g, const shell::V3<Block>& a) {
+GFEM_ALWAYS_INLINE Vec3Of<Block> to_local(const shell::Frame<Block>& g, const Vec3Of<Block>& a) {
   return {dot(g.e1, a), dot(g.e2, a), dot(g.e3, a)};
 }
 
@@ -78,7 +78,7 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
     std::array<std::size_t, kBlock> element;
     for (int l = 0; l < kBlock; ++l) element[l] = first + static_cast<std::size_t>(std::min(l, count - 1));
 
-    shell::V3<Block> x_now[4], x_mid[4], velocity[4], spin[4];
+    Vec3Of<Block> x_now[4], x_mid[4], velocity[4], spin[4];
     shell::Moduli<Block> moduli;
     for (int i = 0; i < 4; ++i) {
       std::array<Vec3, kBlock> x, v, w;
@@ -107,7 +107,7 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
 
     Block rate[24];  // local velocities, m/s and rad/s
     for (int i = 0; i < 4; ++i) {
-      const shell::V3<Block> v = to_local(mid, velocity[i]), w = to_local(mid, spin[i]);
+      const Vec3Of<Block> v = to_local(mid, velocity[i]), w = to_local(mid, spin[i]);
       rate[shell::ux(i)] = v.x;
       rate[shell::uy(i)] = v.y;
       rate[shell::uz(i)] = v.z;
