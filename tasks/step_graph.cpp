@@ -143,6 +143,11 @@ void rebuild_list(PairList& pairs, PairList& previous, ContactState& c, const Mo
   });
   counts_to_offsets(c.counts, c.offsets);
   std::swap(previous, pairs);
+  // The history carry reads only the old list's keys and histories: its
+  // records go now, before the new list allocates its own, so that one set
+  // of records exists at a time (a third of the memory per particle).
+  std::vector<ForceRecord>().swap(previous.record);
+  std::vector<std::uint8_t>().swap(previous.engaged);
   pairs.resize(c.offsets[n]);
   parallel_over(n, grain, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) fill(static_cast<std::uint32_t>(i), c.offsets[i], pairs);
