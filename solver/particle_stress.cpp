@@ -83,8 +83,8 @@ void add_facets(const Model& model, const FacetContactList& list, const FacetInc
 }  // namespace
 
 void compute_particle_stress(const Model& model, const ContactState& contacts, const std::vector<Vec3>& node_position,
-                             std::size_t sphere_begin, std::size_t sphere_end, std::vector<ParticleStress>& stress) {
-  assert(stress.size() >= sphere_end && node_position.size() == model.nodes.size());
+                             std::size_t sphere_begin, std::size_t sphere_end, std::span<ParticleStress> stress) {
+  assert(stress.size() >= sphere_end - sphere_begin && node_position.size() == model.nodes.size());
   for (std::size_t s = sphere_begin; s < sphere_end; ++s) {
     const double r = model.spheres.radius[s];
     StressSums sums;
@@ -94,8 +94,8 @@ void compute_particle_stress(const Model& model, const ContactState& contacts, c
     add_facets(model, contacts.facet_contacts, contacts.facet_incidence, node_position, s, sums);
     const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;  // m3
     const double section = std::numbers::pi * r * r;                 // m2
-    stress[s].love_weber = sums.moment / volume;
-    stress[s].cross_section = sums.halves / (2.0 * section);
+    stress[s - sphere_begin].love_weber = sums.moment / volume;
+    stress[s - sphere_begin].cross_section = sums.halves / (2.0 * section);
   }
 }
 

@@ -5,6 +5,7 @@
 // cross-sections through its centre. docs/particle_stress.md derives both and
 // their sign conventions (tension positive, as for the shells).
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "solver/contact_state.hpp"
@@ -40,7 +41,8 @@ inline constexpr double kOnSectionFraction = 1e-9;
 // touching records in a fixed order, its sphere pairs by key, then its planes,
 // then its facets, along the incidence maps of `contacts`, so the bits do not
 // depend on how the range is split.
+// stress[k] is sphere sphere_begin + k's (stress.size() >= sphere_end - sphere_begin).
 void compute_particle_stress(const Model& model, const ContactState& contacts, const std::vector<Vec3>& node_position,
-                             std::size_t sphere_begin, std::size_t sphere_end, std::vector<ParticleStress>& stress);
+                             std::size_t sphere_begin, std::size_t sphere_end, std::span<ParticleStress> stress);
 
 }  // namespace gfem
