@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
-#   bench/compare.sh [dense|hopper_rigid|hopper|empty|scale|all] [--steps N]
+#   bench/compare.sh [dense|hopper_rigid|hopper|shells|empty|scale|all] [--steps N]
 #
 #   dense         scenarios/dense.toml vs ../shared/peers/dense.in, 5000 steps
 #   hopper_rigid  scenarios/hopper_rigid.toml vs hopper.in (rigid STL walls), 20000 steps (0.2 s)
 #   hopper        scenarios/hopper.toml (deformable shells, frames, VTK) vs hopper.in, 20000 steps
+#   shells        hopper.toml's shell walls without the ore, 2000 steps: ns per
+#                 shell element-step per core
 #   empty         the step graph on 8 spheres without contacts, 100000 steps: microseconds per step
 #   scale         the dense bed at about 1e4, 1e5 and 1e6 spheres, 200 steps: ns per
 #                 particle-step and peak memory per particle
@@ -12,6 +14,8 @@
 #
 # --steps N (or GFEM_BENCH_STEPS=N) replaces the default step count of the
 # chosen benchmark(s); the full hopper schedule is --steps 150000 (1.5 s).
+# --no-one-thread skips gfem's --threads 1 run (for the long full schedules;
+# the thread speedup is then not measured).
 # GFEM_BENCH_SCALE_SIZES="10000 100000 1000000" chooses the scale sizes.
 # GFEM_BENCH_KEEP=1 keeps the scratch folder (its path is printed).
 #
@@ -27,22 +31,24 @@ peers=${GFEM_PEERS_DIR:-$here/../shared/peers}
 dt=1e-5  # every benchmark scenario's dt, and the peers'
 
 usage() {
-  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|empty|scale|all] [--steps N]" >&2
+  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|empty|scale|all] [--steps N] [--no-one-thread]" >&2
   exit 2
 }
 
 mode=dense
 steps_override=${GFEM_BENCH_STEPS:-}
 mode_given=0
+one_thread=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    dense|hopper_rigid|hopper|empty|scale|all)
+    dense|hopper_rigid|hopper|shells|empty|scale|all)
       [ "$mode_given" -eq 0 ] || { echo "compare.sh: give one benchmark, not '$mode' and '$1'" >&2; usage; }
       mode=$1; mode_given=1; shift ;;
     --steps)
       [ $# -ge 2 ] || { echo "compare.sh: --steps needs a number" >&2; usage; }
       steps_override=$2; shift 2 ;;
     --steps=*) steps_override=${1#--steps=}; shift ;;
+    --no-one-thread) one_thread=0; shift ;;
     -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
   esac
@@ -154,29 +160,38 @@ header() {
 compare() {
   local name=$1 toml=$2 peer=$3 steps=${steps_override:-$4}
   need_peers
-  echo "== $name: $steps steps, LIGGGHTS mpirun -np 2, then gfem --threads 2 and --threads 1 =="
+  local then="then gfem --threads 2 and --threads 1"
+  [ "$one_thread" -eq 1 ] || then="then gfem --threads 2"
+  echo "== $name: $steps steps, LIGGGHTS mpirun -np 2, $then =="
   liggghts_run "$name" "$peer" "$steps"
   gfem_run "$name" "$toml" 2 "$steps"
   local w2=$g_wall p2=$g_particles n2=$g_steps h2=$g_hash
-  gfem_run "$name" "$toml" 1 "$steps"
-  local w1=$g_wall p1=$g_particles n1=$g_steps h1=$g_hash
+  local w1="" p1="" n1="" h1=""
+  if [ "$one_thread" -eq 1 ]; then
+    gfem_run "$name" "$toml" 1 "$steps"
+    w1=$g_wall p1=$g_particles n1=$g_steps h1=$g_hash
+  fi
   header
   row "LIGGGHTS ($peer)" 2 "$lg_atoms" "$lg_steps" "$lg_wall"
   row "gfem ($(basename "$toml"))" 2 "$p2" "$n2" "$w2"
-  row "gfem ($(basename "$toml"))" 1 "$p1" "$n1" "$w1"
+  [ "$one_thread" -eq 0 ] || row "gfem ($(basename "$toml"))" 1 "$p1" "$n1" "$w1"
   awk -v lw="$lg_wall" -v la="$lg_atoms" -v ln="$lg_steps" -v w2="$w2" -v p2="$p2" -v n2="$n2" -v w1="$w1" \
     'BEGIN {
        lr = la * ln / lw; r2 = p2 * n2 / w2
        printf "gfem/LIGGGHTS throughput (particle-steps/s, 2 threads vs -np 2): %.3f\n", r2 / lr
        printf "gfem/LIGGGHTS wall time (2 threads vs -np 2; particles %d vs %d): %.3f\n", p2, la, w2 / lw
-       printf "gfem speedup, 2 threads vs 1: %.3f\n", w1 / w2
+       if (w1 != "") printf "gfem speedup, 2 threads vs 1: %.3f\n", w1 / w2
      }'
-  [ "$h1" = "$h2" ] && echo "state_hash, 1 and 2 threads: $h2 (the same)" ||
-    echo "state_hash DIFFERS: 1 thread $h1, 2 threads $h2"
+  if [ "$one_thread" -eq 1 ]; then
+    [ "$h1" = "$h2" ] && echo "state_hash, 1 and 2 threads: $h2 (the same)" ||
+      echo "state_hash DIFFERS: 1 thread $h1, 2 threads $h2"
+  fi
   echo "gfem --profile, 2 threads:"
   profile_of "$name" 2
-  echo "gfem --profile, 1 thread:"
-  profile_of "$name" 1
+  if [ "$one_thread" -eq 1 ]; then
+    echo "gfem --profile, 1 thread:"
+    profile_of "$name" 1
+  fi
 }
 
 bench_dense() { compare dense "$here/scenarios/dense.toml" dense.in 5000; }
@@ -286,6 +301,29 @@ bench_scale() {
   done
 }
 
+# The hopper's and the bin's shell walls without the ore: the element stage
+# alone, ns per shell element-step per core.
+bench_shells() {
+  local steps=${steps_override:-2000} toml=$scratch/shells.toml
+  awk '/^\[/ { skip = ($0 == "[[sphere_block]]" || $0 == "[output]") } !skip' "$here/scenarios/hopper.toml" > "$toml"
+  local elements
+  elements=$("$gfem" check "$toml" 2>/dev/null | sed -n 's/^shell_elements: //p')
+  echo "== shells: hopper.toml's walls ($elements shell elements) without the ore, $steps steps, gfem --threads 2 then --threads 1 =="
+  echo "| threads | elements |  steps |   wall s | element stage s | ns per element-step per core | element-steps/s per core |"
+  echo "|---------|----------|--------|----------|-----------------|------------------------------|--------------------------|"
+  local t stage
+  for t in 2 1; do
+    gfem_run shells "$toml" "$t" "$steps"
+    stage=$(sed -n 's/^  element internal forces *\([0-9.]*\).*/\1/p' "$scratch/gfem_shells_$t/stderr.txt")
+    awk -v t="$t" -v e="$elements" -v n="$g_steps" -v w="$g_wall" -v s="$stage" \
+      'BEGIN { c = s * t / (e * n); printf "| %7d | %8d | %6d | %8.3f | %15.3f | %28.1f | %24.4g |\n", t, e, n, w, s, c * 1e9, 1 / c }'
+  done
+  for t in 2 1; do
+    echo "gfem --profile, $t thread(s):"
+    profile_of shells "$t"
+  done
+}
+
 case "$mode" in
   dense|hopper_rigid|hopper|all) install_missing liggghts openmpi-bin ;;
 esac
@@ -296,6 +334,7 @@ case "$mode" in
   hopper_rigid) bench_hopper_rigid ;;
   hopper) bench_hopper ;;
   empty) bench_empty ;;
+  shells) bench_shells ;;
   scale) bench_scale ;;
-  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_empty; bench_scale ;;
+  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_empty; bench_scale ;;
 esac
