@@ -14,14 +14,50 @@ std::array<std::int64_t, 3> CellGrid::coordinates(const Vec3& x) const {
   return c;
 }
 
+namespace {
+
+double max_cells(std::size_t sphere_count) { return 2.0 * static_cast<double>(std::max<std::size_t>(sphere_count, 1)) + 27.0; }
+
+double cells_needed(const Vec3& extent, double size) {
+  return std::ceil(extent.x() / size) * std::ceil(extent.y() / size) * std::ceil(extent.z() / size);
+}
+
+}  // namespace
+
+bool grid_too_sparse(const Bounds& bounds, double cell_size, std::size_t sphere_count) {
+  const Vec3 extent = (bounds.upper - bounds.lower).cwiseMax(Vec3::Constant(cell_size));
+  return cells_needed(extent, cell_size) > max_cells(sphere_count);
+}
+
+Bounds bulk_bounds(const std::vector<Vec3>& node_position, const std::vector<std::uint32_t>& sphere_node,
+                   double cell_size) {
+  const std::size_t n = sphere_node.size();
+  Bounds box;
+  if (n == 0) return box;
+  std::array<std::vector<double>, 3> coordinate;
+  for (int k = 0; k < 3; ++k) {
+    coordinate[k].resize(n);
+    for (std::size_t i = 0; i < n; ++i) coordinate[k][i] = node_position[sphere_node[i]][k];
+  }
+  for (const std::size_t per_mille : {5, 10, 20, 50}) {
+    const std::size_t low = n * per_mille / 1000, high = n - 1 - low;
+    for (int k = 0; k < 3; ++k) {
+      auto& c = coordinate[k];
+      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(low), c.end());
+      box.lower[k] = c[low];
+      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(high), c.end());
+      box.upper[k] = c[high];
+    }
+    if (!grid_too_sparse(box, cell_size, n)) break;
+  }
+  return box;
+}
+
 void plan_grid(CellGrid& grid, const Bounds& bounds, double min_cell_size, std::size_t sphere_count) {
   const Vec3 extent = (bounds.upper - bounds.lower).cwiseMax(Vec3::Constant(min_cell_size));
-  const double max_cells = 2.0 * static_cast<double>(std::max<std::size_t>(sphere_count, 1)) + 27.0;
   double size = min_cell_size;
   // A sparse cloud in a large box would otherwise ask for more cells than memory.
-  while ((std::ceil(extent.x() / size) * std::ceil(extent.y() / size) * std::ceil(extent.z() / size)) >
-         max_cells)
-    size *= 1.25;
+  while (cells_needed(extent, size) > max_cells(sphere_count)) size *= 1.25;
   grid.cell_size = size;
   grid.origin = bounds.lower;
   for (int k = 0; k < 3; ++k)

@@ -41,7 +41,24 @@ struct CellGrid {
 
 // Sizes the grid over `bounds` with cells of at least `min_cell_size`,
 // widened where needed so that there are at most about 2 cells per sphere.
+// Spheres outside `bounds` belong to the cells at its faces (coordinates
+// clamp), which keeps every pair within range in the same or neighbouring
+// cells: clamping brings points no further apart.
 void plan_grid(CellGrid& grid, const Bounds& bounds, double min_cell_size, std::size_t sphere_count);
+
+// Whether cells of `cell_size` over `bounds` would be more than about 2 per
+// sphere, so that plan_grid would have to widen them.
+bool grid_too_sparse(const Bounds& bounds, double cell_size, std::size_t sphere_count);
+
+// The box of the bulk of the spheres: per axis, from the p-th to the
+// (100 - p)-th percentile of their centres, with the smallest p of 0.5, 1, 2
+// and 5 % that makes the box dense enough for cells of `cell_size` (5 % if
+// none does). A few spheres far from the rest (thrown out of a hopper,
+// rolling away on the ground) would otherwise stretch the grid, widen every
+// cell to keep the cell count bounded, and put hundreds of spheres in each
+// cell of the packed region.
+Bounds bulk_bounds(const std::vector<Vec3>& node_position, const std::vector<std::uint32_t>& sphere_node,
+                   double cell_size);
 
 // Per-sphere cell for spheres [begin, end).
 void assign_cells(CellGrid& grid, const std::vector<Vec3>& node_position,

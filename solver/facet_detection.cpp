@@ -20,12 +20,9 @@ double squared_distance(const Bounds& box, const Vec3& x) {
 // Calls visit(cell) for the cells of the grid that the grown box meets.
 template <class Visit>
 void for_each_cell(const CellGrid& grid, const Bounds& box, Visit&& visit) {
-  const Vec3 grid_upper = grid.origin + grid.cell_size * Vec3(static_cast<double>(grid.dims[0]),
-                                                              static_cast<double>(grid.dims[1]),
-                                                              static_cast<double>(grid.dims[2]));
-  // Spheres are all inside the grid's box (it is planned over them; the cells
-  // at its faces take what lies beyond), so a facet out of it touches none.
-  if ((box.upper.array() < grid.origin.array()).any() || (box.lower.array() > grid_upper.array()).any()) return;
+  // Coordinates clamp: a facet beyond the grid's box lands in the cells at
+  // its faces, where the spheres beyond it are too (the grid covers the
+  // bulk of the spheres, not necessarily all of them).
   const auto lo = grid.coordinates(box.lower), hi = grid.coordinates(box.upper);
   for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
     for (std::int64_t y = lo[1]; y <= hi[1]; ++y)

@@ -124,7 +124,9 @@ void StepGraph::bin_cells() {
           return a;
         });
     const double range = 2.0 * contacts_.sizes.grid_radius + contacts_.skin;
-    plan_grid(contacts_.grid, n > 0 ? bounds : Bounds{Vec3::Zero(), Vec3::Zero()}, range, n);
+    Bounds box = n > 0 ? bounds : Bounds{Vec3::Zero(), Vec3::Zero()};
+    if (grid_too_sparse(box, range, n)) box = bulk_bounds(x, node, range);
+    plan_grid(contacts_.grid, box, range, n);
     parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) { assign_cells(contacts_.grid, x, node, b, e); });
     sort_into_cells(contacts_.grid);
   });

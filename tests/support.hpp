@@ -12,9 +12,8 @@
 
 namespace gfem::test {
 
-// The materials of the paper's hopper, ore (Wang et al. 2006) and steel, and
-// Hertz contact with e 0.5 and mu 0.5 between them: the walls tests' common part.
-inline const std::string kOreAndSteelToml = R"(
+// The materials of the paper's hopper, ore (Wang et al. 2006) and steel.
+inline const std::string kOreAndSteelMaterialsToml = R"(
 [[material]]
 name = "ore"
 young = 6.25e10
@@ -26,7 +25,11 @@ name = "steel"
 young = 2.1e11
 poisson = 0.29
 density = 7860.0
+)";
 
+// Those materials, and Hertz contact with e 0.5 and mu 0.5 between them: the
+// walls tests' common part.
+inline const std::string kOreAndSteelToml = kOreAndSteelMaterialsToml + R"(
 [[interaction]]
 materials = ["ore", "ore"]
 normal = "hertz"

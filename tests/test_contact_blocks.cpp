@@ -21,16 +21,7 @@ dt = 1e-6
 end_time = 1.0
 gravity = [0.0, 0.0, 0.0]
 initial_overlap_tolerance = 0.5
-[[material]]
-name = "ore"
-young = 6.25e10
-poisson = 0.2
-density = 2367.0
-[[material]]
-name = "steel"
-young = 2.1e11
-poisson = 0.29
-density = 7860.0
+)" + gfem::test::kOreAndSteelMaterialsToml + R"(
 [[interaction]]
 materials = ["ore", "ore"]
 normal = "hertz"

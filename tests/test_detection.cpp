@@ -87,6 +87,46 @@ TEST_CASE("the Verlet list holds every touching pair at every step", "[detection
   CHECK(sim.contacts().rebuild_count > 2);
 }
 
+TEST_CASE("spheres far from the rest keep the grid's cells small and still find their contacts", "[detection]") {
+  // Spheres thrown far out (out of a hopper, rolling away on the ground)
+  // must not stretch the grid: its cells would widen to keep their count
+  // bounded and fill with hundreds of spheres each.
+  const double far = GENERATE(3.0, 40.0);  // m
+  CAPTURE(far);
+  std::string toml = cloud(4, 300);
+  // Two pairs of spheres far away on two sides, 0.5 mm apart and closing at 1 m/s.
+  const auto sphere = [](double x, double y, double z, double vx) {
+    return "[[sphere]]\nmaterial = \"m\"\nradius = 0.006\nposition = [" + std::to_string(x) + ", " +
+           std::to_string(y) + ", " + std::to_string(z) + "]\nvelocity = [" + std::to_string(vx) + ", 0.0, 0.0]\n";
+  };
+  toml += sphere(far, 0.1, 0.1, -0.5) + sphere(far - 0.0125, 0.1, 0.1, 0.5);
+  toml += sphere(0.1, -far, 0.1, -0.5) + sphere(0.1 - 0.0125, -far, 0.1, 0.5);
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  const auto& s = sim.model().spheres;
+  for (int step = 0; step < 200; ++step) {
+    sim.step();
+    // The cloud alone widens its cells a little (300 spheres, at most about
+    // 2 cells each); a grid stretched to the far spheres would widen them
+    // tenfold or more.
+    const double range = 2.0 * sim.contacts().sizes.grid_radius + sim.contacts().skin;
+    CAPTURE(range, sim.contacts().grid.cell_size);
+    REQUIRE(sim.contacts().grid.cell_size < 2.0 * range);
+    const auto& pairs = sim.contacts().sphere_pairs;
+    const auto& x = sim.model().nodes.position;
+    for (std::uint32_t i = 0; i < s.size(); ++i)
+      for (std::uint32_t j = i + 1; j < s.size(); ++j) {
+        const double gap = (x[s.node[j]] - x[s.node[i]]).norm() - s.radius[i] - s.radius[j];
+        if (gap < 0.0 && !sim.report().rebuilt) {
+          INFO("step " << step << " pair " << i << "," << j << " gap " << gap);
+          REQUIRE(listed(pairs, gfem::pair_key(i, j)));
+        }
+      }
+  }
+  const std::uint32_t n = static_cast<std::uint32_t>(s.size());
+  CHECK(listed(sim.contacts().sphere_pairs, gfem::pair_key(n - 4, n - 3)));
+  CHECK(listed(sim.contacts().sphere_pairs, gfem::pair_key(n - 2, n - 1)));
+}
+
 TEST_CASE("a list of spheres at rest is built once", "[detection]") {
   std::string toml = cloud(4, 50);
   for (std::size_t at = toml.find("velocity"); at != std::string::npos; at = toml.find("velocity", at + 1))
