@@ -28,7 +28,7 @@ struct FeatureId {
 struct FacetCandidate {
   std::array<std::uint32_t, 4> nodes{kNoNode, kNoNode, kNoNode, kNoNode};  // corners' node ids; triangle: nodes[3] = kNoNode
   FacetPoint closest;
-  double distance = 0.0;  // m, from the sphere's centre to closest.point
+  double distance = 0.0;  // m, from the sphere's centre to closest.point; infinity: out of reach, closest not computed
 };
 
 FeatureId feature_of(const FacetCandidate& candidate);

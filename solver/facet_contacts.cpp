@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solver/contact_response.hpp"
 #include "solver/facet_geometry.hpp"
@@ -33,11 +34,25 @@ struct SphereScratch {
   std::vector<int> continues;
 };
 
-FacetCandidate candidate_of(const Model& model, std::uint32_t facet, const Vec3& centre) {
+FacetCandidate candidate_of(const Model& model, std::uint32_t facet, const Vec3& centre, double radius_m) {
   const auto& corners = model.facets.nodes[facet];
   const auto& x = model.nodes.position;
   FacetCandidate c;
   c.nodes = corners;
+  // Out of reach of the corners' box, out of reach of the facet (its points
+  // lie in the corners' convex hull): most candidates of a Verlet list are,
+  // and the exact closest point (edges, then Newton on the bilinear patch)
+  // was most of the time of a run with shell walls.
+  const double reach = radius_m + model.facets.half_thickness[facet];
+  Vec3 lower = x[corners[0]], upper = x[corners[0]];
+  for (std::size_t k = 1; k < model.facets.corner_count(facet); ++k) {
+    lower = lower.cwiseMin(x[corners[k]]);
+    upper = upper.cwiseMax(x[corners[k]]);
+  }
+  if ((lower - centre).cwiseMax(centre - upper).cwiseMax(Vec3::Zero()).squaredNorm() >= reach * reach) {
+    c.distance = std::numeric_limits<double>::infinity();
+    return c;
+  }
   c.closest = model.facets.is_triangle(facet)
                   ? closest_point_on_triangle(centre, x[corners[0]], x[corners[1]], x[corners[2]])
                   : closest_point_on_quad(centre, {x[corners[0]], x[corners[1]], x[corners[2]], x[corners[3]]});
@@ -77,7 +92,7 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
     const double r = s.radius[i];
 
     w.candidates.clear();
-    for (std::size_t p = a; p < b; ++p) w.candidates.push_back(candidate_of(model, pairs.second[p], centre));
+    for (std::size_t p = a; p < b; ++p) w.candidates.push_back(candidate_of(model, pairs.second[p], centre, r));
     select_facet_contacts(w.candidates, r, w.selected);
 
     w.previous_feature.clear();
