@@ -20,10 +20,6 @@ void separate(PairList& pairs, std::size_t p) {
   pairs.engaged[p] = 0;
 }
 
-}  // namespace
-
-namespace {
-
 // Sphere-sphere contacts of one law go through the law four at a time
 // (solver/contact_law_lanes.hpp); each lane computes what the one-contact
 // path computes, bit for bit, so how the pairs fall into blocks (which
@@ -102,7 +98,7 @@ void respond_block(const Model& model, PairList& pairs, const std::size_t (&p)[k
   Vec3Of<PairLanes> corotated{0.0, 0.0, 0.0};
   if (law.friction > 0.0) {
     const PairLanes twist = k.twist_rate * PairLanes(dt);
-    if (!(!contact::has_common_path(history, k.normal, twist)).any()) {
+    if (contact::has_common_path(history, k.normal, twist).all()) {
       corotated = contact::corotate_common(history, k.normal, twist);
     } else {  // a rare rotation in the block: each pair on its own
       for (int l = 0; l < kPairBlock; ++l) respond_alone(model, pairs, p[l], distance[l], dt);

@@ -82,7 +82,6 @@ double tangential_stiffness(const ContactLaw& law, double r_eff, double delta) {
   return contact::tangential_law_stiffness(law, r_eff, std::sqrt(delta));
 }
 
-
 Vec3 corotate_tangential(const TangentialHistory& history, const Vec3& normal,
                          double twist_angle) {
   const contact::History<double> h{of(history.force), of(history.normal)};

@@ -44,6 +44,11 @@ struct LaneMask {
     for (int l = 0; l < L; ++l) r = r || lane[l];
     return r;
   }
+  bool all() const {
+    bool r = true;
+    for (int l = 0; l < L; ++l) r = r && lane[l];
+    return r;
+  }
 };
 
 template <int L>
