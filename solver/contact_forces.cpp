@@ -27,8 +27,8 @@ void separate(PairList& pairs, std::size_t p) {
 constexpr int kPairBlock = 4;
 using PairLanes = Lanes<kPairBlock>;
 
-Vec3Of<double> of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 eigen(const Vec3Of<double>& v) { return {v.x, v.y, v.z}; }
+using contact::eigen;
+using contact::of;
 
 // One touching pair through the one-contact path (any law, any rotation).
 void respond_alone(const Model& model, PairList& pairs, std::size_t p, double distance, double dt) {

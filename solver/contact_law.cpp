@@ -68,8 +68,8 @@ contact::Normal<double> any_normal(const ContactLaw& law, const NormalGeometry& 
   return contact::normal_law(law, g.delta, g.delta_rate, g.r_eff, g.m_eff);
 }
 
-Vec3Of<double> of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 eigen(const Vec3Of<double>& v) { return {v.x, v.y, v.z}; }
+using contact::eigen;
+using contact::of;
 
 }  // namespace
 

@@ -11,6 +11,10 @@
 
 namespace gfem::contact {
 
+// Between the solver's Eigen vectors and the scalar instance's.
+inline Vec3Of<double> of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 eigen(const Vec3Of<double>& v) { return {v.x, v.y, v.z}; }
+
 // Geometry and motion of contacts, from the first body's point of view
 // (as ContactKinematics, less the radii only the Winkler law needs).
 template <class T>
