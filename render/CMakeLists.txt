@@ -14,6 +14,3 @@ target_link_options(gfem_render INTERFACE
   "LINKER:--export-dynamic-symbol=glXGetProcAddressARB,--export-dynamic-symbol=glXGetProcAddress"
   "LINKER:--export-dynamic-symbol=glXGetCurrentDisplay,--export-dynamic-symbol=glXQueryVersion"
   "LINKER:--export-dynamic-symbol=glXGetClientString")
-# VTK 9.1's vtkSMPTools.h declares constructors with template-ids, which
-# C++20 no longer accepts; the one file that includes it is C++17.
-set_source_files_properties(vtk_serial.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "render/osmesa_context.hpp"
-#include "render/vtk_serial.hpp"
+#include "scenarios/vtk_serial.hpp"
 #include "tasks/atomic_file.hpp"
 
 namespace gfem::render {

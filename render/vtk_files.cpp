@@ -1,6 +1,6 @@
 #include "render/vtk_files.hpp"
 
-#include "render/vtk_serial.hpp"
+#include "scenarios/vtk_serial.hpp"
 
 #include <fmt/format.h>
 #include <vtkNew.h>

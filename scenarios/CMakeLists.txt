@@ -14,3 +14,6 @@ endif()
 # headers, and linking gfem_scenarios (static) still pulls its libraries in.
 target_link_libraries(gfem_scenarios PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy
                                              VTK::IOGeometry)
+# VTK 9.1's vtkSMPTools.h declares constructors with template-ids, which
+# C++20 no longer accepts; the one file that includes it is C++17.
+set_source_files_properties(vtk_serial.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)

@@ -1,4 +1,5 @@
 #include "scenarios/mesh_import.hpp"
+#include "scenarios/vtk_serial.hpp"
 
 // VTK headers only here: they are many and slow to compile, and nothing
 // else of gfem needs them.
@@ -182,6 +183,7 @@ MeshFileFormat mesh_file_format(const std::filesystem::path& file) {
 }
 
 ShellMesh read_quad_mesh(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   require_readable(file);
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -242,6 +244,7 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
 }
 
 TriangleMesh read_triangle_mesh(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
   require_readable(file);
   vtkNew<vtkSTLReader> reader;
   const ReaderErrors errors(*reader);

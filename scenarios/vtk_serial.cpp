@@ -1,10 +1,10 @@
-#include "render/vtk_serial.hpp"
+#include "scenarios/vtk_serial.hpp"
 
 #include <vtkSMPTools.h>
 
 #include <stdexcept>
 
-namespace gfem::render {
+namespace gfem {
 
 void keep_vtk_on_calling_thread() {
   // Once per process (a function-local static is initialised once, thread-safely).
@@ -12,4 +12,4 @@ void keep_vtk_on_calling_thread() {
   if (!sequential) throw std::runtime_error("VTK has no sequential SMP backend");
 }
 
-}  // namespace gfem::render
+}  // namespace gfem
