@@ -39,11 +39,6 @@ struct LaneMask {
     return m;
   }
   LaneMask& operator|=(const LaneMask& o) { return *this = *this | o; }
-  bool any() const {
-    bool r = false;
-    for (int l = 0; l < L; ++l) r = r || lane[l];
-    return r;
-  }
   bool all() const {
     bool r = true;
     for (int l = 0; l < L; ++l) r = r && lane[l];

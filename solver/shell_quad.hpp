@@ -53,10 +53,10 @@ struct ShellOperator {
 // B, C and the weights W: internal local force = B^T W sigma, stiffness B^T W C B.
 ShellOperator shell_operator(const ShellGeometry& g, double thickness_m, const Material& m);
 
-// The same operator applied without forming it, for the explicit kernel: B is
-// 14 x 24 with about 90 non-zeros and C is block-diagonal, so the dense
-// products cost ten times the arithmetic (shell_operator.cpp derives both
-// forms from the same strain definitions; tests compare them).
+// The same operator applied without forming it, for one element: the
+// double instance of the templates the explicit kernel runs on four elements
+// at a time (shell_kinematics.hpp). B is 14 x 24 with about 90 non-zeros and
+// C is block-diagonal; the tests hold these to the dense forms above.
 ShellResultantVector shell_strain_times(const ShellGeometry& g, const ShellDofVector& v);         // B v
 ShellDofVector shell_strain_transpose_times(const ShellGeometry& g, const ShellResultantVector& s);  // B^T s
 ShellResultantVector shell_material_times(const ShellGeometry& g, double thickness_m, const Material& m,
