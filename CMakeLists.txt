@@ -11,7 +11,7 @@ endif()
 
 option(GFEM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(GFEM_RENDER "Build PNG frames (OSMesa + VTK) and VTK XML output (render/)" ON)
-option(GFEM_FUZZ "Build the libFuzzer targets (clang; see bench/fuzz_parser.sh)" OFF)
+option(GFEM_FUZZ "Build the libFuzzer targets (clang; see bench/fuzz.sh)" OFF)
 set(GFEM_SANITIZE "" CACHE STRING
     "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 
