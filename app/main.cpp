@@ -1,4 +1,4 @@
-// gfem: the command line program (`gfem run`, `gfem check`, `gfem render`).
+// gfem: the command line program (`gfem run`, `gfem check`, `gfem render`, `gfem mesh`).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/frame_output.hpp"
+#include "app/mesh_command.hpp"
 #include "app/movie.hpp"
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
@@ -259,6 +260,9 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scenario and print its counts and estimates");
   check_cmd->add_option("file", check_file, "scenario file (TOML)")->required();
 
+  gfem::MeshOptions mesh;
+  CLI::App* mesh_cmd = gfem::add_mesh_command(app, mesh);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -268,6 +272,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run(file, options);
     if (*render_cmd) return gfem::render_run(render);
+    if (*mesh_cmd) return gfem::write_wall_meshes(mesh);
     return check(check_file);
   } catch (const gfem::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());

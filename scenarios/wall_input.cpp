@@ -3,12 +3,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "scenarios/imported_wall.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/shell_mesh.hpp"
 #include "scenarios/toml_reader.hpp"
+#include "scenarios/triangle_walls.hpp"
 
 namespace gfem {
 
@@ -35,13 +39,48 @@ DofMask parse_fixity(const TableReader& t, std::string_view key) {
   return mask;
 }
 
-ShellMesh generate(const TableReader& t, const std::string& shape, double size) {
-  if (shape == "plate") return rectangular_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"), size);
-  if (shape == "open_box")
-    return open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"), t.positive("height"), size);
+// A generator's std::invalid_argument (edges that span no plate, a size
+// that asks for too many nodes) is bad input: refused at the key to blame.
+template <class Make>
+auto generated(const TableReader& t, const std::string& shape, Make&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    t.fail(shape == "plate" && t.has("edge_b") && std::string_view(e.what()).find("parallel") != std::string_view::npos
+               ? "edge_b"
+               : t.has("element_size") ? "element_size" : "shape",
+           e.what());
+  }
+}
+
+void check_hopper_widths(const TableReader& t) {
   const double top = t.positive("top_width"), outlet = t.positive("outlet_width");
   if (outlet >= top) t.fail("outlet_width", fmt::format("must be smaller than top_width = {} m", top));
-  return hopper(t.vector("outlet_centre"), top, outlet, t.positive("height"), size);
+}
+
+ShellMesh generate(const TableReader& t, const std::string& shape, double size) {
+  return generated(t, shape, [&] {
+    if (shape == "plate") return rectangular_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"), size);
+    if (shape == "open_box")
+      return open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"), t.positive("height"),
+                      size);
+    check_hopper_widths(t);
+    return hopper(t.vector("outlet_centre"), t.positive("top_width"), t.positive("outlet_width"),
+                  t.positive("height"), size);
+  });
+}
+
+// facets = "triangles": each flat face of the shape two rigid triangles.
+TriangleMesh generate_triangles(const TableReader& t, const std::string& shape) {
+  return generated(t, shape, [&] {
+    if (shape == "plate") return triangulated_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"));
+    if (shape == "open_box")
+      return triangulated_open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"),
+                                   t.positive("height"));
+    check_hopper_widths(t);
+    return triangulated_hopper(t.vector("outlet_centre"), t.positive("top_width"), t.positive("outlet_width"),
+                               t.positive("height"));
+  });
 }
 
 void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
@@ -61,7 +100,7 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
       if (it == mesh.node_sets.end()) {
         std::string known;
         for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
-        if (known.empty()) known = "none (an imported mesh has none: choose nodes by min and max)";
+        if (known.empty()) known = "none (an imported or triangulated mesh has none: choose nodes by min and max)";
         t.fail("node_set", fmt::format("this mesh has no node set '{}'; it has {}", name, known));
       }
       chosen = it->second;
@@ -122,6 +161,83 @@ void read_loads(const toml::table& table, const TableReader& mesh_reader, const 
 
 }  // namespace
 
+namespace {
+
+// The keys a [[shell_mesh]] of this shape may have (keys of another shape
+// are refused as unknown).
+std::vector<std::string_view> shell_mesh_keys(const std::string& shape) {
+  std::vector<std::string_view> keys = {"name", "shape", "material", "thickness", "element_size", "rigid", "support",
+                                        "load"};
+  if (shape != "file") keys.push_back("facets");
+  if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
+  if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
+  if (shape == "hopper") keys.insert(keys.end(), {"outlet_centre", "top_width", "outlet_width", "height"});
+  if (shape == "file") {  // an imported mesh keeps its own elements: no element_size
+    std::erase(keys, std::string_view("element_size"));
+    keys.insert(keys.end(), {"file", "scale", "translate"});
+  }
+  return keys;
+}
+
+std::string shell_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
+  const TableReader probe(table, entry, file,
+                          {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "load",
+                           "facets", "corner", "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height",
+                           "outlet_centre", "top_width", "outlet_width", "file", "scale", "translate"});
+  std::string shape = probe.string("shape");
+  if (shape != "plate" && shape != "open_box" && shape != "hopper" && shape != "file")
+    probe.fail("shape",
+               fmt::format("unknown shape '{}': expected \"plate\", \"open_box\", \"hopper\" or \"file\"", shape));
+  return shape;
+}
+
+// facets = "triangles" (rigid walls of a generated shape, one quad per flat
+// face cut in two) or "quads" (the default: the shape meshed at element_size).
+bool wants_triangles(const TableReader& t, bool rigid) {
+  if (!t.has("facets")) return false;
+  const std::string facets = t.string("facets");
+  if (facets == "quads") return false;
+  if (facets != "triangles")
+    t.fail("facets", fmt::format("unknown facets '{}': expected \"quads\" or \"triangles\"", facets));
+  if (!rigid)
+    t.fail("facets", "triangles make a rigid wall only (shell elements are quads); set rigid = true");
+  if (t.has("element_size"))
+    t.fail("element_size", "does not apply with facets = \"triangles\": each flat face is two triangles");
+  return true;
+}
+
+// A wall of quads: one facet per quad, and a shell element per quad unless
+// the wall is rigid.
+void add_quad_wall(const ShellMesh& mesh, double thickness, std::uint16_t material, Model& model, WallSource& wall) {
+  wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
+  wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
+  wall.first_element = static_cast<std::uint32_t>(model.shells.size());
+  wall.first_facet = static_cast<std::uint32_t>(model.facets.size());
+  for (const Vec3& x : mesh.points) model.nodes.add(x, 0.0, 0.0);
+  const Material& m = model.materials[material];
+  for (const auto& q : mesh.quads) {
+    const std::array<std::uint32_t, 4> corners{wall.first_node + q[0], wall.first_node + q[1], wall.first_node + q[2],
+                                               wall.first_node + q[3]};
+    model.facets.add(corners, 0.5 * thickness, material);
+    if (!wall.rigid) {
+      model.shells.add(corners, thickness, material);
+      continue;
+    }
+    // A rigid wall keeps the mass its plate would have, for the energies'
+    // sake only: its nodes never move.
+    const auto& x = model.nodes.position;
+    const double area = 0.5 * ((x[corners[2]] - x[corners[0]]).cross(x[corners[3]] - x[corners[1]])).norm();
+    for (const std::uint32_t c : corners) model.nodes.mass[c] += 0.25 * m.density * thickness * area;
+  }
+  if (wall.rigid)
+    for (std::uint32_t v = wall.first_node; v < wall.first_node + wall.node_count; ++v)
+      model.nodes.fixed[v] = kAllDofsFixed;
+  wall.element_count = static_cast<std::uint32_t>(model.shells.size()) - wall.first_element;
+  wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
+}
+
+}  // namespace
+
 void read_shell_meshes(const toml::table& root, const std::string& file,
                        const std::map<std::string, std::uint16_t>& material_index, Scenario& out) {
   const toml::array* array = array_of_tables(root, "shell_mesh", file);
@@ -131,27 +247,8 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
   for (const auto& node : *array) {
     const toml::table& table = *node.as_table();
     const std::string entry = fmt::format("[[shell_mesh]] #{}", ++number);
-    std::string shape;
-    {
-      TableReader probe(table, entry, file,
-                        {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "load", "corner",
-                         "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height", "outlet_centre",
-                         "top_width", "outlet_width", "file", "scale", "translate"});
-      shape = probe.string("shape");
-      if (shape != "plate" && shape != "open_box" && shape != "hopper" && shape != "file")
-        probe.fail("shape", fmt::format("unknown shape '{}': expected \"plate\", \"open_box\", \"hopper\" or \"file\"",
-                                        shape));
-    }
-    std::initializer_list<std::string_view> common = {"name", "shape", "material", "thickness", "element_size",
-                                                      "rigid", "support", "load"};
-    std::vector<std::string_view> keys(common);
-    if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
-    if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
-    if (shape == "hopper") keys.insert(keys.end(), {"outlet_centre", "top_width", "outlet_width", "height"});
-    if (shape == "file") {  // an imported mesh keeps its own elements: no element_size
-      std::erase(keys, std::string_view("element_size"));
-      keys.insert(keys.end(), {"file", "scale", "translate"});
-    }
+    const std::string shape = shell_mesh_shape(table, entry, file);
+    const std::vector<std::string_view> keys = shell_mesh_keys(shape);
     const TableReader t(table, entry, file, keys);
 
     WallSource wall;
@@ -166,46 +263,24 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
         t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
                                        model.materials[material].name));
     const double thickness = t.positive("thickness");
-    const double size = shape == "file" ? 0.0 : t.positive("element_size");
     wall.rigid = t.boolean("rigid", false);
+    const bool triangulated = shape != "file" && wants_triangles(t, wall.rigid);
     ImportedMesh imported;
     if (shape == "file") imported = import_wall_mesh(t, file, wall.rigid);
-    if (imported.triangles) {  // an STL surface: rigid triangles, a path of their own
+    if (triangulated) imported.triangles = generate_triangles(t, shape);
+    if (imported.triangles) {  // STL or triangulated faces: rigid triangles, a path of their own
+      if (t.has("load")) t.fail("load", "a wall of rigid triangles takes no loads: its nodes are fixed");
       const ShellMesh points = add_rigid_triangle_wall(*imported.triangles, thickness, material, model, wall);
       read_supports(table, t, file, points, wall.first_node, model);
       out.walls.push_back(std::move(wall));
       continue;
     }
-    const ShellMesh mesh = shape == "file" ? std::move(imported.quads) : generate(t, shape, size);
+    const ShellMesh mesh =
+        shape == "file" ? std::move(imported.quads) : generate(t, shape, t.positive("element_size"));
     constexpr std::size_t kMaxMeshNodes = 20'000'000;
     if (mesh.points.size() > kMaxMeshNodes)
       t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));
-
-    wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
-    wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
-    wall.first_element = static_cast<std::uint32_t>(model.shells.size());
-    wall.first_facet = static_cast<std::uint32_t>(model.facets.size());
-    for (const Vec3& x : mesh.points) model.nodes.add(x, 0.0, 0.0);
-    const Material& m = model.materials[material];
-    for (const auto& q : mesh.quads) {
-      const std::array<std::uint32_t, 4> corners{wall.first_node + q[0], wall.first_node + q[1],
-                                                 wall.first_node + q[2], wall.first_node + q[3]};
-      model.facets.add(corners, 0.5 * thickness, material);
-      if (!wall.rigid) {
-        model.shells.add(corners, thickness, material);
-        continue;
-      }
-      // A rigid wall keeps the mass its plate would have, for the energies'
-      // sake only: its nodes never move.
-      const auto& x = model.nodes.position;
-      const double area = 0.5 * ((x[corners[2]] - x[corners[0]]).cross(x[corners[3]] - x[corners[1]])).norm();
-      for (const std::uint32_t c : corners) model.nodes.mass[c] += 0.25 * m.density * thickness * area;
-    }
-    if (wall.rigid)
-      for (std::uint32_t v = wall.first_node; v < wall.first_node + wall.node_count; ++v)
-        model.nodes.fixed[v] = kAllDofsFixed;
-    wall.element_count = static_cast<std::uint32_t>(model.shells.size()) - wall.first_element;
-    wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
+    add_quad_wall(mesh, thickness, material, model, wall);
     read_supports(table, t, file, mesh, wall.first_node, model);
     read_loads(table, t, file, mesh, wall, out);
     out.walls.push_back(std::move(wall));
