@@ -391,22 +391,9 @@ TEST_CASE("gfem check accepts every scenario shipped in the repository", "[cli]"
     for (const auto& entry : fs::directory_iterator(folder))
       if (entry.path().extension() == ".toml") files.push_back(entry.path());
   REQUIRE_FALSE(files.empty());
-  // scenarios/hopper_rigid.toml names hopper.stl and bin.stl, which
-  // ../shared/peers/mkstl.py writes (they are not in the repository): it is
-  // checked as a copy next to freshly written meshes, where the peers are.
-  const fs::path mkstl = fs::path(GFEM_SOURCE_DIR) / ".." / "shared" / "peers" / "mkstl.py";
-  for (fs::path& file : files) {
-    if (file.filename() != "hopper_rigid.toml" || fs::exists(file.parent_path() / "hopper.stl")) continue;
-    if (!fs::exists(mkstl) || std::system(fmt::format("cd {} && python3 {} > /dev/null", quoted(dir.path()), quoted(mkstl)).c_str()) != 0) {
-      WARN("hopper_rigid.toml not checked: no " << mkstl.string() << " (or no python3) to write its meshes");
-      file.clear();
-      continue;
-    }
-    fs::copy_file(file, dir / "hopper_rigid.toml");
-    file = dir / "hopper_rigid.toml";
-  }
+  // Every scenario stands alone: its walls are generated, or its mesh files
+  // are in the repository next to it.
   for (const fs::path& file : files) {
-    if (file.empty()) continue;
     const Result r = gfem(dir, "check " + quoted(file));
     INFO(file.string() << "\nstderr: " << r.err);
     CHECK(r.status == 0);
