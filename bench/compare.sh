@@ -2,8 +2,9 @@
 # gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
 #   bench/compare.sh [dense|hopper_rigid|hopper|shells|empty|scale|all] [--steps N]
 #
-#   dense         scenarios/dense.toml vs ../shared/peers/dense.in, 5000 steps
-#   hopper_rigid  scenarios/hopper_rigid.toml vs hopper.in (rigid STL walls), 20000 steps (0.2 s)
+#   dense         scenarios/dense.toml vs bench/peers/dense.in, 5000 steps
+#   hopper_rigid  scenarios/hopper_rigid.toml vs bench/peers/hopper.in (the same rigid
+#                 triangles, written for LIGGGHTS by `gfem mesh`), 20000 steps (0.2 s)
 #   hopper        scenarios/hopper.toml (deformable shells, frames, VTK) vs hopper.in, 20000 steps
 #   shells        hopper.toml's shell walls without the ore, 2000 steps: ns per
 #                 shell element-step per core
@@ -18,6 +19,7 @@
 # the thread speedup is then not measured).
 # GFEM_BENCH_SCALE_SIZES="10000 100000 1000000" chooses the scale sizes.
 # GFEM_BENCH_KEEP=1 keeps the scratch folder (its path is printed).
+# GFEM_PEERS_DIR=DIR reads the LIGGGHTS inputs from DIR instead of bench/peers.
 #
 # LIGGGHTS runs as `mpirun -np 2` and gfem as `--threads 2`, then gfem again
 # with `--threads 1`, one after the other. The machine is shared: only ratios
@@ -27,7 +29,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${GFEM_BUILD_DIR:-$here/build}
 gfem=$build_dir/app/gfem
-peers=${GFEM_PEERS_DIR:-$here/../shared/peers}
+peers=${GFEM_PEERS_DIR:-$here/bench/peers}
 dt=1e-5  # every benchmark scenario's dt, and the peers'
 
 usage() {
@@ -49,7 +51,7 @@ while [ $# -gt 0 ]; do
       steps_override=$2; shift 2 ;;
     --steps=*) steps_override=${1#--steps=}; shift ;;
     --no-one-thread) one_thread=0; shift ;;
-    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
@@ -93,7 +95,7 @@ build_gfem() {
 }
 
 need_peers() {
-  for f in dense.in hopper.in mkstl.py; do
+  for f in dense.in hopper.in; do
     [ -f "$peers/$f" ] || { echo "compare.sh: no $peers/$f (set GFEM_PEERS_DIR to the LIGGGHTS peer files)" >&2; exit 1; }
   done
 }
@@ -115,8 +117,13 @@ field() { sed -n "s/.* $2=\([^ ]*\).*/\1/p" "$1" | head -n 1; }
 liggghts_run() {
   local dir=$scratch/liggghts_$1
   mkdir -p "$dir"
-  cp "$peers/$2" "$peers/mkstl.py" "$dir/"
-  (cd "$dir" && python3 mkstl.py)
+  cp "$peers/$2" "$dir/"
+  # hopper.in reads hopper.stl and bin.stl: gfem writes the walls of
+  # hopper_rigid.toml, so that both codes run on the same triangles.
+  if grep -q "mesh/surface" "$dir/$2"; then
+    "$gfem" mesh "$here/scenarios/hopper_rigid.toml" --out "$dir" > "$dir/mesh.txt" ||
+      { echo "compare.sh: gfem mesh failed" >&2; exit 1; }
+  fi
   (cd "$dir" && mpirun --allow-run-as-root -np 2 liggghts -var nsteps "$3" -in "$2" -log none) > "$dir/stdout.txt" 2>&1 ||
     { tail -n 20 "$dir/stdout.txt" >&2; echo "compare.sh: LIGGGHTS failed on $2" >&2; exit 1; }
   local line
@@ -196,16 +203,7 @@ compare() {
 
 bench_dense() { compare dense "$here/scenarios/dense.toml" dense.in 5000; }
 
-# The rigid-wall hopper needs hopper.stl and bin.stl beside it: a copy of the
-# scenario goes into the scratch folder with the meshes mkstl.py writes.
-bench_hopper_rigid() {
-  need_peers
-  local dir=$scratch/hopper_rigid_scenario
-  mkdir -p "$dir"
-  cp "$here/scenarios/hopper_rigid.toml" "$peers/mkstl.py" "$dir/"
-  (cd "$dir" && python3 mkstl.py)
-  compare hopper_rigid "$dir/hopper_rigid.toml" hopper.in 20000
-}
+bench_hopper_rigid() { compare hopper_rigid "$here/scenarios/hopper_rigid.toml" hopper.in 20000; }
 
 bench_hopper() {
   compare hopper "$here/scenarios/hopper.toml" hopper.in 20000
