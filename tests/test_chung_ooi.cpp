@@ -1,7 +1,9 @@
 // Chung & Ooi (2011), Granular Matter 13:643: the particle-impact benchmarks,
 // run as real simulations (scenario text -> parse_scenario -> Simulation).
-// The expected values are the closed forms of shared/VALIDATION.md worked out
-// here, and the published numbers as published.
+// The expected values are closed forms worked out here (Hertz impact:
+// Johnson, Contact Mechanics, 1985, ch. 11; test 4 in gross sliding: the
+// rigid-body Coulomb impulse on a solid sphere, derived below), and the
+// numbers Chung & Ooi (2011) publish for tests 1, 2 and 4, as published.
 //
 // Rigid planes: the wall gets a material with E = 1e20 Pa, so that its terms
 // drop out of 1/E* and 1/G* (relative change ~1e-9) and E*, G* become the

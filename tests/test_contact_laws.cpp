@@ -1,9 +1,12 @@
 // Contact laws one piece at a time (Wang et al. 2006, section 2.3): the
 // Hertz normal force, the effective moduli, the Winkler overlap volumes, the
 // restitution damping, and the co-rotated Coulomb tangential force.
-// Every expected value is worked out here from the closed forms of
-// shared/VALIDATION.md or from an independent computation, never copied from
-// what the solver printed.
+// Every expected value is worked out here from published closed forms
+// (Hertz and the effective moduli: Johnson, Contact Mechanics, 1985, ch. 11;
+// Mindlin's k_t = 8 G* sqrt(R* delta): Mindlin 1949; the Hertz dashpot:
+// Tsuji, Tanaka & Ishida 1992, Powder Technology 71:239; the linear
+// dashpot's zeta(e): the damped oscillator) or from an independent
+// computation, never copied from what the solver printed.
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
