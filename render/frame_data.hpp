@@ -2,7 +2,7 @@
 // One instant of a run as the renderer and the VTK writers see it: copies,
 // taken between steps (render/frame_capture.hpp) or read back from VTK files
 // (render/vtk_files.hpp), so that drawing and writing never touch the live
-// model (DESIGN.md rule 7).
+// model (docs/architecture.md rule 7).
 #include <array>
 #include <cstdint>
 #include <limits>

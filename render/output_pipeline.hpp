@@ -1,8 +1,8 @@
 #pragma once
 // Frames and VTK files written on a thread of their own, from copies
-// (DESIGN.md rule 7): the run hands a FrameData over and steps on while the
-// frame is drawn and written. The run waits only when `max_queued` copies are
-// already waiting, which bounds the memory they take.
+// (docs/architecture.md rule 7): the run hands a FrameData over and steps on
+// while the frame is drawn and written. The run waits only when `max_queued`
+// copies are already waiting, which bounds the memory they take.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>

@@ -1,5 +1,6 @@
 #pragma once
-// Bad input: an error that names the file, line and column (DESIGN.md rule 8).
+// Bad input: an error that names the file, line and column
+// (docs/architecture.md rule 8).
 #include <fmt/format.h>
 
 #include <stdexcept>

@@ -1,7 +1,8 @@
 #pragma once
 // CSR map from each node to the element corners on it (element * 4 +
-// corner), for the gather of element corner loads in a fixed order (DESIGN.md
-// rule 1, the MFEM way: elements write private records, the map sums them).
+// corner), for the gather of element corner loads in a fixed order
+// (docs/architecture.md rule 1, the MFEM way: elements write private
+// records, the map sums them).
 #include <array>
 #include <cstdint>
 #include <vector>

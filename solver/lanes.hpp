@@ -7,8 +7,8 @@
 // divisions) run side by side instead of one after the other. Each lane does
 // the very operations the scalar code does, in the same order, so a lane's
 // result has the bits of the scalar one: results do not depend on which
-// items happened to share a block (DESIGN.md: the same bits on any number of
-// threads).
+// items happened to share a block (docs/architecture.md rule 2: the same
+// bits on any number of threads).
 #include <cmath>
 #include <limits>
 

@@ -1,7 +1,7 @@
 #pragma once
 // CSR map from each node to the force records that act on it, in a fixed
-// order (DESIGN.md rule 1): the gather stage sums along it, so the total on a
-// node never depends on how threads split the pairs.
+// order (docs/architecture.md rule 1): the gather stage sums along it, so
+// the total on a node never depends on how threads split the pairs.
 #include <cstdint>
 #include <vector>
 

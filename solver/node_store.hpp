@@ -1,5 +1,6 @@
 #pragma once
-// One store for every node of every element kind (DESIGN.md, "The model").
+// One store for every node of every element kind (docs/architecture.md,
+// "The model").
 // Structure of arrays: each field is its own contiguous array indexed by node.
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // Candidate contact pairs of one kind (sphere-sphere, sphere-plane), sorted by
 // their stable 64-bit key, with the per-pair history and the per-step force
-// record each pair writes (DESIGN.md rules 1 and 3).
+// record each pair writes (docs/architecture.md rules 1 and 3).
 #include <cstdint>
 #include <vector>
 

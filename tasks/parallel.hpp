@@ -19,7 +19,7 @@ void parallel_over(std::size_t n, std::size_t grain, Body&& body) {
 
 // Reduces body(begin, end) -> T over [0, n) with `join`. The result must not
 // depend on how the range is split (max, integer sums, logical and): that is
-// what keeps the step deterministic (DESIGN.md rule 2).
+// what keeps the step deterministic (docs/architecture.md rule 2).
 template <class T, class Body, class Join>
 T reduce_over(std::size_t n, std::size_t grain, T identity, Body&& body, Join&& join) {
   return tbb::parallel_reduce(

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a simulation to its end time, writing output at the probe interval,
-// and stops cleanly at the first failed step (DESIGN.md rule 6).
+// and stops cleanly at the first failed step (docs/architecture.md rule 6).
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -84,10 +84,10 @@ void StepGraph::run_step(bool first) {
 template <class Body>
 void StepGraph::timed(Stage stage, Body&& body) {
   const auto t0 = tbb::tick_count::now();
-  // Nothing throws out of a graph node (DESIGN.md rule 6): an exception (in
-  // practice bad_alloc while a pair list grows) becomes the step's status,
-  // and the stages after it skip their work, since the data it left may be
-  // half-built. The run stops after this step.
+  // Nothing throws out of a graph node (docs/architecture.md rule 6): an
+  // exception (in practice bad_alloc while a pair list grows) becomes the
+  // step's status, and the stages after it skip their work, since the data
+  // it left may be half-built. The run stops after this step.
   if (aborted_.load(std::memory_order_acquire)) return;
   try {
     body();

@@ -1,14 +1,15 @@
 #pragma once
-// One explicit time step as a oneTBB flow graph (DESIGN.md, "One time step
-// is one flow graph"). Built once per run; each stage is a continue_node
-// whose body runs a parallel_for over a solver kernel:
+// One explicit time step as a oneTBB flow graph (docs/architecture.md, "One
+// time step is one flow graph", with what each stage reads and writes).
+// Built once per run; each stage is a continue_node whose body runs a
+// parallel_for over a solver kernel:
 //
 //            +-> bin cells -> detect pairs -> contact forces -+
 //   start ---+                                                +-> gather -> update nodes
 //            +-> element internal forces --------------------+
 //
 // Stages never throw: trouble is recorded in the StepReport, which the
-// driver reads after wait_for_all (DESIGN.md rule 6).
+// driver reads after wait_for_all (docs/architecture.md rule 6).
 #include <algorithm>
 #include <array>
 #include <atomic>

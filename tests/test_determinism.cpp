@@ -1,5 +1,5 @@
-// Determinism is a contract (DESIGN.md rule 2): the same scenario gives the
-// same bits on any number of threads.
+// Determinism is a contract (docs/architecture.md rule 2): the same scenario
+// gives the same bits on any number of threads.
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
