@@ -19,8 +19,8 @@ using gfem::ShellMesh;
 using gfem::Vec3;
 using Edge = std::pair<std::uint32_t, std::uint32_t>;
 
-// The reference geometry (tools' mkstl.py): hopper outlet at z = 0.55 m, the
-// bin's floor at z = 0.
+// The reference geometry (the LIGGGHTS peer's walls, bench/peers/hopper.in):
+// hopper outlet at z = 0.55 m, the bin's floor at z = 0.
 const Vec3 outlet_centre(0.0, 0.0, 0.55);
 constexpr double top_width = 0.966, outlet_width = 0.1, hopper_height = 0.25;
 constexpr double bin_width = 0.48, bin_height = 0.5;
