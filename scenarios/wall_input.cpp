@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -39,18 +38,27 @@ DofMask parse_fixity(const TableReader& t, std::string_view key) {
   return mask;
 }
 
-// A generator's std::invalid_argument (edges that span no plate, a size
-// that asks for too many nodes) is bad input: refused at the key to blame.
+// A generator's std::invalid_argument (a size that asks for too many nodes)
+// is bad input: refused at the size.
 template <class Make>
-auto generated(const TableReader& t, const std::string& shape, Make&& make) {
+auto generated(const TableReader& t, Make&& make) {
   try {
     return make();
   } catch (const std::invalid_argument& e) {
-    t.fail(shape == "plate" && t.has("edge_b") && std::string_view(e.what()).find("parallel") != std::string_view::npos
-               ? "edge_b"
-               : t.has("element_size") ? "element_size" : "shape",
-           e.what());
+    t.fail(t.has("element_size") ? "element_size" : "shape", e.what());
   }
+}
+
+struct PlateFrame {
+  Vec3 corner, edge_a, edge_b;
+};
+
+// The plate's corner and edges; edges that span no area are refused at edge_b.
+PlateFrame plate_frame(const TableReader& t) {
+  const PlateFrame p{t.vector("corner"), t.vector("edge_a"), t.vector("edge_b")};
+  if (!(p.edge_a.cross(p.edge_b).norm() > 1e-12 * p.edge_a.norm() * p.edge_b.norm()))
+    t.fail("edge_b", "is parallel to edge_a (or one of them is zero): the plate has no area");
+  return p;
 }
 
 void check_hopper_widths(const TableReader& t) {
@@ -59,8 +67,11 @@ void check_hopper_widths(const TableReader& t) {
 }
 
 ShellMesh generate(const TableReader& t, const std::string& shape, double size) {
-  return generated(t, shape, [&] {
-    if (shape == "plate") return rectangular_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"), size);
+  return generated(t, [&] {
+    if (shape == "plate") {
+      const PlateFrame p = plate_frame(t);
+      return rectangular_plate(p.corner, p.edge_a, p.edge_b, size);
+    }
     if (shape == "open_box")
       return open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"), t.positive("height"),
                       size);
@@ -72,8 +83,11 @@ ShellMesh generate(const TableReader& t, const std::string& shape, double size) 
 
 // facets = "triangles": each flat face of the shape two rigid triangles.
 TriangleMesh generate_triangles(const TableReader& t, const std::string& shape) {
-  return generated(t, shape, [&] {
-    if (shape == "plate") return triangulated_plate(t.vector("corner"), t.vector("edge_a"), t.vector("edge_b"));
+  return generated(t, [&] {
+    if (shape == "plate") {
+      const PlateFrame p = plate_frame(t);
+      return triangulated_plate(p.corner, p.edge_a, p.edge_b);
+    }
     if (shape == "open_box")
       return triangulated_open_box(t.vector("floor_centre"), t.positive("width_x"), t.positive("width_y"),
                                    t.positive("height"));
