@@ -1,4 +1,5 @@
 #include "scenarios/mesh_import.hpp"
+#include "scenarios/mesh_file_checks.hpp"
 #include "scenarios/vtk_serial.hpp"
 
 // VTK headers only here: they are many and slow to compile, and nothing
@@ -43,20 +44,6 @@ constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
 
 std::string shown(const std::filesystem::path& file) { return file.string(); }
 
-// VTK's message without its "ERROR: In source.cxx, line N" and
-// "vtkClass (0x...): " prefixes, on one line: what is left is about the file.
-std::string plain(const std::string& vtk_message) {
-  std::string text = vtk_message;
-  const std::size_t object = text.find(" (0x");
-  if (object != std::string::npos) {
-    const std::size_t colon = text.find("): ", object);
-    if (colon != std::string::npos) text.erase(0, colon + 3);
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
-  return text;
-}
-
 // VTK reports a reader's trouble as error events on the reader, printed to
 // stderr unless someone listens. Listening on the one reader (and its
 // executive) keeps the first message for the exception and touches no
@@ -81,12 +68,13 @@ class ReaderErrors {
 
   // For objects the reader makes inside itself (the XML parser).
   vtkCommand* command() const { return callback_.Get(); }
-  // Throws if the reader reported an error or set an error code.
-  void check(vtkAlgorithm& reader, const std::filesystem::path& file) const {
-    const std::string text = plain(first_);
-    if (!text.empty()) throw MeshImportError(fmt::format("{}: cannot be read: {}", shown(file), text));
-    if (reader.GetErrorCode() != 0)
-      throw MeshImportError(fmt::format("{}: cannot be read (VTK error code {})", shown(file), reader.GetErrorCode()));
+  // Throws if the reader reported an error or set an error code. VTK's own
+  // message is not passed on: some quote the file's first line, whatever
+  // file was named, so the error says in gfem's words what was expected.
+  void check(vtkAlgorithm& reader, const std::filesystem::path& file, const char* expected) const {
+    if (!first_.empty() || reader.GetErrorCode() != 0)
+      throw MeshImportError(fmt::format("{}: cannot be read: it is not a valid {} (VTK's reader refused it)",
+                                        shown(file), expected));
   }
 
  private:
@@ -137,6 +125,22 @@ bool is_flat(const std::vector<Vec3>& x, const std::array<std::uint32_t, N>& cor
   return !(area > kFlatAreaRatio * longest * longest);  // also true for area 0 with longest 0
 }
 
+// Whether the quad's corners turn two one way and two the other: its edges
+// cross (a bow-tie, whose diagonal area can be zero). A concave arrowhead
+// turns one corner against three; a convex quad none.
+bool is_bow_tie(const std::vector<Vec3>& x, const std::array<std::uint32_t, 4>& q) {
+  std::array<Vec3, 4> turn;
+  std::size_t largest = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec3& here = x[q[k]];
+    turn[k] = (x[q[(k + 1) % 4]] - here).cross(x[q[(k + 3) % 4]] - here);
+    if (turn[k].squaredNorm() > turn[largest].squaredNorm()) largest = k;
+  }
+  int against = 0;
+  for (std::size_t k = 0; k < 4; ++k) against += turn[k].dot(turn[largest]) < 0.0 ? 1 : 0;
+  return against == 2;
+}
+
 std::string cell_type_name(int type) {
   const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
   return name ? fmt::format("{} (VTK type {})", name, type) : fmt::format("VTK type {}", type);
@@ -155,14 +159,14 @@ vtkSmartPointer<vtkDataSet> read_vtk_data_set(const std::filesystem::path& file,
     reader->SetParserErrorObserver(errors.command());
     reader->SetFileName(file.c_str());
     reader->Update();
-    errors.check(*reader, file);
+    errors.check(*reader, file, "VTK XML unstructured grid (.vtu) file");
     output = reader->GetOutputDataObject(0);
   } else {
     vtkNew<vtkGenericDataObjectReader> reader;
     const ReaderErrors errors(*reader);
     reader->SetFileName(file.c_str());
     reader->Update();
-    errors.check(*reader, file);
+    errors.check(*reader, file, "legacy VTK (.vtk) file");
     output = reader->GetOutput();
   }
   vtkSmartPointer<vtkDataSet> data = vtkDataSet::SafeDownCast(output);
@@ -189,6 +193,7 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".vtu" && ext != ".vtk")
     throw MeshImportError(fmt::format("{}: expected a .vtu or .vtk file for a quad mesh", shown(file)));
+  if (ext == ".vtk") check_legacy_vtk_file(file);
   const vtkSmartPointer<vtkDataSet> data = read_vtk_data_set(file, ext == ".vtu");
 
   ShellMesh mesh;
@@ -218,6 +223,10 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
         if (q[static_cast<std::size_t>(a)] == q[static_cast<std::size_t>(b)])
           throw MeshImportError(fmt::format("{}: cell {} (a quad) uses point {} twice", shown(file), c,
                                             q[static_cast<std::size_t>(a)]));
+    if (is_bow_tie(mesh.points, q))
+      throw MeshImportError(fmt::format("{}: cell {} (a quad) is self-intersecting (a bow-tie): two of its edges cross; "
+                                        "its corners are out of order around its edge",
+                                        shown(file), c));
     if (is_flat(mesh.points, q, quad_area(mesh.points, q)))
       throw MeshImportError(fmt::format("{}: cell {} (a quad) is degenerate: it has no area", shown(file), c));
     // The shell element and the quad facet both take convex quads with
@@ -246,6 +255,7 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
 TriangleMesh read_triangle_mesh(const std::filesystem::path& file) {
   keep_vtk_on_calling_thread();
   require_readable(file);
+  check_stl_file(file);
   vtkNew<vtkSTLReader> reader;
   const ReaderErrors errors(*reader);
   reader->SetFileName(file.c_str());
@@ -255,7 +265,7 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& file) {
   reader->MergingOn();
   reader->ScalarTagsOff();
   reader->Update();
-  errors.check(*reader, file);
+  errors.check(*reader, file, "STL file");
   vtkPolyData* data = reader->GetOutput();
   if (!data || data->GetNumberOfCells() == 0)
     throw MeshImportError(fmt::format("{}: the file holds no triangles", shown(file)));

@@ -19,6 +19,7 @@ struct SphereSource {
   std::uint32_t count = 0;
   std::string entry;               // "[[sphere]] #2", "[[sphere_block]] #1"
   SourceLocation where;
+  SourceLocation radius_where;     // its radius key, for quantities the radius sets
 };
 
 // A wall made by one [[shell_mesh]]: its slice of the node store, of the
@@ -27,6 +28,10 @@ struct WallSource {
   std::string name;
   std::string entry;  // "[[shell_mesh]] #1"
   SourceLocation where;
+  // The key that sets the mesh's size ("scale" of an imported mesh, else
+  // "element_size" or "file"), for masses, areas and steps that come out of range.
+  std::string size_key;
+  SourceLocation size_where;
   bool rigid = false;  // facets on fixed nodes, no elements
   std::uint32_t first_node = 0, node_count = 0;
   std::uint32_t first_element = 0, element_count = 0;

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "solver/cell_grid.hpp"
 #include "solver/pair_detection.hpp"
@@ -19,6 +21,15 @@ const SphereSource& source_of(const Scenario& s, std::uint32_t sphere) {
                                    [](std::uint32_t id, const SphereSource& src) { return id < src.first_sphere; });
   return *(it - 1);
 }
+
+// dt / stable step with 3 digits, or all the digits it takes to show that a
+// ratio just above 1 is above 1 (one ulp over reads 1.0000000000000002).
+std::string ratio_text(double ratio) {
+  std::string text = fmt::format("{:.3g}", ratio);
+  if (ratio > 1.0 && std::stod(text) <= 1.0) text = fmt::format("{}", ratio);
+  return text;
+}
+
 }  // namespace
 
 void check_initial_overlaps(const Scenario& scenario) {
@@ -132,7 +143,7 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   const double dt = scenario.run.dt;
   auto check = [&](double stable, const std::string& what) {
     const double ratio = dt / stable;
-    const std::string text = fmt::format("dt = {} s is {:.3g} times {}", dt, ratio, what);
+    const std::string text = fmt::format("dt = {} s is {} times {}", dt, ratio_text(ratio), what);
     if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
       throw ScenarioError(dt_where, text + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
     if (ratio > 0.3) scenario.warnings.push_back(located_message(dt_where, "warning", text + " (above 0.3: watch the energy)"));

@@ -5,14 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
+#include "scenarios/model_checks.hpp"
 #include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
+#include "scenarios/scenario_file.hpp"
 #include "scenarios/sphere_lattice.hpp"
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -157,15 +157,21 @@ struct Parser {
         law.tangential_stiffness_ratio = *ratio;
       }
       law.clip_attraction = t.boolean("clip_attraction", false);
-      out.model.interactions.set(
-          ab[0], ab[1], make_contact_law(law, out.model.materials[ab[0]], out.model.materials[ab[1]]));
+      law = make_contact_law(law, out.model.materials[ab[0]], out.model.materials[ab[1]]);
+      // Each material's moduli are finite, but E* and G* combine them.
+      for (const auto& [value, what] : {std::pair{law.effective_young, "effective Young's modulus E*"},
+                                        std::pair{law.effective_shear, "effective shear modulus G*"}})
+        if (!finite_positive(value))
+          t.fail("materials", fmt::format("the materials' {} is {} Pa ({}); check their young and poisson", what,
+                                          value, out_of_range_word(value)));
+      out.model.interactions.set(ab[0], ab[1], law);
     }
   }
 
   void add_spheres(const TableReader& t, const std::vector<Vec3>& centres, double radius, std::uint16_t mat,
                    const Vec3& velocity, const Vec3& spin) {
     SphereSource source{static_cast<std::uint32_t>(out.model.spheres.size()),
-                        static_cast<std::uint32_t>(centres.size()), t.name(), t.where()};
+                        static_cast<std::uint32_t>(centres.size()), t.name(), t.where(), t.where("radius")};
     for (const Vec3& c : centres) {
       const std::size_t id = out.model.add_sphere(c, radius, mat);
       const std::size_t node = out.model.spheres.node[id];
@@ -258,7 +264,8 @@ struct Parser {
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& file_name, const ScenarioLimits& limits) {
+Scenario parse_scenario(std::string_view file_text, const std::string& file_name, const ScenarioLimits& limits) {
+  const std::string_view text = without_byte_order_mark(file_text);
   if (const auto stray = stray_character(text, file_name)) throw ScenarioError(stray->where, stray->what);
   toml::table root;
   try {
@@ -282,6 +289,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   read_shell_meshes(root, file_name, p.material_index, out);
   finish_shell_loads(out.model);
   add_shell_lumped_mass(out.model.shells, out.model.materials, out.model.nodes);
+  check_model_quantities(out);
   read_regions(root, file_name, out);
   if (out.model.spheres.size() == 0 && out.model.shells.size() == 0)
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no shell elements");
@@ -299,11 +307,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError({file.string(), 0, 0}, "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string());
+  return parse_scenario(read_scenario_text(file), file.string());
 }
 
 }  // namespace gfem

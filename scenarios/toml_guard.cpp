@@ -6,6 +6,11 @@
 
 namespace gfem {
 
+std::string_view without_byte_order_mark(std::string_view text) {
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  return text.substr(0, kUtf8Bom.size()) == kUtf8Bom ? text.substr(kUtf8Bom.size()) : text;
+}
+
 std::optional<StrayCharacter> stray_character(std::string_view text, const std::string& file) {
   // TOML allows no control character but tab and line endings, anywhere;
   // refusing them first also keeps this scan and toml++ reading alike.

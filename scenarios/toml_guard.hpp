@@ -15,6 +15,11 @@
 
 namespace gfem {
 
+// The text after a leading UTF-8 byte order mark (EF BB BF), which TOML
+// allows and some Windows editors write; the text itself without one.
+// Line 1's columns are then counted after it, as an editor shows them.
+std::string_view without_byte_order_mark(std::string_view text);
+
 struct StrayCharacter {
   SourceLocation where;  // line and column counted in characters, from 1
   std::string what;

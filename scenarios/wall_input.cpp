@@ -167,6 +167,8 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
                                        model.materials[material].name));
     const double thickness = t.positive("thickness");
     const double size = shape == "file" ? 0.0 : t.positive("element_size");
+    wall.size_key = shape != "file" ? "element_size" : t.has("scale") ? "scale" : "file";
+    wall.size_where = t.where(wall.size_key);
     wall.rigid = t.boolean("rigid", false);
     ImportedMesh imported;
     if (shape == "file") imported = import_wall_mesh(t, file, wall.rigid);

@@ -187,18 +187,21 @@ void add_shell_pressure_loads(const ShellElements& shells, const NodeStore& node
   }
 }
 
+double shell_element_stable_step(const ShellElements& shells, std::size_t element, const std::vector<Material>& materials,
+                                 const NodeStore& nodes) {
+  const std::array<Vec3, 4> x = corners(nodes, shells.nodes[element]);
+  const double area = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]).norm();  // m2
+  double longest = 0.0;                                                // m
+  for (int i = 0; i < 4; ++i) longest = std::max(longest, (x[(i + 1) % 4] - x[i]).norm());
+  const Material& m = materials[shells.material[element]];
+  const double c = std::sqrt(m.young / (m.density * (1.0 - m.poisson * m.poisson)));  // m/s
+  return area / longest / c;
+}
+
 double shell_stable_time_step(const ShellElements& shells, const std::vector<Material>& materials,
                               const NodeStore& nodes) {
   double dt = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < shells.size(); ++e) {
-    const std::array<Vec3, 4> x = corners(nodes, shells.nodes[e]);
-    const double area = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]).norm();  // m2
-    double longest = 0.0;                                                // m
-    for (int i = 0; i < 4; ++i) longest = std::max(longest, (x[(i + 1) % 4] - x[i]).norm());
-    const Material& m = materials[shells.material[e]];
-    const double c = std::sqrt(m.young / (m.density * (1.0 - m.poisson * m.poisson)));  // m/s
-    dt = std::min(dt, area / longest / c);
-  }
+  for (std::size_t e = 0; e < shells.size(); ++e) dt = std::min(dt, shell_element_stable_step(shells, e, materials, nodes));
   return dt;
 }
 

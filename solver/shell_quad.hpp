@@ -106,7 +106,10 @@ void add_shell_pressure_loads(const ShellElements& shells, const NodeStore& node
                               const std::vector<double>& pressure_pa, std::size_t begin, std::size_t end,
                               ShellCornerLoads& out);
 
-// min over elements of L_s / c, L_s = area / longest edge, c = sqrt(E / (rho (1 - nu^2))) (s).
+// L_s / c of one element, L_s = area / longest edge, c = sqrt(E / (rho (1 - nu^2))) (s).
+double shell_element_stable_step(const ShellElements& shells, std::size_t element, const std::vector<Material>& materials,
+                                 const NodeStore& nodes);
+// min over elements of shell_element_stable_step (s).
 double shell_stable_time_step(const ShellElements& shells, const std::vector<Material>& materials,
                               const NodeStore& nodes);
 

@@ -1,0 +1,163 @@
+#include "scenarios/mesh_file_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "scenarios/mesh_import.hpp"
+
+namespace gfem {
+
+namespace {
+
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw MeshImportError(fmt::format("{}: cannot be opened", file.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+constexpr std::uintmax_t kStlHeaderBytes = 84;    // 80-byte header and the uint32 triangle count
+constexpr std::uintmax_t kStlTriangleBytes = 50;  // 12 floats and a 2-byte attribute
+
+bool starts_with_solid(const std::string& head) {
+  std::size_t i = 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  return head.compare(i, 5, "solid") == 0;
+}
+
+// Whitespace-separated words of a text, one at a time.
+class Words {
+ public:
+  explicit Words(std::string_view text) : text_(text) {}
+  bool next(std::string_view& word) {
+    while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
+    if (at_ >= text_.size()) return false;
+    const std::size_t start = at_;
+    while (at_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
+    word = text_.substr(start, at_ - start);
+    return true;
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t at_ = 0;
+};
+
+// The word as a number (NaN and infinities included), or nothing.
+std::optional<double> number_of(std::string_view word) {
+  const std::string text(word);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<long long> count_of(std::string_view word) {
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (ec != std::errc() || end != word.data() + word.size() || value < 0) return std::nullopt;
+  return value;
+}
+
+void check_ascii_stl(const std::filesystem::path& file, const std::string& text) {
+  Words words(text);
+  std::string_view w;
+  long long begun = 0, ended = 0, vertices = 0;
+  bool end_solid = false;
+  while (words.next(w)) {
+    if (w == "facet") ++begun;
+    else if (w == "endfacet") ++ended;
+    else if (w == "vertex") ++vertices;
+    else if (w == "endsolid") end_solid = true;
+  }
+  if (begun != ended || vertices != 3 * ended || !end_solid)
+    throw MeshImportError(fmt::format("{}: the ASCII STL file is truncated or malformed: {} facets begun, {} ended, "
+                                      "{} vertices (3 per facet expected){}",
+                                      file.string(), begun, ended, vertices, end_solid ? "" : ", and no endsolid"));
+}
+
+}  // namespace
+
+void check_stl_file(const std::filesystem::path& file) {
+  const std::uintmax_t size = std::filesystem::file_size(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw MeshImportError(fmt::format("{}: cannot be opened", file.string()));
+  std::string head(kStlHeaderBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::uint32_t count = 0;
+  const bool has_count = head.size() == kStlHeaderBytes;
+  if (has_count)
+    for (int k = 3; k >= 0; --k) count = (count << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(k)]);
+  const std::uintmax_t binary_size = kStlHeaderBytes + kStlTriangleBytes * std::uintmax_t{count};
+  // A binary file may start with "solid" too (some CAD exporters write it in
+  // the header); its size then tells it apart from an ASCII one.
+  if (starts_with_solid(head) && !(has_count && size == binary_size)) {
+    check_ascii_stl(file, file_text(file));
+    return;
+  }
+  if (!has_count)
+    throw MeshImportError(fmt::format("{}: the binary STL file is truncated: {} bytes, less than its {}-byte header",
+                                      file.string(), size, kStlHeaderBytes));
+  if (size < binary_size)
+    throw MeshImportError(fmt::format("{}: the binary STL header declares {} triangles ({} bytes), but the file has "
+                                      "{} bytes: room for {} triangles; it is truncated or its count is wrong",
+                                      file.string(), count, binary_size, size,
+                                      (size - kStlHeaderBytes) / kStlTriangleBytes));
+}
+
+void check_legacy_vtk_file(const std::filesystem::path& file) {
+  const std::string text = file_text(file);
+  // The third line says ASCII or BINARY; binary data VTK checks against the
+  // declared sizes itself, and gfem compares the counts after reading.
+  std::istringstream lines(text);
+  std::string line;
+  for (int k = 0; k < 3 && std::getline(lines, line); ++k) {}
+  if (line.rfind("ASCII", 0) != 0) return;
+  Words words(text);
+  std::string_view w;
+  auto truncated = [&](const std::string& what) {
+    throw MeshImportError(fmt::format("{}: the file is truncated: {}", file.string(), what));
+  };
+  while (words.next(w)) {
+    if (w == "POINTS") {
+      std::string_view n_word, type;
+      if (!words.next(n_word) || !words.next(type)) truncated("it ends inside the POINTS line");
+      const auto n = count_of(n_word);
+      if (!n) throw MeshImportError(fmt::format("{}: the POINTS line has no valid point count", file.string()));
+      for (long long i = 0; i < 3 * *n; ++i) {
+        if (!words.next(w)) truncated(fmt::format("it declares {} points and ends inside point {}", *n, i / 3));
+        const auto x = number_of(w);
+        if (!x) throw MeshImportError(fmt::format("{}: point {} has a coordinate that is not a number", file.string(), i / 3));
+        if (!std::isfinite(*x))
+          throw MeshImportError(fmt::format("{}: point {} is not finite (a coordinate is {})", file.string(), i / 3, *x));
+      }
+    } else if (w == "POLYGONS" || w == "CELLS" || w == "CELL_TYPES" || w == "LINES" || w == "VERTICES") {
+      const std::string keyword(w);
+      std::string_view n_word, size_word;
+      if (!words.next(n_word)) truncated(fmt::format("it ends inside the {} line", keyword));
+      const auto n = count_of(n_word);
+      long long values = n.value_or(0);
+      if (keyword != "CELL_TYPES") {
+        if (!words.next(size_word)) truncated(fmt::format("it ends inside the {} line", keyword));
+        values = count_of(size_word).value_or(0);
+      }
+      for (long long i = 0; i < values; ++i)
+        if (!words.next(w))
+          truncated(fmt::format("its {} section declares {} values and ends after {}", keyword, values, i));
+    }
+  }
+}
+
+}  // namespace gfem
