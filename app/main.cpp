@@ -7,7 +7,10 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <new>
 #include <optional>
+#include <stdexcept>
 
 #include "app/frame_output.hpp"
 #include "app/movie.hpp"
@@ -28,8 +31,25 @@ constexpr int kExitError = 1;      // I/O and other failures
 constexpr int kExitBadInput = 2;   // the scenario or the command line is wrong
 constexpr int kExitRunFailed = 3;  // the run went numerically wrong
 
+// An allocation that failed (std::bad_alloc) in a known stage of a command:
+// reported as exit 1 "out of memory in stage X", not as a numerical failure.
+class OutOfMemory : public std::runtime_error {
+ public:
+  explicit OutOfMemory(const std::string& stage) : std::runtime_error("out of memory in stage " + stage) {}
+};
+
+// Runs `body`, naming `stage` if an allocation in it fails.
+template <typename Body>
+decltype(auto) in_stage(const std::string& stage, Body&& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory(stage);
+  }
+}
+
 gfem::Scenario load(const std::string& file) {
-  gfem::Scenario s = gfem::load_scenario(file);
+  gfem::Scenario s = in_stage("'loading the scenario'", [&] { return gfem::load_scenario(file); });
   for (const auto& w : s.warnings) fmt::print(stderr, "{}\n", w);
   return s;
 }
@@ -84,6 +104,14 @@ std::optional<std::size_t> available_memory_bytes() {
   return std::nullopt;
 }
 
+// MB as bytes, saturating: beyond 2^64 bytes (--max-memory 1.8e13 and up)
+// a plain conversion would overflow into a small number and refuse the run.
+std::size_t megabytes_to_bytes(double mb) {
+  const double bytes = mb * 1048576.0;
+  constexpr double kLimit = 18446744073709551616.0;  // 2^64, exact as a double
+  return bytes >= kLimit ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
+}
+
 struct RunOptions {
   std::string out_dir;
   int threads = 0;
@@ -99,10 +127,14 @@ struct RunOptions {
 
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
+  if (o.checkpoint_every >= 0.0 && o.checkpoint_every < s.run.dt * (1.0 - 1e-9)) {
+    fmt::print(stderr, "{}: error: --checkpoint-every {} s is below the scenario's dt = {} s; it must be at least "
+                       "one step\n", file, o.checkpoint_every, s.run.dt);
+    return kExitBadInput;
+  }
   const std::size_t needed = gfem::estimated_memory_bytes(s);
   const std::optional<std::size_t> available =
-      o.max_memory_mb > 0.0 ? std::optional<std::size_t>(static_cast<std::size_t>(o.max_memory_mb * 1048576.0))
-                            : available_memory_bytes();
+      o.max_memory_mb > 0.0 ? std::optional<std::size_t>(megabytes_to_bytes(o.max_memory_mb)) : available_memory_bytes();
   if (available && needed > *available && !o.force) {
     fmt::print(stderr, "{}: error: the run needs about {:.1f} MB, {:.1f} MB are available{}; use --force to run "
                        "anyway\n",
@@ -143,15 +175,17 @@ int run(const std::string& file, const RunOptions& o) {
   std::vector<gfem::WallSource> walls;
   for (const auto& w : s.walls)
     if (w.element_count > 0) walls.push_back(w);
-  gfem::Simulation sim(std::move(s.model), s.run.dt, s.run.skin);
+  gfem::Simulation sim = in_stage("'building the model and its contact lists'",
+                                  [&] { return gfem::Simulation(std::move(s.model), s.run.dt, s.run.skin); });
   if (resume) gfem::restore(sim, *resume);
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
-  const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
+  const gfem::RunSummary r = in_stage(fmt::format("'the run loop: its output rows and checkpoints' after step {}", sim.steps()),
+                                      [&] { return gfem::run_to_end(sim, plan, std::ref(progress)); });
   progress.finish();
-  frames.finish();
+  in_stage("'writing the frames and VTK files'", [&] { frames.finish(); });
   if (o.movie && frames.active()) {
     const std::filesystem::path frames_dir = *plan.output_dir / "frames";
     const std::string problem = gfem::make_movie(frames_dir, *plan.output_dir / "movie.mp4", o.movie_fps);
@@ -167,6 +201,12 @@ int run(const std::string& file, const RunOptions& o) {
       stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
                             sim.graph().stage_seconds()[k]);
     fmt::print(stderr, "stage wall seconds: {}\n", stages);
+  }
+  if (const auto stage = sim.report().out_of_memory(); r.failed && stage) {
+    fmt::print(stderr, "{}: error: out of memory in stage '{}' at step {}: the run needs more memory than the machine "
+                       "gives it (gfem check prints an estimate); output up to the last good step is in {}\n",
+               file, gfem::stage_name(*stage), sim.steps(), plan.output_dir->string());
+    return kExitError;
   }
   if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
                            plan.output_dir->string());
@@ -272,6 +312,12 @@ int main(int argc, char** argv) {
   } catch (const gfem::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
+  } catch (const OutOfMemory& e) {
+    fmt::print(stderr, "gfem: error: {}: the run needs more memory than the machine gives it\n", e.what());
+    return kExitError;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "gfem: error: out of memory\n");
+    return kExitError;
   } catch (const std::exception& e) {
     fmt::print(stderr, "gfem: error: {}\n", e.what());
     return kExitError;

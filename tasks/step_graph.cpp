@@ -1,5 +1,7 @@
 #include "tasks/step_graph.hpp"
 
+#include <new>
+
 #include <tbb/flow_graph.h>
 #include <tbb/tick_count.h>
 
@@ -91,6 +93,9 @@ void StepGraph::timed(Stage stage, Body&& body) {
   if (aborted_.load(std::memory_order_acquire)) return;
   try {
     body();
+  } catch (const std::bad_alloc&) {
+    report_.stage_errors[static_cast<std::size_t>(stage)] = StepReport::kOutOfMemory;
+    aborted_.store(true, std::memory_order_release);
   } catch (const std::exception& e) {
     report_.stage_errors[static_cast<std::size_t>(stage)] = e.what();
     aborted_.store(true, std::memory_order_release);

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -49,6 +50,15 @@ struct StepReport {
   bool finite = true;                   // every updated value finite
   // Per stage: what an exception inside it said; empty when none was thrown.
   std::array<std::string, kStageCount> stage_errors;
+  // A stage's message when an allocation failed in it (std::bad_alloc).
+  static constexpr std::string_view kOutOfMemory = "out of memory";
+  // The first stage in which an allocation failed, if one did: not a
+  // numerical failure, and reported as running out of memory.
+  std::optional<Stage> out_of_memory() const {
+    for (std::size_t k = 0; k < kStageCount; ++k)
+      if (stage_errors[k] == kOutOfMemory) return static_cast<Stage>(k);
+    return std::nullopt;
+  }
 
   bool failed() const {
     return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
