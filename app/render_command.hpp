@@ -25,7 +25,19 @@ struct RenderOptions {
   int movie_fps = 25;
 };
 
-// Returns the exit code; prints what it wrote, or an error naming the file.
+// Below this an up vector no longer fixes the camera's roll (as [output]'s camera_up).
+inline constexpr double kMinCameraUpDegrees = 1.0;
+// A zoom beyond these puts the camera inside the scene or so far that it
+// draws nothing but background.
+inline constexpr double kMinZoom = 1e-3, kMaxZoom = 1e3;
+
+// What is wrong with the options, or empty: a camera direction or up that
+// is zero or not finite, an up along the direction, a zoom out of range.
+std::string render_option_problem(const RenderOptions& options);
+
+// Returns the exit code: 0, 2 for bad options or a folder without VTK
+// files, 1 when some frames could not be drawn (each damaged file is named;
+// the others are drawn). Prints what it wrote.
 int render_run(const RenderOptions& options);
 
 }  // namespace gfem

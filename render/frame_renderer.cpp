@@ -1,6 +1,9 @@
 #include "render/frame_renderer.hpp"
 
 #include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -300,7 +303,7 @@ void FrameRenderer::draw_png(const FrameData& frame, const std::filesystem::path
   write_file_atomically(png, [&](std::FILE* f) {
     const auto size = static_cast<std::size_t>(bytes->GetNumberOfValues());
     if (std::fwrite(bytes->GetPointer(0), 1, size, f) != size)
-      throw std::runtime_error(fmt::format("cannot write {}", png.string()));
+      throw std::runtime_error(fmt::format("cannot write {}: {}", png.string(), std::strerror(errno != 0 ? errno : EIO)));
   });
 }
 

@@ -1,6 +1,9 @@
 #include "render/series_plot.hpp"
 
 #include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
 #include <vtkAxis.h>
 #include <vtkChartMatrix.h>
 #include <vtkChartXY.h>
@@ -170,7 +173,7 @@ void plot_series(const std::filesystem::path& series_csv, const std::filesystem:
   write_file_atomically(png, [&](std::FILE* f) {
     const auto size = static_cast<std::size_t>(bytes->GetNumberOfValues());
     if (std::fwrite(bytes->GetPointer(0), 1, size, f) != size)
-      throw std::runtime_error(fmt::format("cannot write {}", png.string()));
+      throw std::runtime_error(fmt::format("cannot write {}: {}", png.string(), std::strerror(errno != 0 ? errno : EIO)));
   });
 }
 

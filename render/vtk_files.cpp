@@ -3,6 +3,7 @@
 #include "scenarios/vtk_serial.hpp"
 
 #include <fmt/format.h>
+#include <vtkErrorCode.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -28,6 +29,17 @@ void remove_quietly(const std::filesystem::path& file) {
   std::filesystem::remove(file, ignored);
 }
 
+// Why VTK's writer failed, in gfem's words (VTK's own messages are not
+// passed on: its readers' quote the file's text).
+std::string writer_failure(unsigned long code) {
+  switch (code) {
+    case vtkErrorCode::OutOfDiskSpaceError: return "the disk is full (no space left on device)";
+    case vtkErrorCode::CannotOpenFileError: return "it cannot be opened for writing (is the folder writable?)";
+    case vtkErrorCode::NoError: return "VTK's writer failed";
+    default: return fmt::format("VTK's writer failed ({})", vtkErrorCode::GetStringFromErrorCode(code));
+  }
+}
+
 // VTK's XML writers open files by name themselves, so they write NAME.tmp
 // and publish_file moves it over NAME once it is complete and on disk.
 template <typename Writer, typename Data>
@@ -45,9 +57,7 @@ void write_atomically(Data& data, const std::filesystem::path& file) {
   const int written = writer->Write();
   if (!written || errors.any() || writer->GetErrorCode() != 0) {
     remove_quietly(temporary);
-    throw std::runtime_error(fmt::format(
-        "cannot write {}: {}", file.string(),
-        errors.any() ? errors.message() : fmt::format("VTK's writer failed (error code {})", writer->GetErrorCode())));
+    throw std::runtime_error(fmt::format("cannot write {}: {}", file.string(), writer_failure(writer->GetErrorCode())));
   }
   try {
     publish_file(temporary, file);
@@ -74,9 +84,11 @@ vtkSmartPointer<Data> read_dataset(const std::filesystem::path& file) {
   reader->SetParserErrorObserver(errors.command());
   reader->SetFileName(file.c_str());
   reader->Update();
-  if (errors.any()) throw std::runtime_error(fmt::format("{}: cannot be read: {}", file.string(), errors.message()));
-  if (reader->GetErrorCode() != 0)
-    throw std::runtime_error(fmt::format("{}: cannot be read (VTK error code {})", file.string(), reader->GetErrorCode()));
+  // VTK's message is not passed on: some quote the file's first line.
+  if (errors.any() || reader->GetErrorCode() != 0)
+    throw std::runtime_error(fmt::format("{}: cannot be read: it is not a complete VTK XML file of the kind gfem "
+                                         "writes (VTK's reader refused it)",
+                                         file.string()));
   vtkSmartPointer<Data> data = reader->GetOutput();
   if (!data) throw std::runtime_error(fmt::format("{}: holds no data set", file.string()));
   return data;

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "tasks/particle_output.hpp"
@@ -93,7 +95,9 @@ void RunOutput::write_rows(const Simulation& sim) {
 void RunOutput::flush() {
   bool ok = std::fflush(series_.get()) == 0 && !std::ferror(series_.get());
   for (auto& f : probes_) ok = std::fflush(f.get()) == 0 && !std::ferror(f.get()) && ok;
-  if (!ok) throw std::runtime_error("cannot write the output files (is the disk full?)");
+  if (!ok)
+    throw std::runtime_error(fmt::format("cannot write series.csv or a probe_*.csv file in {}: {}", dir_.string(),
+                                         std::strerror(errno != 0 ? errno : EIO)));
 }
 
 void RunOutput::write_particles(const Simulation& sim) {
