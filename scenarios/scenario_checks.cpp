@@ -168,24 +168,4 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
                     est.smallest_contact_time, dt)));
 }
 
-std::size_t estimated_memory_bytes(const Scenario& s) {
-  const std::size_t nodes = s.model.nodes.size();
-  const std::size_t spheres = s.model.spheres.size();
-  const std::size_t node_bytes = nodes * (6 * sizeof(Vec3) + 2 * sizeof(double) + 1) + nodes * 3 * sizeof(Vec3);
-  const std::size_t sphere_bytes = spheres * (sizeof(std::uint32_t) + sizeof(double) + sizeof(std::uint16_t) +
-                                              sizeof(Vec3) + 3 * sizeof(std::uint32_t) + 8 * 2);
-  // A dense bed has about 6 candidates per sphere in a half list with skin;
-  // two lists (current, previous) plus the gather map.
-  const std::size_t pair_bytes = 6 * spheres *
-                                 (2 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) +
-                                  sizeof(ForceRecord) + 2 * sizeof(std::uint32_t));
-  const std::size_t grid_bytes = (2 * spheres + 28) * sizeof(std::uint32_t);
-  // Shells: element, state and corner loads; facets with their bins (a few
-  // cells each) and a few candidates per touching sphere.
-  const std::size_t shell_bytes = s.model.shells.size() * (4 * 4 + 8 + 2 + sizeof(ShellState) + 8 * sizeof(Vec3) + 4 * 4);
-  const std::size_t facet_bytes = s.model.facets.size() * (4 * 4 + 8 + 2 + 27 * 4) +
-                                  (s.model.facets.size() > 0 ? 4 * spheres * (sizeof(std::uint64_t) + 8 + sizeof(TangentialHistory) + sizeof(ForceRecord) + sizeof(FeatureId) + 7 * 8) : 0);
-  return node_bytes + sphere_bytes + pair_bytes + grid_bytes + shell_bytes + facet_bytes;
-}
-
 }  // namespace gfem
