@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -126,7 +127,7 @@ TEST_CASE("materials whose effective modulus E* overflows are refused at the int
   // Each modulus is finite and positive, but (1 - nu^2) / E of two of them
   // overflows, so E* = 1 / sum comes out 0.
   const std::string young = "5e-309";
-  const double e_star = 1.0 / (2.0 * (1.0 - 0.04) / std::stod(young));
+  const double e_star = 1.0 / (2.0 * (1.0 - 0.04) / std::strtod(young.c_str(), nullptr));  // stod refuses subnormals
   REQUIRE(e_star == 0.0);
   const std::string toml = with(one_sphere("0.01"), "young = 6.25e10", "young = " + young);
   require_refused(toml, spot_of(toml, "materials = [\"ore\", \"ore\"]", "[\"ore\", \"ore\"]"),

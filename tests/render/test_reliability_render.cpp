@@ -51,7 +51,7 @@ TEST_CASE("gfem render refuses a camera that would draw empty frames, with exit 
           "[reliability][render][cli]") {
   TempDir dir("reliability_render_camera");
   write_file(dir / "fall.toml", falling_spheres(kVtkOnly));
-  REQUIRE(gfem(dir, "run fall.toml --out out").status == 0);
+  REQUIRE(gfem_test::gfem(dir, "run fall.toml --out out").status == 0);
   REQUIRE(fs::exists(dir / "out" / "particles.pvd"));
   struct Case {
     std::string options, named;
@@ -67,7 +67,7 @@ TEST_CASE("gfem render refuses a camera that would draw empty frames, with exit 
       {"--zoom 1e-9", "--zoom"},
   }));
   CAPTURE(c.options);
-  const Result r = gfem(dir, "render out --width 64 --height 48 " + c.options);
+  const Result r = gfem_test::gfem(dir, "render out --width 64 --height 48 " + c.options);
   INFO(r.err);
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains(c.named));
@@ -78,14 +78,14 @@ TEST_CASE("gfem render draws every readable instant, names each damaged file, an
           "[reliability][render]") {
   TempDir dir("reliability_render_damaged");
   write_file(dir / "fall.toml", falling_spheres(kVtkOnly));
-  REQUIRE(gfem(dir, "run fall.toml --out out").status == 0);
+  REQUIRE(gfem_test::gfem(dir, "run fall.toml --out out").status == 0);
   const fs::path damaged = dir / "out" / "vtk" / "particles_00001.vtp";
   REQUIRE(fs::exists(damaged));
   const std::string whole = read_file(damaged);
   const std::string how = GENERATE("truncated", "emptied");
   CAPTURE(how);
   write_file(damaged, how == "truncated" ? whole.substr(0, whole.size() / 2) : "");
-  const Result r = gfem(dir, "render out --width 64 --height 48");
+  const Result r = gfem_test::gfem(dir, "render out --width 64 --height 48");
   INFO(r.err);
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Contains("particles_00001.vtp"));
