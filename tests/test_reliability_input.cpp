@@ -389,7 +389,7 @@ TEST_CASE("running out of memory in a step stage is exit 1, naming the stage, no
 
 // ---- command line -------------------------------------------------------------
 
-TEST_CASE("--checkpoint-every below dt is refused with exit 2 naming the option and dt", "[reliability][cli]") {
+TEST_CASE("gfem run refuses a --checkpoint-every below dt with exit 2 naming the option and dt", "[reliability][cli]") {
   const TempDir dir("reliability_checkpoint_every");
   const std::string dt = "1e-6";
   gfem_test::write_file(dir / "one.toml", one_sphere("0.01", dt));
@@ -402,7 +402,7 @@ TEST_CASE("--checkpoint-every below dt is refused with exit 2 naming the option 
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 
-TEST_CASE("--max-memory far beyond 2^64 bytes means no limit, not an overflow into a refusal", "[reliability][cli]") {
+TEST_CASE("gfem run takes a --max-memory far beyond 2^64 bytes as no limit, not as an overflow into a refusal", "[reliability][cli]") {
   const TempDir dir("reliability_max_memory");
   gfem_test::write_file(dir / "one.toml", one_sphere("0.01"));
   const double mb = GENERATE(1e13, 1.8e13, 1e14, 1e300);
