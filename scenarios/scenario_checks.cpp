@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "solver/cell_grid.hpp"
 #include "solver/pair_detection.hpp"
@@ -19,6 +21,15 @@ const SphereSource& source_of(const Scenario& s, std::uint32_t sphere) {
                                    [](std::uint32_t id, const SphereSource& src) { return id < src.first_sphere; });
   return *(it - 1);
 }
+
+// dt / stable step with 3 digits, or all the digits it takes to show that a
+// ratio just above 1 is above 1 (one ulp over reads 1.0000000000000002).
+std::string ratio_text(double ratio) {
+  std::string text = fmt::format("{:.3g}", ratio);
+  if (ratio > 1.0 && std::stod(text) <= 1.0) text = fmt::format("{}", ratio);
+  return text;
+}
+
 }  // namespace
 
 void check_initial_overlaps(const Scenario& scenario) {
@@ -132,7 +143,7 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   const double dt = scenario.run.dt;
   auto check = [&](double stable, const std::string& what) {
     const double ratio = dt / stable;
-    const std::string text = fmt::format("dt = {} s is {:.3g} times {}", dt, ratio, what);
+    const std::string text = fmt::format("dt = {} s is {} times {}", dt, ratio_text(ratio), what);
     if (ratio > 1.0 && !scenario.run.allow_unstable_dt)
       throw ScenarioError(dt_where, text + "; reduce dt, or set allow_unstable_dt = true in [run] to run anyway");
     if (ratio > 0.3) scenario.warnings.push_back(located_message(dt_where, "warning", text + " (above 0.3: watch the energy)"));
@@ -155,26 +166,6 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
         dt_where, "warning",
         fmt::format("the {} lasts about {:.3g} s, fewer than 20 steps of dt = {} s", est.contact_time_source,
                     est.smallest_contact_time, dt)));
-}
-
-std::size_t estimated_memory_bytes(const Scenario& s) {
-  const std::size_t nodes = s.model.nodes.size();
-  const std::size_t spheres = s.model.spheres.size();
-  const std::size_t node_bytes = nodes * (6 * sizeof(Vec3) + 2 * sizeof(double) + 1) + nodes * 3 * sizeof(Vec3);
-  const std::size_t sphere_bytes = spheres * (sizeof(std::uint32_t) + sizeof(double) + sizeof(std::uint16_t) +
-                                              sizeof(Vec3) + 3 * sizeof(std::uint32_t) + 8 * 2);
-  // A dense bed has about 6 candidates per sphere in a half list with skin;
-  // two lists (current, previous) plus the gather map.
-  const std::size_t pair_bytes = 6 * spheres *
-                                 (2 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) +
-                                  sizeof(ForceRecord) + 2 * sizeof(std::uint32_t));
-  const std::size_t grid_bytes = (2 * spheres + 28) * sizeof(std::uint32_t);
-  // Shells: element, state and corner loads; facets with their bins (a few
-  // cells each) and a few candidates per touching sphere.
-  const std::size_t shell_bytes = s.model.shells.size() * (4 * 4 + 8 + 2 + sizeof(ShellState) + 8 * sizeof(Vec3) + 4 * 4);
-  const std::size_t facet_bytes = s.model.facets.size() * (4 * 4 + 8 + 2 + 27 * 4) +
-                                  (s.model.facets.size() > 0 ? 4 * spheres * (sizeof(std::uint64_t) + 8 + sizeof(TangentialHistory) + sizeof(ForceRecord) + sizeof(FeatureId) + 7 * 8) : 0);
-  return node_bytes + sphere_bytes + pair_bytes + grid_bytes + shell_bytes + facet_bytes;
 }
 
 }  // namespace gfem

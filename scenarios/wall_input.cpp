@@ -279,6 +279,9 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     const double thickness = t.positive("thickness");
     wall.rigid = t.boolean("rigid", false);
     const bool triangulated = shape != "file" && wants_triangles(t, wall.rigid);
+    // The key a model check names when this wall's sizes come out unusable.
+    wall.size_key = shape == "file" ? (t.has("scale") ? "scale" : "file") : triangulated ? "facets" : "element_size";
+    wall.size_where = t.where(wall.size_key);
     ImportedMesh imported;
     if (shape == "file") imported = import_wall_mesh(t, file, wall.rigid);
     if (triangulated) imported.triangles = generate_triangles(t, shape);
