@@ -23,18 +23,18 @@ struct FrameOutput::Impl {
   std::unique_ptr<render::OutputPipeline> pipeline;
   std::size_t frames_due = 0, vtk_due = 0;  // as scheduled for the whole run
   std::filesystem::path dir;
+  std::vector<std::string> files;
   bool plot = false;
   Impl(const Model& model, bool contacts) : capture(model, model.gravity, contacts) {}
 };
 
-FrameOutput::FrameOutput(const Scenario& s, const RunPlan& plan, bool resuming) {
+FrameOutput::FrameOutput(const Scenario& s, const RunPlan& plan) {
   const OutputSettings& o = s.output;
   if (!o.wants_vtk() || !plan.output_dir) return;
   impl_ = std::make_unique<Impl>(s.model, o.vtk_contacts);
   const std::uint64_t last_step = steps_to_reach(plan.end_time, s.run.dt);
   render::PipelineSettings p;
   p.dir = *plan.output_dir;
-  p.fresh_run = !resuming;
   p.frame_steps = scheduled_steps(o.frames_every, o.frame_times, s.run.dt, last_step);
   // VTK files at vtk_every and at every frame, so that `gfem render` can redraw each frame.
   std::vector<double> frame_times;
@@ -77,8 +77,11 @@ FrameOutput::FrameOutput(const Scenario& s, const RunPlan& plan, bool resuming) 
   impl_->plot = o.wants_frames();
   impl_->frames_due = p.frame_steps.size();
   impl_->vtk_due = p.vtk_steps.size();
+  impl_->files = render::pipeline_files(p, s.model.facets.size() > 0);
   impl_->pipeline = std::make_unique<render::OutputPipeline>(std::move(p));
 }
+
+std::vector<std::string> FrameOutput::planned_files() const { return impl_ ? impl_->files : std::vector<std::string>{}; }
 
 void FrameOutput::attach(RunPlan& plan) {
   if (!impl_) return;
@@ -106,7 +109,7 @@ void FrameOutput::finish() {
 
 struct FrameOutput::Impl {};
 
-FrameOutput::FrameOutput(const Scenario& s, const RunPlan&, bool) {
+FrameOutput::FrameOutput(const Scenario& s, const RunPlan&) {
   if (s.output.wants_vtk())
     throw ScenarioError(s.output.where,
                         "[output] asks for frames or VTK files, but this gfem was built without rendering "
@@ -114,6 +117,7 @@ FrameOutput::FrameOutput(const Scenario& s, const RunPlan&, bool) {
 }
 void FrameOutput::attach(RunPlan&) {}
 void FrameOutput::finish() {}
+std::vector<std::string> FrameOutput::planned_files() const { return {}; }
 
 #endif
 

@@ -3,6 +3,8 @@
 // a run: schedules, copies between steps, and the render/ pipeline that
 // draws and writes them on its own thread.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "scenarios/scenario.hpp"
 #include "tasks/run_driver.hpp"
@@ -15,10 +17,14 @@ class FrameOutput {
   // simulation): the camera is fitted to the initial scene and layers are
   // counted in it. Throws ScenarioError at [output] if this gfem was built
   // without rendering and the scenario asks for frames or VTK files.
-  FrameOutput(const Scenario& scenario, const RunPlan& plan, bool resuming);
+  // It writes nothing until the run hands it a snapshot.
+  FrameOutput(const Scenario& scenario, const RunPlan& plan);
   ~FrameOutput();
 
   bool active() const;
+  // Every file it may write, relative to the output folder (for the
+  // folder's manifest, tasks/output_manifest.hpp).
+  std::vector<std::string> planned_files() const;
   // Sets plan.snapshot_steps and plan.on_snapshot.
   void attach(RunPlan& plan);
   // Waits for the last frame and file; prints what was written to stdout.

@@ -15,7 +15,10 @@
 #include "app/render_command.hpp"
 #include "scenarios/scenario.hpp"
 #include "tasks/checkpoint.hpp"
+#include "tasks/output_folder.hpp"
+#include "tasks/output_lock.hpp"
 #include "tasks/run_driver.hpp"
+#include "tasks/run_output.hpp"
 #include "tasks/run_profile.hpp"
 #include "tasks/simulation.hpp"
 #include "tasks/thread_limit.hpp"
@@ -97,6 +100,13 @@ struct RunOptions {
   bool profile = false;  // the full table of time per stage instead of the short line
 };
 
+// What a checkpoint of this scenario must match: its text and every file it reads.
+gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
+  gfem::CheckpointIdentity identity{s.source_crc, {}, 0};
+  for (const gfem::ScenarioInput& input : s.input_files) identity.input_files.push_back({input.name, input.crc});
+  return identity;
+}
+
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
   const std::size_t needed = gfem::estimated_memory_bytes(s);
@@ -124,20 +134,37 @@ int run(const std::string& file, const RunOptions& o) {
                                       : std::filesystem::path(o.out_dir);
   plan.checkpoint_every = o.checkpoint_every >= 0.0 ? o.checkpoint_every : s.run.checkpoint_every;
   plan.checkpoint_path = *plan.output_dir / "checkpoint.gfem";
-  plan.scenario_crc = s.source_crc;
+  plan.checkpoint_identity = identity_of(s);
   plan.stop_requested = [] { return g_stop_signal != 0; };
 
+  // Held until run() returns, from before anything in the folder is touched:
+  // a second run into it is refused (exit 1) instead of mixing rows.
+  const gfem::OutputLock lock(*plan.output_dir);
   std::optional<gfem::Checkpoint> resume;
   if (!o.restart.empty()) {
     try {
-      resume = gfem::read_checkpoint(o.restart, s.source_crc, s.model);
+      resume = gfem::read_checkpoint(o.restart, plan.checkpoint_identity, s.model);
     } catch (const gfem::CheckpointError& e) {
       fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
       return kExitBadInput;
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
-  gfem::FrameOutput frames(s, plan, resume.has_value());
+  gfem::FrameOutput frames(s, plan);
+  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
+                          gfem::RunOutput::row_file_names(s.probed_spheres)};
+  const std::vector<std::string> frame_files = frames.planned_files();
+  folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
+  try {
+    plan.checkpoint_identity.run_id =
+        resume ? gfem::prepare_resumed_output_folder(folder, resume->run_id, resume->output_bytes,
+                                                     static_cast<double>(resume->steps) * s.run.dt)
+                     .run_id
+               : gfem::prepare_fresh_output_folder(folder).run_id;
+  } catch (const gfem::CheckpointError& e) {
+    fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
+    return kExitBadInput;
+  }
   frames.attach(plan);
   const std::size_t particles = s.model.spheres.size();
   std::vector<gfem::WallSource> walls;
@@ -148,6 +175,7 @@ int run(const std::string& file, const RunOptions& o) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  std::signal(SIGHUP, request_stop);  // a closed terminal: checkpoint and stop, as on SIGINT
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
   const gfem::RunSummary r = gfem::run_to_end(sim, plan, std::ref(progress));
   progress.finish();

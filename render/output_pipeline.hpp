@@ -25,9 +25,8 @@ struct PipelineSettings {
   std::vector<std::uint64_t> vtk_steps;    // sorted: VTK output k is written at vtk_steps[k]
   bool vtk_contacts = false;
   std::size_t max_queued = 3;
-  // A fresh run first removes an older run's frames/, vtk/ and .pvd files,
-  // so that a folder never mixes two runs; a resumed run keeps them.
-  bool fresh_run = true;
+  // The pipeline removes nothing: a fresh run's folder is cleared of an
+  // earlier run's files beforehand, from gfem's manifest (tasks/output_folder.hpp).
 };
 
 struct PipelineReport {
@@ -41,6 +40,11 @@ struct PipelineReport {
 // draws into DIR/frames): names that sort in time order, and the pattern
 // frame_%05d.png that ffmpeg reads.
 std::filesystem::path frame_file(const std::filesystem::path& frames_dir, std::size_t index);
+
+// Every file the pipeline may write for these settings, relative to
+// settings.dir (for the folder's manifest, tasks/output_manifest.hpp); walls
+// files only when the scene has walls.
+std::vector<std::string> pipeline_files(const PipelineSettings& settings, bool with_walls);
 
 class OutputPipeline {
  public:

@@ -53,9 +53,17 @@ struct TimeStepEstimate {
   double shell_step = 0.0;             // s, stable step of the smallest shell element; 0: no shells
 };
 
+// A file the scenario reads besides itself (an imported mesh): a checkpoint
+// holds its CRC, and a restart after it changed is refused.
+struct ScenarioInput {
+  std::string name;  // as the scenario writes it
+  std::uint64_t crc = 0;  // CRC-32 of its contents
+};
+
 struct Scenario {
   std::string file;
   std::uint64_t source_crc = 0;  // CRC-32 of the file's text: checkpoints name it
+  std::vector<ScenarioInput> input_files;  // each file named once, in the order the scenario reads them
   Model model;
   RunSettings run;
   OutputSettings output;  // [output]; defaults (no frames, no VTK files) without it

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -256,6 +257,38 @@ struct Parser {
   }
 };
 
+// The CRC-32 of a file's contents, read in pieces (zlib takes 32-bit lengths).
+std::uint64_t crc_of_file(const std::filesystem::path& path, const std::string& scenario_file) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({scenario_file, 0, 0}, fmt::format("cannot read {}", path.string()));
+  uLong crc = ::crc32(0L, Z_NULL, 0);
+  std::vector<char> piece(1 << 20);
+  while (in.read(piece.data(), static_cast<std::streamsize>(piece.size())) || in.gcount() > 0)
+    crc = ::crc32(crc, reinterpret_cast<const Bytef*>(piece.data()), static_cast<uInt>(in.gcount()));
+  return crc;
+}
+
+// Every mesh file the [[shell_mesh]] tables read (shape = "file", resolved as
+// scenarios/imported_wall.cpp resolves them), once each, with its CRC. Called
+// after the meshes were read, so every one of them is a readable file.
+std::vector<ScenarioInput> input_files_of(const toml::table& root, const std::string& scenario_file) {
+  std::vector<ScenarioInput> inputs;
+  const toml::array* meshes = root["shell_mesh"].as_array();
+  if (!meshes) return inputs;
+  for (const toml::node& node : *meshes) {
+    const toml::table* table = node.as_table();
+    if (!table || table->get_as<std::string>("shape") == nullptr || **table->get_as<std::string>("shape") != "file")
+      continue;
+    const toml::value<std::string>* name = table->get_as<std::string>("file");
+    if (!name) continue;
+    const std::string& shown = **name;
+    if (std::any_of(inputs.begin(), inputs.end(), [&](const ScenarioInput& i) { return i.name == shown; })) continue;
+    const std::filesystem::path path = std::filesystem::path(scenario_file).parent_path() / shown;
+    inputs.push_back({shown, crc_of_file(path, scenario_file)});
+  }
+  return inputs;
+}
+
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::string& file_name, const ScenarioLimits& limits) {
@@ -280,6 +313,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file_name, con
   p.check_sphere_interactions();
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
+  out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
   add_shell_lumped_mass(out.model.shells, out.model.materials, out.model.nodes);
   read_regions(root, file_name, out);

@@ -2,10 +2,14 @@
 add_library(gfem_tasks
   atomic_file.cpp
   checkpoint.cpp
+  output_folder.cpp
+  output_lock.cpp
+  output_manifest.cpp
   output_schedule.cpp
   particle_output.cpp
   run_driver.cpp
   run_profile.cpp
+  row_file.cpp
   run_output.cpp
   shell_output.cpp
   simulation.cpp

@@ -5,9 +5,10 @@
 #include <fmt/format.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <limits>
 
 namespace gfem {
 
@@ -16,7 +17,7 @@ namespace {
 constexpr char kMagic[8] = {'G', 'F', 'E', 'M', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr char kVersion[16] = "gfem 0.1.0";
-constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 16 + 8 + 8 + 4;
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 16 + 8 + 8 + 8 + 4;
 
 class Writer {
  public:
@@ -29,6 +30,10 @@ class Writer {
   }
   void put(const Vec3& v) {
     for (int k = 0; k < 3; ++k) put(v[k]);
+  }
+  void put(const std::string& text) {
+    put(static_cast<std::uint32_t>(text.size()));
+    bytes.insert(bytes.end(), text.begin(), text.end());
   }
   std::vector<char> bytes;
 };
@@ -48,6 +53,13 @@ class Reader {
     Vec3 v;
     for (int k = 0; k < 3; ++k) v[k] = get<double>();
     return v;
+  }
+  std::string text() {
+    const auto n = get<std::uint32_t>();
+    if (n > size_ - at_) throw CheckpointError(fmt::format("{}: truncated checkpoint", file_));
+    std::string t(data_ + at_, n);
+    at_ += n;
+    return t;
   }
   // A count that the rest of the payload can hold, so that a corrupt count
   // cannot ask for unbounded memory.
@@ -142,16 +154,96 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
   return list;
 }
 
+constexpr std::size_t kInputFileBytes = 4 + 8;  // at least: an empty name and its CRC
+
+void put_input_files(Writer& w, const std::vector<InputFileCrc>& files) {
+  w.put(static_cast<std::uint64_t>(files.size()));
+  for (const InputFileCrc& f : files) {
+    w.put(f.name);
+    w.put(f.crc);
+  }
+}
+
+// Refuses a checkpoint written when the scenario read other files, or the
+// same files with other contents; names the first that differs.
+void check_input_files(Reader& r, const std::vector<InputFileCrc>& expected, const std::string& file) {
+  std::vector<InputFileCrc> stored(r.count(kInputFileBytes));
+  for (InputFileCrc& f : stored) {
+    f.name = r.text();
+    f.crc = r.get<std::uint64_t>();
+  }
+  for (const InputFileCrc& now : expected) {
+    const auto it = std::find_if(stored.begin(), stored.end(), [&](const InputFileCrc& f) { return f.name == now.name; });
+    if (it == stored.end())
+      throw CheckpointError(fmt::format("{}: the scenario now reads '{}', which it did not read when the checkpoint "
+                                        "was written", file, now.name));
+    if (it->crc != now.crc)
+      throw CheckpointError(fmt::format("{}: '{}' has changed since the checkpoint was written (CRC-32 {:08x}, was "
+                                        "{:08x}): resuming would continue on another model", file, now.name, now.crc,
+                                        it->crc));
+  }
+  for (const InputFileCrc& then : stored) {
+    const auto it = std::find_if(expected.begin(), expected.end(), [&](const InputFileCrc& f) { return f.name == then.name; });
+    if (it == expected.end())
+      throw CheckpointError(fmt::format("{}: written when the scenario read '{}', which it no longer reads", file,
+                                        then.name));
+  }
+}
+
+// The whole file, after checking that it is a regular file of a size a
+// checkpoint of this model can have (not a folder, not /dev/zero).
+std::string read_whole_checkpoint(const std::filesystem::path& path, const Model& model) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw CheckpointError(fmt::format("{}: no such checkpoint file", file));
+  if (!std::filesystem::is_regular_file(status)) throw CheckpointError(fmt::format("{}: is not a regular file", file));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw CheckpointError(fmt::format("{}: cannot open the checkpoint: {}", file, ec.message()));
+  const std::uint64_t limit = checkpoint_size_limit(model);
+  if (size > limit)
+    throw CheckpointError(fmt::format("{}: {} bytes, more than a checkpoint of this scenario can hold ({} bytes): "
+                                      "not a checkpoint of it", file, size, limit));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("{}: cannot open the checkpoint", file));
+  std::string bytes(size, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
 }  // namespace
+
+std::uint64_t checkpoint_size_limit(const Model& model) {
+  const double spheres = static_cast<double>(model.spheres.size());
+  double sphere_pairs = spheres * (spheres - 1.0) / 2.0;
+  if (model.spheres.size() > 0) {
+    // Spheres of radius >= r touching one of radius R at an overlap below
+    // half a radius have centres >= 1.5 r apart on a shell of radius <= R + r:
+    // at most 4 (R + r)^2 / (0.75 r)^2 < 8 (1 + R / r)^2 of them. Twice that, per sphere.
+    const auto [smallest, largest] = std::minmax_element(model.spheres.radius.begin(), model.spheres.radius.end());
+    const double ratio = 1.0 + *largest / *smallest;
+    sphere_pairs = std::min(sphere_pairs, spheres * 16.0 * ratio * ratio);
+  }
+  const double bytes = static_cast<double>(kHeaderBytes) + 8.0 + (1 << 20) +  // the input files' names
+                       8.0 + 9.0 * 8.0 * static_cast<double>(model.nodes.size()) +
+                       8.0 + 8.0 * (spheres + 1.0) +  // series.csv and at most a probe per sphere
+                       8.0 + static_cast<double>(kPairBytes) * sphere_pairs +
+                       8.0 + static_cast<double>(kPairBytes) * spheres * static_cast<double>(model.planes.size()) +
+                       8.0 + static_cast<double>(kFacetContactBytes) * spheres * static_cast<double>(model.facets.size()) +
+                       8.0 + 8.0 * static_cast<double>(kShellResultantCount) * static_cast<double>(model.shells.size());
+  return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
+}
 
 std::uint64_t crc32_of(std::string_view bytes) {
   return ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()),
                  static_cast<uInt>(bytes.size()));
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, std::uint64_t scenario_crc,
+void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, const CheckpointIdentity& identity,
                       const std::vector<std::uint64_t>& output_bytes) {
   Writer payload;
+  put_input_files(payload, identity.input_files);
   const NodeStore& nodes = sim.model().nodes;
   payload.put(sim.steps());
   payload.put(static_cast<std::uint64_t>(nodes.size()));
@@ -174,7 +266,8 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   header.put(kCheckpointFormatVersion);
   header.put(kByteOrderMark);
   for (const char c : kVersion) header.put(c);
-  header.put(scenario_crc);
+  header.put(identity.scenario_crc);
+  header.put(identity.run_id);
   header.put(static_cast<std::uint64_t>(payload.bytes.size()));
   header.put(static_cast<std::uint32_t>(crc32_of({payload.bytes.data(), payload.bytes.size()})));
 
@@ -184,11 +277,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   });
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scenario_crc, const Model& model) {
+Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& expected, const Model& model) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(fmt::format("{}: cannot open the checkpoint", file));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = read_whole_checkpoint(path, model);
   if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw CheckpointError(fmt::format("{}: not a gfem checkpoint", file));
   Reader header(bytes.data() + sizeof kMagic, kHeaderBytes - sizeof kMagic, file);
@@ -199,8 +290,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scen
   if (header.get<std::uint32_t>() != kByteOrderMark)
     throw CheckpointError(fmt::format("{}: written on a machine of another byte order", file));
   for (std::size_t k = 0; k < sizeof kVersion; ++k) (void)header.get<char>();
-  if (header.get<std::uint64_t>() != scenario_crc)
+  if (header.get<std::uint64_t>() != expected.scenario_crc)
     throw CheckpointError(fmt::format("{}: written for another scenario (or the scenario file has changed)", file));
+  Checkpoint c;
+  c.run_id = header.get<std::uint64_t>();
   const auto payload_size = header.get<std::uint64_t>();
   const auto payload_crc = header.get<std::uint32_t>();
   if (bytes.size() - kHeaderBytes != payload_size)
@@ -210,7 +303,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scen
   if (crc32_of(payload) != payload_crc) throw CheckpointError(fmt::format("{}: checksum mismatch: the checkpoint is corrupted", file));
 
   Reader r(payload.data(), payload.size(), file);
-  Checkpoint c;
+  check_input_files(r, expected.input_files, file);
   c.steps = r.get<std::uint64_t>();
   const std::uint64_t nodes = r.count(9 * sizeof(double));
   if (nodes != model.nodes.size())

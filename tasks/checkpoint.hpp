@@ -4,8 +4,10 @@
 // File layout (little-endian, this machine's doubles):
 //   header   magic "GFEMCKPT", format version (u32), byte-order mark (u32),
 //            gfem version (16 chars), CRC-32 of the scenario file (u64),
-//            payload size (u64), CRC-32 of the payload (u32, zlib)
-//   payload  step counter, per node x / v / omega, the length of each output
+//            run id (u64), payload size (u64), CRC-32 of the payload (u32, zlib)
+//   payload  the other files the scenario reads (count, then per file its
+//            name's length (u32), its name and the CRC-32 of its contents
+//            (u64)), step counter, per node x / v / omega, the length of each output
 //            file at the checkpoint, the sphere and plane pair lists (key,
 //            ids, tangential history) and the touching sphere-facet
 //            contacts (the same, with the feature and point they lie on),
@@ -16,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tasks/simulation.hpp"
@@ -23,7 +26,8 @@
 namespace gfem {
 
 // 2: adds the sphere-facet contacts and the shell elements' state.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+// 3: adds the run id and the CRC of every file the scenario reads (meshes).
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
 // truncated, or corrupted. The message says which.
@@ -32,7 +36,23 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file the scenario reads besides itself, by the name the scenario gives it.
+struct InputFileCrc {
+  std::string name;
+  std::uint64_t crc = 0;  // CRC-32 of its contents
+};
+
+// What a checkpoint belongs to: the scenario's text and every file it reads
+// (a checkpoint is refused when any has changed), and the run whose output
+// files its offsets describe (tasks/output_folder.hpp checks the folder).
+struct CheckpointIdentity {
+  std::uint64_t scenario_crc = 0;
+  std::vector<InputFileCrc> input_files;
+  std::uint64_t run_id = 0;
+};
+
 struct Checkpoint {
+  std::uint64_t run_id = 0;
   std::uint64_t steps = 0;
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<std::uint64_t> output_bytes;  // series.csv, then each probe file
@@ -44,11 +64,19 @@ struct Checkpoint {
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,
 // then renamed over it; the previous checkpoint stays valid until then.
 // Throws std::runtime_error if the file system refuses.
-void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, std::uint64_t scenario_crc,
+void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, const CheckpointIdentity& identity,
                       const std::vector<std::uint64_t>& output_bytes);
 
-// Reads and checks a checkpoint for the given scenario and model.
-Checkpoint read_checkpoint(const std::filesystem::path& path, std::uint64_t scenario_crc, const Model& model);
+// Reads and checks a checkpoint for the given scenario (its text and input
+// files; the run id is returned, not checked) and model. Refuses a path that
+// is not a regular file, or one larger than any checkpoint of this model can
+// be (checkpoint_size_limit), before reading it.
+Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& expected, const Model& model);
+
+// The most bytes a checkpoint of this model can take: bounded by its nodes,
+// spheres (probes, and the sphere pairs that can touch at once given the
+// radii), planes, facets and shell elements.
+std::uint64_t checkpoint_size_limit(const Model& model);
 
 // Puts the checkpoint's state into a simulation built from the same scenario.
 void restore(Simulation& sim, const Checkpoint& checkpoint);

@@ -48,7 +48,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       output->flush();  // the files end on a complete row, the one the checkpoint names
       bytes = output->bytes_written();
     }
-    write_checkpoint(*plan.checkpoint_path, sim, plan.scenario_crc, bytes);
+    write_checkpoint(*plan.checkpoint_path, sim, plan.checkpoint_identity, bytes);
     ++summary.checkpoints;
   };
   // Steps before `first` were handed out by the run that wrote the checkpoint.

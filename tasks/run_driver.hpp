@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/census.hpp"
+#include "tasks/checkpoint.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -24,7 +25,7 @@ struct RunPlan {
   // simulated time (0: none) and when stop_requested says so, to checkpoint_path.
   double checkpoint_every = 0.0;
   std::optional<std::filesystem::path> checkpoint_path;
-  std::uint64_t scenario_crc = 0;
+  CheckpointIdentity checkpoint_identity;  // the scenario, its input files and the run
   std::function<bool()> stop_requested;
   // Snapshots for frames and VTK files (tasks/output_schedule.hpp): at each
   // of these steps (sorted) on_snapshot gets the synchronised state of that

@@ -2,13 +2,16 @@
 // The run's CSV files: series.csv (energies and contacts in time) and one
 // probe_<id>.csv per probed sphere. Rows are the synchronised state of a step.
 // At the run's end, write_particles adds particles.csv (particle_output.hpp).
+// Rows reach the files whole (tasks/row_file.hpp). RunOutput removes nothing:
+// an earlier run's files are tasks/output_folder.hpp's business.
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "solver/census.hpp"
+#include "tasks/row_file.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -28,6 +31,11 @@ class RunOutput {
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
+  // The files it writes, relative to dir: the row files (series.csv, then the
+  // probes, in the order of bytes_written), then the tables of the end.
+  static std::vector<std::string> row_file_names(const std::vector<std::uint32_t>& probed_spheres);
+  static std::vector<std::string> file_names(const std::vector<std::uint32_t>& probed_spheres, bool has_shells);
+
   // Appends the rows for the step just taken.
   void write_rows(const Simulation& sim);
   void flush();
@@ -38,13 +46,9 @@ class RunOutput {
   void write_particles(const Simulation& sim);
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  using File = std::unique_ptr<std::FILE, FileCloser>;
-  File series_;
+  std::unique_ptr<RowFile> series_;
   std::vector<std::uint32_t> probed_;
-  std::vector<File> probes_;
+  std::vector<std::unique_ptr<RowFile>> probes_;
   CensusPlan census_;
   bool census_columns_ = false;
   bool shell_columns_ = false;

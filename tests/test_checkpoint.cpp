@@ -58,6 +58,13 @@ void write_bytes(const fs::path& p, const std::string& bytes) {
 
 constexpr std::uint64_t kLastStep = 2500;
 
+// What a checkpoint of a scenario that reads no other file belongs to.
+gfem::CheckpointIdentity of_scenario(std::uint64_t scenario_crc) {
+  gfem::CheckpointIdentity identity;
+  identity.scenario_crc = scenario_crc;
+  return identity;
+}
+
 }  // namespace
 
 TEST_CASE("a run resumed from a checkpoint ends in the same bits", "[checkpoint][determinism]") {
@@ -79,10 +86,10 @@ TEST_CASE("a run resumed from a checkpoint ends in the same bits", "[checkpoint]
     REQUIRE(with_history(first_part.contacts().plane_pairs) > 10);
   }
   const fs::path file = dir.path / "checkpoint.gfem";
-  gfem::write_checkpoint(file, first_part, scenario.source_crc, {});
+  gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
 
   gfem::Simulation resumed = gfem::test::simulation_from(scenario);
-  gfem::restore(resumed, gfem::read_checkpoint(file, scenario.source_crc, scenario.model));
+  gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
   CHECK(resumed.steps() == restart_step);
   CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
 }
@@ -104,7 +111,7 @@ TEST_CASE("damaged and foreign checkpoints are refused with the reason", "[check
   gfem::Simulation sim = gfem::test::simulation_from(scenario);
   run_steps(sim, 1500);
   const fs::path good = dir.path / "good.gfem";
-  gfem::write_checkpoint(good, sim, scenario.source_crc, {});
+  gfem::write_checkpoint(good, sim, of_scenario(scenario.source_crc), {});
   const std::string bytes = read_bytes(good);
   REQUIRE(bytes.size() > 1000);
 
@@ -131,14 +138,14 @@ TEST_CASE("damaged and foreign checkpoints are refused with the reason", "[check
     SECTION(c.name) {
       const fs::path bad = dir.path / "bad.gfem";
       write_bytes(bad, c.bytes);
-      CHECK_THROWS_WITH(gfem::read_checkpoint(bad, c.crc, scenario.model), Contains(c.reason));
+      CHECK_THROWS_WITH(gfem::read_checkpoint(bad, of_scenario(c.crc), scenario.model), Contains(c.reason));
     }
   }
   SECTION("a model of another size") {
     std::string toml = pile();
     toml.replace(toml.find("max = [0.06, 0.06, 0.08]"), 24, "max = [0.06, 0.06, 0.05]");
     const gfem::Scenario smaller = gfem::test::scenario_from(toml);
-    CHECK_THROWS_WITH(gfem::read_checkpoint(good, scenario.source_crc, smaller.model), Contains("nodes"));
+    CHECK_THROWS_WITH(gfem::read_checkpoint(good, of_scenario(scenario.source_crc), smaller.model), Contains("nodes"));
   }
 }
 
@@ -148,18 +155,18 @@ TEST_CASE("a checkpoint write killed half way leaves the previous one loadable",
   gfem::Simulation sim = gfem::test::simulation_from(scenario);
   run_steps(sim, 500);
   const fs::path file = dir.path / "checkpoint.gfem";
-  gfem::write_checkpoint(file, sim, scenario.source_crc, {});
+  gfem::write_checkpoint(file, sim, of_scenario(scenario.source_crc), {});
   const std::uint64_t hash_at_500 = gfem::state_hash(sim.model().nodes);
   // What a kill during the next write leaves: a partial temporary file.
   write_bytes(file.string() + ".tmp", read_bytes(file).substr(0, 200));
   gfem::Simulation resumed = gfem::test::simulation_from(scenario);
-  gfem::restore(resumed, gfem::read_checkpoint(file, scenario.source_crc, scenario.model));
+  gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
   CHECK(gfem::state_hash(resumed.model().nodes) == hash_at_500);
   // The next write replaces both.
   run_steps(sim, 600);
-  gfem::write_checkpoint(file, sim, scenario.source_crc, {});
+  gfem::write_checkpoint(file, sim, of_scenario(scenario.source_crc), {});
   CHECK_FALSE(fs::exists(file.string() + ".tmp"));
-  CHECK(gfem::read_checkpoint(file, scenario.source_crc, scenario.model).steps == 600);
+  CHECK(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model).steps == 600);
 }
 
 TEST_CASE("gfem stopped by SIGTERM leaves complete output and resumes to the same bits", "[checkpoint][cli]") {
@@ -225,7 +232,7 @@ TEST_CASE("a full disk stops gfem with a message and the last checkpoint intact"
   REQUIRE(fs::exists(checkpoint));
   CHECK_FALSE(fs::exists(checkpoint.string() + ".tmp"));
   const gfem::Scenario scenario = gfem::test::scenario_from(toml);
-  CHECK(gfem::read_checkpoint(checkpoint, scenario.source_crc, scenario.model).steps > 0);
+  CHECK(gfem::read_checkpoint(checkpoint, of_scenario(scenario.source_crc), scenario.model).steps > 0);
 }
 
 TEST_CASE("gfem refuses a run that needs more memory than allowed, unless --force", "[cli]") {
@@ -271,9 +278,9 @@ TEST_CASE("a run with shell walls resumes from a checkpoint to the same bits on 
       REQUIRE(stressed > 0.0);
     }
     const fs::path file = dir.path / "checkpoint.gfem";
-    gfem::write_checkpoint(file, first_part, scenario.source_crc, {});
+    gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
     gfem::Simulation resumed = gfem::test::simulation_from(scenario);
-    gfem::restore(resumed, gfem::read_checkpoint(file, scenario.source_crc, scenario.model));
+    gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
     CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
   }
 }

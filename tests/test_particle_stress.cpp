@@ -501,11 +501,12 @@ TEST_CASE("particles.csv is written whole at the end of a run and when it stops 
   CHECK(rows == sim.model().spheres.size());
 }
 
-TEST_CASE("a failed run writes no particles.csv and leaves no older one behind", "[stress][output]") {
+// That a fresh run leaves no older run's particles.csv is the output
+// folder's business (tests/test_reliability_output.cpp).
+TEST_CASE("a failed run writes no particles.csv", "[stress][output]") {
   // Two spheres on a spring of 1 N/m meeting at 10 m/s run through each
   // other: the overlap passes half a radius and the step fails.
   TempDir dir("failed");
-  { std::ofstream(dir.path / "particles.csv") << "an older run's table\n"; }
   gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(test_scenarios::kPassingSpheres));
 
   gfem::RunPlan plan;

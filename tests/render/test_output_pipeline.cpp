@@ -11,6 +11,7 @@
 #include "../program_support.hpp"
 #include "render/output_pipeline.hpp"
 #include "render/vtk_files.hpp"
+#include "tasks/output_folder.hpp"
 
 using namespace gfem::render;
 namespace fs = std::filesystem;
@@ -69,23 +70,32 @@ TEST_CASE("the pipeline draws the scheduled frames and writes the scheduled VTK 
   CHECK(read_particles_file(series[2].file).position[1][2] == 0.05);
 }
 
-TEST_CASE("a fresh run removes an older run's frames and VTK files first", "[render]") {
+TEST_CASE("a fresh run removes an older run's frames and VTK files first, and keeps the user's files",
+          "[render][output][reliability]") {
   const gfem_test::TempDir tmp("pipeline");
   fs::create_directories(tmp.path() / "frames");
+  fs::create_directories(tmp.path() / "vtk");
   std::ofstream(tmp.path() / "frames" / "frame_00007.png") << "old";
   std::ofstream(tmp.path() / "particles.pvd") << "old";
-  OutputPipeline pipeline(small_settings(tmp.path()));
+  std::ofstream(tmp.path() / "frames" / "notes.txt") << "the user's";
+  std::ofstream(tmp.path() / "vtk" / "mesh.vtu") << "the user's";
+  // The older run's manifest lists what it wrote; the folder's plan for this run lists what it will.
+  gfem::write_output_manifest(tmp.path(), {1, {"frames/frame_00007.png", "particles.pvd"}});
+  const PipelineSettings settings = small_settings(tmp.path());
+  gfem::prepare_fresh_output_folder({tmp.path(), pipeline_files(settings, false), {}});
+  OutputPipeline pipeline(settings);
   pipeline.submit(frame_at(0, 1e-3));
   pipeline.finish();
   CHECK(!fs::exists(tmp.path() / "frames" / "frame_00007.png"));
   CHECK(read_pvd(tmp.path() / "particles.pvd").size() == 1);
+  CHECK(gfem_test::read_file(tmp.path() / "frames" / "notes.txt") == "the user's");
+  CHECK(gfem_test::read_file(tmp.path() / "vtk" / "mesh.vtu") == "the user's");
 }
 
 TEST_CASE("a pipeline that cannot write says which file, and takes no more frames", "[render]") {
   const gfem_test::TempDir tmp("pipeline");
   std::ofstream(tmp.path() / "not_a_folder") << "a file where the output folder should be";
   PipelineSettings settings = small_settings(tmp.path() / "not_a_folder" / "out");
-  settings.fresh_run = false;
   OutputPipeline pipeline(settings);
   pipeline.submit(frame_at(0, 1e-3));
   try {
