@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 namespace gfem {
 
@@ -59,7 +60,7 @@ void RowFile::end_row() {
 void RowFile::flush() {
   if (whole_ == 0) return;
   try {
-    write_all(pending_.data(), whole_);
+    write_rows(pending_.data(), whole_);
   } catch (...) {
     // A full disk may take part of the rows: cut back to the last whole row,
     // and drop these rows rather than write them twice.
@@ -68,9 +69,33 @@ void RowFile::flush() {
     whole_ = 0;
     throw;
   }
-  bytes_ += whole_;
   pending_.erase(0, whole_);
   whole_ = 0;
+}
+
+// Linux copies a write into the page cache a page at a time and gives up
+// between pages on a fatal signal: a kill -9 can stop a write that spans a
+// page boundary there, and nowhere else. So the rows go out as writes that
+// stay within one page, and the one row that spans a boundary on its own:
+// only that row, while it is copied, is ever at risk.
+void RowFile::write_rows(const char* rows, std::size_t size) {
+  constexpr std::uint64_t kPage = 4096;
+  while (size > 0) {
+    const std::uint64_t to_boundary = kPage - bytes_ % kPage;
+    std::size_t piece = size;
+    if (size > to_boundary) {
+      // The rows that end before the boundary; if none, the row across it.
+      const std::string_view before(rows, static_cast<std::size_t>(to_boundary));
+      const std::size_t last = before.rfind('\n');
+      const std::size_t across = std::string_view(rows, size).find('\n', before.size());
+      if (last != std::string_view::npos) piece = last + 1;
+      else if (across != std::string_view::npos) piece = across + 1;
+    }
+    write_all(rows, piece);
+    bytes_ += piece;
+    rows += piece;
+    size -= piece;
+  }
 }
 
 void RowFile::write_all(const char* data, std::size_t size) {

@@ -3,7 +3,8 @@
 // shows a reader a partial row (issue 17): rows are formatted into a buffer
 // of our own and handed to write(2) only whole, so a kill -9 or a crash
 // leaves the file ending on '\n'. stdio would flush its buffer wherever it
-// fills, mid-row.
+// fills, mid-row. (A kill -9 can still cut the one row that spans a page
+// boundary while the kernel copies it: see write_rows.)
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -33,6 +34,7 @@ class RowFile {
   static constexpr std::size_t kFlushBytes = 1 << 13;  // about what stdio buffered
 
  private:
+  void write_rows(const char* rows, std::size_t size);
   void write_all(const char* data, std::size_t size);
 
   std::filesystem::path path_;
