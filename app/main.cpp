@@ -137,9 +137,6 @@ int run(const std::string& file, const RunOptions& o) {
   plan.checkpoint_identity = identity_of(s);
   plan.stop_requested = [] { return g_stop_signal != 0; };
 
-  // Held until run() returns, from before anything in the folder is touched:
-  // a second run into it is refused (exit 1) instead of mixing rows.
-  const gfem::OutputLock lock(*plan.output_dir);
   std::optional<gfem::Checkpoint> resume;
   if (!o.restart.empty()) {
     try {
@@ -150,6 +147,9 @@ int run(const std::string& file, const RunOptions& o) {
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
+  // Held until run() returns, from before anything in the folder is touched:
+  // a second run into it is refused (exit 1) instead of mixing rows.
+  const gfem::OutputLock lock(*plan.output_dir);
   gfem::FrameOutput frames(s, plan);
   gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
                           gfem::RunOutput::row_file_names(s.probed_spheres)};

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "tasks/atomic_file.hpp"
+
 namespace gfem {
 
 namespace {
@@ -34,15 +36,27 @@ std::string shell_quoted(const std::string& text) {
 std::string make_movie(const std::filesystem::path& frames_dir, const std::filesystem::path& movie, int fps) {
   const std::filesystem::path ffmpeg = find_on_path("ffmpeg");
   if (ffmpeg.empty()) return "ffmpeg is not on the PATH; no movie made (the frames are in " + frames_dir.string() + ")";
-  // Even sizes, which yuv420p needs; -y replaces an older movie.
+  // Even sizes, which yuv420p needs. Written as NAME.tmp (-f mp4: the name no
+  // longer says the format) and renamed, so that a killed run leaves no half a
+  // movie under its name, as for every other file.
+  const std::filesystem::path temporary = movie.string() + ".tmp";
   const std::string command = fmt::format(
       "{} -hide_banner -loglevel error -y -framerate {} -i {} -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 "
-      "-pix_fmt yuv420p {}",
+      "-pix_fmt yuv420p -f mp4 {}",
       shell_quoted(ffmpeg.string()), fps, shell_quoted((frames_dir / "frame_%05d.png").string()),
-      shell_quoted(movie.string()));
+      shell_quoted(temporary.string()));
   const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  std::error_code ignored;
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(temporary, ignored);
     return fmt::format("ffmpeg failed (status {}) making {}", status == -1 ? -1 : WEXITSTATUS(status), movie.string());
+  }
+  try {
+    publish_file(temporary, movie);
+  } catch (const std::exception& e) {
+    std::filesystem::remove(temporary, ignored);
+    return e.what();
+  }
   return {};
 }
 

@@ -61,7 +61,11 @@ OutputLock::OutputLock(const std::filesystem::path& dir) {
 }
 
 OutputLock::~OutputLock() {
-  if (fd_ >= 0) ::close(fd_);  // releases the flock
+  if (fd_ < 0) return;
+  // Cleared while still held, so that the file never names a process that
+  // has ended normally.
+  [[maybe_unused]] const int cleared = ::ftruncate(fd_, 0);
+  ::close(fd_);  // releases the flock
 }
 
 }  // namespace gfem
