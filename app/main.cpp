@@ -107,6 +107,28 @@ gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
   return identity;
 }
 
+// With the folder's lock held: clears a fresh run's folder of the earlier
+// run's files, or checks that a resumed run's folder holds its own. The run
+// id, or nullopt after saying why the restart is refused.
+std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, const gfem::RunPlan& plan,
+                                                   const gfem::FrameOutput& frames,
+                                                   const std::optional<gfem::Checkpoint>& resume,
+                                                   const std::string& restart) {
+  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
+                          gfem::RunOutput::row_file_names(s.probed_spheres)};
+  const std::vector<std::string> frame_files = frames.planned_files();
+  folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
+  if (!resume) return gfem::prepare_fresh_output_folder(folder).run_id;
+  try {
+    return gfem::prepare_resumed_output_folder(folder, resume->run_id, resume->output_bytes,
+                                               static_cast<double>(resume->steps) * s.run.dt)
+        .run_id;
+  } catch (const gfem::CheckpointError& e) {
+    fmt::print(stderr, "{}: error: {}\n", restart, e.what());
+    return std::nullopt;
+  }
+}
+
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
   const std::size_t needed = gfem::estimated_memory_bytes(s);
@@ -147,24 +169,13 @@ int run(const std::string& file, const RunOptions& o) {
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
+  gfem::FrameOutput frames(s, plan);  // writes nothing yet
   // Held until run() returns, from before anything in the folder is touched:
   // a second run into it is refused (exit 1) instead of mixing rows.
   const gfem::OutputLock lock(*plan.output_dir);
-  gfem::FrameOutput frames(s, plan);
-  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
-                          gfem::RunOutput::row_file_names(s.probed_spheres)};
-  const std::vector<std::string> frame_files = frames.planned_files();
-  folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
-  try {
-    plan.checkpoint_identity.run_id =
-        resume ? gfem::prepare_resumed_output_folder(folder, resume->run_id, resume->output_bytes,
-                                                     static_cast<double>(resume->steps) * s.run.dt)
-                     .run_id
-               : gfem::prepare_fresh_output_folder(folder).run_id;
-  } catch (const gfem::CheckpointError& e) {
-    fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
-    return kExitBadInput;
-  }
+  const std::optional<std::uint64_t> run_id = prepare_output_folder(s, plan, frames, resume, o.restart);
+  if (!run_id) return kExitBadInput;
+  plan.checkpoint_identity.run_id = *run_id;
   frames.attach(plan);
   const std::size_t particles = s.model.spheres.size();
   std::vector<gfem::WallSource> walls;
