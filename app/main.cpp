@@ -169,10 +169,12 @@ int run(const std::string& file, const RunOptions& o) {
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
-  gfem::FrameOutput frames(s, plan);  // writes nothing yet
-  // Held until run() returns, from before anything in the folder is touched:
-  // a second run into it is refused (exit 1) instead of mixing rows.
-  const gfem::OutputLock lock(*plan.output_dir);
+  // Held until run() returns (declared before, so ended after, the frames'
+  // thread), from before anything in the folder is touched: a second run
+  // into it is refused (exit 1) instead of mixing rows.
+  std::optional<gfem::OutputLock> lock;
+  gfem::FrameOutput frames(s, plan);  // writes nothing yet; may refuse the scenario
+  lock.emplace(*plan.output_dir);
   const std::optional<std::uint64_t> run_id = prepare_output_folder(s, plan, frames, resume, o.restart);
   if (!run_id) return kExitBadInput;
   plan.checkpoint_identity.run_id = *run_id;
