@@ -19,7 +19,10 @@
 #include "app/render_command.hpp"
 #include "scenarios/scenario.hpp"
 #include "tasks/checkpoint.hpp"
+#include "tasks/output_folder.hpp"
+#include "tasks/output_lock.hpp"
 #include "tasks/run_driver.hpp"
+#include "tasks/run_output.hpp"
 #include "tasks/run_profile.hpp"
 #include "tasks/simulation.hpp"
 #include "tasks/thread_limit.hpp"
@@ -126,6 +129,35 @@ struct RunOptions {
   bool profile = false;  // the full table of time per stage instead of the short line
 };
 
+// What a checkpoint of this scenario must match: its text and every file it reads.
+gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
+  gfem::CheckpointIdentity identity{s.source_crc, {}, 0};
+  for (const gfem::ScenarioInput& input : s.input_files) identity.input_files.push_back({input.name, input.crc});
+  return identity;
+}
+
+// With the folder's lock held: clears a fresh run's folder of the earlier
+// run's files, or checks that a resumed run's folder holds its own. The run
+// id, or nullopt after saying why the restart is refused.
+std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, const gfem::RunPlan& plan,
+                                                   const gfem::FrameOutput& frames,
+                                                   const std::optional<gfem::Checkpoint>& resume,
+                                                   const std::string& restart) {
+  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
+                          gfem::RunOutput::row_file_names(s.probed_spheres)};
+  const std::vector<std::string> frame_files = frames.planned_files();
+  folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
+  if (!resume) return gfem::prepare_fresh_output_folder(folder).run_id;
+  try {
+    return gfem::prepare_resumed_output_folder(folder, resume->run_id, resume->output_bytes,
+                                               static_cast<double>(resume->steps) * s.run.dt)
+        .run_id;
+  } catch (const gfem::CheckpointError& e) {
+    fmt::print(stderr, "{}: error: {}\n", restart, e.what());
+    return std::nullopt;
+  }
+}
+
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
   if (o.checkpoint_every >= 0.0 && o.checkpoint_every < s.run.dt * (1.0 - 1e-9)) {
@@ -157,20 +189,28 @@ int run(const std::string& file, const RunOptions& o) {
                                       : std::filesystem::path(o.out_dir);
   plan.checkpoint_every = o.checkpoint_every >= 0.0 ? o.checkpoint_every : s.run.checkpoint_every;
   plan.checkpoint_path = *plan.output_dir / "checkpoint.gfem";
-  plan.scenario_crc = s.source_crc;
+  plan.checkpoint_identity = identity_of(s);
   plan.stop_requested = [] { return g_stop_signal != 0; };
 
   std::optional<gfem::Checkpoint> resume;
   if (!o.restart.empty()) {
     try {
-      resume = gfem::read_checkpoint(o.restart, s.source_crc, s.model);
+      resume = gfem::read_checkpoint(o.restart, plan.checkpoint_identity, s.model);
     } catch (const gfem::CheckpointError& e) {
       fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
       return kExitBadInput;
     }
     plan.resume_output_bytes = resume->output_bytes;
   }
-  gfem::FrameOutput frames(s, plan, resume.has_value());
+  // Held until run() returns (declared before, so ended after, the frames'
+  // thread), from before anything in the folder is touched: a second run
+  // into it is refused (exit 1) instead of mixing rows.
+  std::optional<gfem::OutputLock> lock;
+  gfem::FrameOutput frames(s, plan);  // writes nothing yet; may refuse the scenario
+  lock.emplace(*plan.output_dir);
+  const std::optional<std::uint64_t> run_id = prepare_output_folder(s, plan, frames, resume, o.restart);
+  if (!run_id) return kExitBadInput;
+  plan.checkpoint_identity.run_id = *run_id;
   frames.attach(plan);
   const std::size_t particles = s.model.spheres.size();
   std::vector<gfem::WallSource> walls;
@@ -182,6 +222,7 @@ int run(const std::string& file, const RunOptions& o) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  std::signal(SIGHUP, request_stop);  // a closed terminal: checkpoint and stop, as on SIGINT
   gfem::ProgressReporter progress(particles, isatty(STDERR_FILENO) != 0);
   const gfem::RunSummary r = in_stage(fmt::format("'the run loop: its output rows and checkpoints' after step {}", sim.steps()),
                                       [&] { return gfem::run_to_end(sim, plan, std::ref(progress)); });
