@@ -84,6 +84,28 @@ std::optional<std::size_t> available_memory_bytes() {
   return std::nullopt;
 }
 
+// What failed, and where the last good state went (tasks/run_driver.hpp).
+void print_failure(const std::string& file, const gfem::RunSummary& r, const gfem::Simulation& sim,
+                   const gfem::RunPlan& plan) {
+  const std::string dir = plan.output_dir->string();
+  fmt::print(stderr, "{}: error: {}\n", file, r.failure);
+  if (r.saved_steps) {
+    fmt::print(stderr,
+               "the state of the last output row (t = {:.9g} s, after step {}) is saved in {} and {}{}; series.csv "
+               "and the probe files end at that row.\n"
+               "Resume it with: gfem run {} --out {} --restart {} (unchanged, the run fails again at the same step; "
+               "a checkpoint belongs to its scenario's exact text, so a run with a smaller dt starts afresh)\n",
+               (static_cast<double>(*r.saved_steps) - 1.0) * sim.dt(), *r.saved_steps, plan.checkpoint_path->string(),
+               (*plan.output_dir / "particles.csv").string(),
+               sim.model().shells.size() > 0 ? " (and shells.csv)" : "", file, dir, plan.checkpoint_path->string());
+  } else if (!r.save_error.empty()) {
+    fmt::print(stderr, "{}: error: the last good state could not be saved: {}\n", file, r.save_error);
+  } else {
+    fmt::print(stderr, "the run failed before its first output row: no state was saved (its start is the last good "
+                       "state); output is in {}\n", dir);
+  }
+}
+
 struct RunOptions {
   std::string out_dir;
   int threads = 0;
@@ -168,8 +190,7 @@ int run(const std::string& file, const RunOptions& o) {
                             sim.graph().stage_seconds()[k]);
     fmt::print(stderr, "stage wall seconds: {}\n", stages);
   }
-  if (r.failed) fmt::print(stderr, "{}: error: {}\noutput up to the last good step is in {}\n", file, r.failure,
-                           plan.output_dir->string());
+  if (r.failed) print_failure(file, r, sim, plan);
   if (r.interrupted)
     fmt::print(stderr, "{}: stopped by signal {} at step {}; resume with: gfem run {} --out {} --restart {}\n", file,
                static_cast<int>(g_stop_signal), sim.steps(), file, plan.output_dir->string(),

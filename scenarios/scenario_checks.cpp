@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "solver/cell_grid.hpp"
+#include "solver/facet_detection.hpp"
+#include "solver/facet_geometry.hpp"
 #include "solver/pair_detection.hpp"
 #include "solver/restitution.hpp"
 #include "solver/shell_quad.hpp"
@@ -63,6 +65,73 @@ void check_initial_overlaps(const Scenario& scenario) {
                                                  i, a.entry, p + 1, overlap));
       }
     }
+  check_initial_wall_overlaps(scenario);
+}
+
+namespace {
+
+const WallSource* wall_of(const Scenario& s, std::uint32_t facet) {
+  for (const WallSource& w : s.walls)
+    if (facet >= w.first_facet && facet - w.first_facet < w.facet_count) return &w;
+  return nullptr;
+}
+
+// How far sphere i's face reaches into facet f's (m; <= 0: apart), and the
+// facet's closest point to its centre.
+double depth_into_facet(const Model& model, std::uint32_t i, std::uint32_t f, Vec3& closest) {
+  const auto& x = model.nodes.position;
+  const auto& c = model.facets.nodes[f];
+  const Vec3& centre = x[model.spheres.node[i]];
+  closest = (model.facets.is_triangle(f) ? closest_point_on_triangle(centre, x[c[0]], x[c[1]], x[c[2]])
+                                         : closest_point_on_quad(centre, {x[c[0]], x[c[1]], x[c[2]], x[c[3]]}))
+                .point;
+  return model.spheres.radius[i] + model.facets.half_thickness[f] - (closest - centre).norm();
+}
+
+}  // namespace
+
+void check_initial_wall_overlaps(const Scenario& scenario) {
+  const Model& model = scenario.model;
+  const std::size_t n = model.spheres.size();
+  if (n == 0 || model.facets.size() == 0) return;
+  // The run's own detection, without skin: the spheres' cell grid, the
+  // facets binned into it by their boxes, and per sphere the facets whose
+  // box lies within its radius plus the wall's half thickness.
+  CellGrid grid;
+  Bounds bounds;
+  for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
+  const SizeClasses sizes = classify_sizes(model.spheres);
+  plan_grid(grid, bounds, 2.0 * sizes.grid_radius, n);
+  assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
+  sort_into_cells(grid);
+  FacetBins bins;
+  bin_facets(bins, grid, model, sizes.grid_radius);
+  const DetectionInput in{model, grid, 0.0, sizes};
+  const double tolerance = scenario.run.initial_overlap_tolerance;
+  PairList near;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t count = count_facet_candidates(in, bins, i);
+    if (count == 0) continue;
+    near.resize(count);
+    fill_facet_candidates(in, bins, i, 0, near);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const std::uint32_t f = near.second[k];
+      Vec3 closest;
+      const double depth = depth_into_facet(model, i, f, closest);
+      if (depth <= tolerance * model.spheres.radius[i]) continue;
+      const SphereSource& a = source_of(scenario, i);
+      const WallSource* w = wall_of(scenario, f);
+      const Vec3& x = model.nodes.position[model.spheres.node[i]];
+      throw ScenarioError(
+          a.where, fmt::format("sphere {} ({}) at ({:.6g}, {:.6g}, {:.6g}) m overlaps wall '{}' ({}, its facet {}, counted from 0; facet {} of the model) "
+                               "by {:.3g} m at the start: its centre is {:.3g} m from the facet's closest point "
+                               "({:.6g}, {:.6g}, {:.6g}) m, the wall's face {:.3g} m off it, and its radius is {:.3g} m",
+                               i, a.entry, x.x(), x.y(), x.z(), w ? w->name : "?", w ? w->entry : "?",
+                               w ? f - w->first_facet : f, f, depth,
+                               (closest - x).norm(), closest.x(), closest.y(), closest.z(),
+                               model.facets.half_thickness[f], model.spheres.radius[i]));
+    }
+  }
 }
 
 void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {

@@ -9,6 +9,13 @@ namespace gfem {
 // tolerance at t = 0.
 void check_initial_overlaps(const Scenario& scenario);
 
+// Throws naming the sphere and the wall if a sphere overlaps a mesh wall's
+// face (half the wall's thickness off its mid-surface) by more than the
+// tolerance times its radius at t = 0, as for planes; the run would push
+// it out violently or, deeper than half the radius, fail at once.
+// check_initial_overlaps calls it.
+void check_initial_wall_overlaps(const Scenario& scenario);
+
 // Fills scenario.time_step; warns above 0.3 of the Rayleigh step and refuses
 // above it unless allow_unstable_dt. `dt_where` locates dt in the file.
 void check_time_step(Scenario& scenario, const SourceLocation& dt_where);

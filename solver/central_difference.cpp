@@ -1,14 +1,19 @@
 #include "solver/central_difference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gfem {
 
 bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end) {
+  return update_nodes_checked(nodes, p, begin, end) == kAllNodesFinite;
+}
+
+std::size_t update_nodes_checked(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end) {
   const double keep = 1.0 - 0.5 * p.mass_damping * p.dt;
   const double scale = p.half_kick ? 1.0 : 1.0 / (1.0 + 0.5 * p.mass_damping * p.dt);
   const double kick = p.half_kick ? 0.5 * p.dt : p.dt;  // s
-  bool finite = true;
+  std::size_t first_non_finite = kAllNodesFinite;
   for (std::size_t v = begin; v < end; ++v) {
     const DofMask fixed = nodes.fixed[v];
     // One division per node, not one per component; new values are built
@@ -24,8 +29,6 @@ bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin
                         advance(u.y(), inverse_mass * f.y() + p.gravity.y(), 1),
                         advance(u.z(), inverse_mass * f.z() + p.gravity.z(), 2));
     const Vec3 position = nodes.position[v] + p.dt * velocity;
-    nodes.velocity[v] = velocity;
-    nodes.position[v] = position;
 
     Vec3 spin = nodes.angular_velocity[v];
     if (nodes.rotary_inertia[v] > 0.0) {
@@ -33,12 +36,18 @@ bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin
       const Vec3& t = nodes.torque[v];
       spin = Vec3(advance(spin.x(), inverse_inertia * t.x(), 3), advance(spin.y(), inverse_inertia * t.y(), 4),
                   advance(spin.z(), inverse_inertia * t.z(), 5));
-      nodes.angular_velocity[v] = spin;
     }
-    // A NaN or infinity in any of them makes the sum one.
-    finite = finite && std::isfinite(position.sum() + velocity.sum() + spin.sum());
+    // A NaN or infinity in any of them makes the sum one. Such a node keeps
+    // its state of step n, so that the failure can say where it was.
+    if (!std::isfinite(position.sum() + velocity.sum() + spin.sum())) {
+      first_non_finite = std::min(first_non_finite, v);
+      continue;
+    }
+    nodes.velocity[v] = velocity;
+    nodes.position[v] = position;
+    nodes.angular_velocity[v] = spin;
   }
-  return finite;
+  return first_non_finite;
 }
 
 }  // namespace gfem

@@ -9,6 +9,7 @@
 //   v(1/2) = (1 - alpha dt/2) v(0) + dt/2 (F(0)/m + g),
 // which keeps the scheme second order from t = 0.
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "solver/node_store.hpp"
@@ -22,8 +23,14 @@ struct UpdateParameters {
   bool half_kick = false;     // the first step: velocities are v(0), not v(-1/2)
 };
 
-// Updates nodes [begin, end); returns false if any updated value is not finite.
+// Updates nodes [begin, end); returns false if any updated value is not
+// finite (those nodes keep their state of step n: x(n), v(n-1/2)).
 bool update_nodes(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end);
+
+// The same, returning the first node of [begin, end) whose update was not
+// finite, or kAllNodesFinite.
+inline constexpr std::size_t kAllNodesFinite = std::numeric_limits<std::size_t>::max();
+std::size_t update_nodes_checked(NodeStore& nodes, const UpdateParameters& p, std::size_t begin, std::size_t end);
 
 }  // namespace gfem
 

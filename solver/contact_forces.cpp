@@ -20,6 +20,12 @@ void separate(PairList& pairs, std::size_t p) {
   pairs.engaged[p] = 0;
 }
 
+// A pair past its limit: counted, and kept if it is the range's first.
+void note_failure(ContactTally& tally, const FailureRecord& failure) {
+  ++tally.excessive_overlaps;
+  keep_first(tally.first_failure, failure);
+}
+
 // Sphere-sphere contacts of one law go through the law four at a time
 // (solver/contact_law_lanes.hpp); each lane computes what the one-contact
 // path computes, bit for bit, so how the pairs fall into blocks (which
@@ -145,11 +151,15 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     const double overlap = reach - distance;
     if (overlap <= 0.0 || distance == 0.0) {
       separate(pairs, p);
-      if (distance == 0.0) ++tally.excessive_overlaps;  // coincident centres: no normal exists
+      if (distance == 0.0)  // coincident centres: no normal exists
+        note_failure(tally, {FailureKind::sphere_coincident, p, i, j, n.position[s.node[i]], n.position[s.node[j]],
+                             0.0, 0.0});
       continue;
     }
     ++tally.touching;
-    if (overlap > 0.5 * std::min(ri, rj)) ++tally.excessive_overlaps;
+    if (overlap > 0.5 * std::min(ri, rj))
+      note_failure(tally, {FailureKind::sphere_overlap, p, i, j, n.position[s.node[i]], n.position[s.node[j]],
+                           overlap, 0.5 * std::min(ri, rj)});
     const ContactLaw& law = model.interactions.get(s.material[i], s.material[j]);
     if (law.normal == NormalModel::winkler) {
       respond_alone(model, pairs, p, distance, dt);
@@ -198,7 +208,9 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
             pairs.record[p]);
     pairs.engaged[p] = 1;
     ++tally.touching;
-    if (overlap > 0.5 * ri) ++tally.excessive_overlaps;
+    if (overlap > 0.5 * ri)
+      note_failure(tally, {FailureKind::plane_overlap, p, i, pairs.second[p], n.position[ni],
+                           n.position[ni] - plane.signed_distance(n.position[ni]) * plane.normal, overlap, 0.5 * ri});
   }
   return tally;
 }

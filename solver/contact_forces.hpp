@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "solver/failure_record.hpp"
 #include "solver/model.hpp"
 #include "solver/pair_list.hpp"
 
@@ -14,10 +15,12 @@ struct ContactTally {
   std::uint32_t touching = 0;
   // Pairs whose overlap exceeds half the smaller radius: the run has gone wrong.
   std::uint32_t excessive_overlaps = 0;
+  FailureRecord first_failure;  // the lowest pair (or sphere) of those, when any
 
   ContactTally& operator+=(const ContactTally& o) {
     touching += o.touching;
     excessive_overlaps += o.excessive_overlaps;
+    keep_first(first_failure, o.first_failure);
     return *this;
   }
 };

@@ -75,6 +75,13 @@ double effective_mass(const Model& model, const FacetCandidate& c, double sphere
   return inverse_wall_mass > 0.0 ? sphere_mass / (1.0 + sphere_mass * inverse_wall_mass) : sphere_mass;
 }
 
+// A contact past its limit: counted, and kept if it is the range's first
+// (spheres go in ascending order, a sphere's contacts in selection order).
+void note_failure(ContactTally& tally, const FailureRecord& failure) {
+  ++tally.excessive_overlaps;
+  keep_first(tally.first_failure, failure);
+}
+
 }  // namespace
 
 ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, double dt,
@@ -124,7 +131,8 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
       const Vec3 to_wall = cand.closest.point - centre;
       const double centre_distance = to_wall.norm();
       if (centre_distance == 0.0) {  // the centre on the mid-surface: no normal exists
-        ++tally.excessive_overlaps;
+        note_failure(tally, {FailureKind::facet_centre_on_wall, i, static_cast<std::uint32_t>(i), facet, centre,
+                             cand.closest.point, r - cand.distance, 0.5 * r});
         continue;
       }
       TangentialHistory& history = pairs.history[p];
@@ -149,7 +157,9 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
       k.r2 = 0.0;
       respond(model.interactions.get(s.material[i], model.facets.material[facet]), k, dt, history, pairs.record[p]);
       ++tally.touching;
-      if (k.overlap > 0.5 * r) ++tally.excessive_overlaps;
+      if (k.overlap > 0.5 * r)
+        note_failure(tally, {FailureKind::facet_overlap, i, static_cast<std::uint32_t>(i), facet, centre,
+                             cand.closest.point, k.overlap, 0.5 * r});
     }
   }
   return tally;

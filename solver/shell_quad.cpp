@@ -65,6 +65,43 @@ GFEM_ALWAYS_INLINE Vec3 global_reaction(const shell::Frame<Block>& g, const Bloc
                g.e1.z.v[l] * fx.v[l] + g.e2.z.v[l] * fy.v[l] + g.e3.z.v[l] * fz.v[l]);
 }
 
+GFEM_ALWAYS_INLINE Vec3 lane_of(const Vec3Of<Block>& v, int l) { return {v.x.v[l], v.y.v[l], v.z.v[l]}; }
+
+Vec3 centre_of(const Vec3Of<Block> (&x)[4], int l) {
+  return 0.25 * (lane_of(x[0], l) + lane_of(x[1], l) + lane_of(x[2], l) + lane_of(x[3], l));
+}
+
+// Why element e (lane l) was skipped: its area and the corner whose
+// Jacobian (twice the area of the corner's triangle, positive when the
+// corner turns counter-clockwise) is smallest, NaN first. Only on failure.
+FailureRecord inverted_shape(const shell::Frame<Block>& g, const Vec3Of<Block> (&x)[4], std::size_t e, int l) {
+  FailureRecord r;
+  r.kind = FailureKind::shell_inverted;
+  r.order = e;
+  r.index = static_cast<std::uint32_t>(e);
+  r.position = centre_of(x, l);
+  r.value = g.area.v[l];
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4, k = (i + 3) % 4;
+    const double turn = (g.cx[j].v[l] - g.cx[i].v[l]) * (g.cy[k].v[l] - g.cy[i].v[l]) -
+                        (g.cy[j].v[l] - g.cy[i].v[l]) * (g.cx[k].v[l] - g.cx[i].v[l]);
+    if (i == 0 || !(turn >= r.limit)) {
+      r.limit = turn;
+      r.other = static_cast<std::uint32_t>(i);
+    }
+  }
+  return r;
+}
+
+FailureRecord non_finite_loads(const Vec3Of<Block> (&x)[4], std::size_t e, int l) {
+  FailureRecord r;
+  r.kind = FailureKind::shell_non_finite;
+  r.order = e;
+  r.index = static_cast<std::uint32_t>(e);
+  r.position = centre_of(x, l);
+  return r;
+}
+
 }  // namespace
 
 ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Material>& materials,
@@ -136,6 +173,8 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
       const std::size_t e = element[l];
       if (mid.inverted.lane[l] || now.inverted.lane[l]) {
         ++tally.inverted;  // the resultants stay as they were
+        keep_first(tally.first_failure, now.inverted.lane[l] ? inverted_shape(now, x_now, e, l)
+                                                            : inverted_shape(mid, x_mid, e, l));
         out.force[e].fill(Vec3::Zero());
         out.moment[e].fill(Vec3::Zero());
         continue;
@@ -153,6 +192,7 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
         }
       } else {
         ++tally.non_finite;
+        keep_first(tally.first_failure, non_finite_loads(x_now, e, l));
         out.force[e].fill(Vec3::Zero());
         out.moment[e].fill(Vec3::Zero());
       }

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "solver/failure_record.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
 #include "solver/shell_elements.hpp"
@@ -80,9 +81,11 @@ struct ShellCornerLoads {
 struct ShellTally {
   std::uint32_t inverted = 0;    // elements skipped for an inverted or degenerate shape
   std::uint32_t non_finite = 0;  // elements whose loads came out not finite (set to zero)
+  FailureRecord first_failure;   // the lowest element of those, when any
   ShellTally& operator+=(const ShellTally& o) {
     inverted += o.inverted;
     non_finite += o.non_finite;
+    keep_first(first_failure, o.first_failure);
     return *this;
   }
 };

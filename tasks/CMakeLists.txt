@@ -2,6 +2,8 @@
 add_library(gfem_tasks
   atomic_file.cpp
   checkpoint.cpp
+  failure_report.cpp
+  last_good_state.cpp
   output_schedule.cpp
   particle_output.cpp
   run_driver.cpp

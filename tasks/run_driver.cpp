@@ -8,6 +8,7 @@
 
 #include "solver/state_hash.hpp"
 #include "tasks/checkpoint.hpp"
+#include "tasks/last_good_state.hpp"
 #include "tasks/run_output.hpp"
 
 namespace gfem {
@@ -31,6 +32,11 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, sim.model().shells.size() > 0,
                                          plan.resume_output_bytes);
 
+  // What a failed step falls back to: the state at each output row and each
+  // checkpoint, when there is somewhere to save it.
+  LastGoodState last_good;
+  const bool keep_last_good = output || plan.checkpoint_path;
+
   RunSummary summary;
   summary.particles = sim.model().spheres.size();
   // Output work is timed apart from the steps (`gfem run --profile`): rows,
@@ -50,6 +56,22 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     }
     write_checkpoint(*plan.checkpoint_path, sim, plan.scenario_crc, bytes);
     ++summary.checkpoints;
+    last_good.keep(sim, bytes);
+  };
+  // A failed step has overwritten the state: the run falls back to the last
+  // one kept and saves it where a stopped run would, as checkpoint and tables.
+  auto save_last_good = [&] {
+    if (!last_good.kept()) return;
+    try {
+      last_good.restore_into(sim);
+      if (plan.before_checkpoint) plan.before_checkpoint();
+      if (output) output->flush();  // the rows end at the kept state's row
+      if (plan.checkpoint_path) write_checkpoint(*plan.checkpoint_path, sim, plan.scenario_crc, last_good.output_bytes());
+      if (output) output->write_particles(sim);
+      summary.saved_steps = sim.steps();
+    } catch (const std::exception& e) {
+      summary.save_error = e.what();
+    }
   };
   // Steps before `first` were handed out by the run that wrote the checkpoint.
   auto next_snapshot = std::lower_bound(plan.snapshot_steps.begin(), plan.snapshot_steps.end(), first);
@@ -62,10 +84,16 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     if (sim.report().failed()) {
       summary.failed = true;
       summary.failure = sim.describe_failure();
+      summary.steps = sim.steps() - first;
+      timed_output(save_last_good);
       break;
     }
     const std::uint64_t n = sim.steps() - 1;  // rows describe step n
-    if (output && n % rows_every == 0) timed_output([&] { output->write_rows(sim); });
+    if (n % rows_every == 0 && keep_last_good)
+      timed_output([&] {
+        if (output) output->write_rows(sim);
+        last_good.keep(sim, output ? output->bytes_written() : std::vector<std::uint64_t>{});
+      });
     if (next_snapshot != plan.snapshot_steps.end() && *next_snapshot == n) {
       if (plan.on_snapshot) timed_output([&] {
           sim.synchronised(snapshot_state);
@@ -89,7 +117,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
     if (output && !summary.failed && sim.steps() > first) output->write_particles(sim);
   });
   summary.wall_s = (tbb::tick_count::now() - start).seconds();
-  summary.steps = sim.steps() - first;
+  if (!summary.failed) summary.steps = sim.steps() - first;
   summary.particle_steps_per_s =
       summary.wall_s > 0.0 ? static_cast<double>(summary.steps * summary.particles) / summary.wall_s : 0.0;
   summary.state_hash = state_hash(sim.model().nodes);

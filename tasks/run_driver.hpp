@@ -56,6 +56,11 @@ struct RunSummary {
   std::uint64_t rebuilds = 0;
   bool failed = false;
   std::string failure;       // what went wrong, when failed
+  // When failed: the state of the last output row (or checkpoint) before the
+  // failed step, which the simulation was put back to and which was written
+  // as the checkpoint and the final tables; none when no row came before it.
+  std::optional<std::uint64_t> saved_steps;  // steps taken at that state
+  std::string save_error;                    // why saving it failed, if it did
   bool interrupted = false;  // stopped on request, after writing a checkpoint
   std::uint64_t checkpoints = 0;
   Census census;                  // of the final state

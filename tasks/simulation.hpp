@@ -12,6 +12,8 @@
 
 namespace gfem {
 
+class LastGoodState;
+
 class Simulation {
  public:
   Simulation(Model model, double dt_s, double skin_m);
@@ -50,6 +52,7 @@ class Simulation {
   std::string describe_failure() const;
 
  private:
+  friend class LastGoodState;  // copies the state and puts it back (tasks/last_good_state.hpp)
   Model model_;
   UpdateParameters update_;
   ContactState contacts_;

@@ -249,10 +249,11 @@ void StepGraph::gather() {
 
 void StepGraph::update() {
   timed(Stage::update_nodes, [&] {
-    report_.finite = reduce_over(
-        model_.nodes.size(), grains_.nodes, true,
-        [&](std::size_t b, std::size_t e) { return update_nodes(model_.nodes, update_, b, e); },
-        [](bool a, bool b) { return a && b; });
+    report_.first_non_finite_node = reduce_over(
+        model_.nodes.size(), grains_.nodes, kAllNodesFinite,
+        [&](std::size_t b, std::size_t e) { return update_nodes_checked(model_.nodes, update_, b, e); },
+        [](std::size_t a, std::size_t b) { return std::min(a, b); });
+    report_.finite = report_.first_non_finite_node == kAllNodesFinite;
   });
 }
 

@@ -47,6 +47,7 @@ struct StepReport {
   ContactTally facet_contacts;          // sphere-facet contacts (one per touched feature)
   ShellTally shells;                    // shell elements that went wrong
   bool finite = true;                   // every updated value finite
+  std::size_t first_non_finite_node = kAllNodesFinite;  // else the lowest node that was not (it kept x(n))
   // Per stage: what an exception inside it said; empty when none was thrown.
   std::array<std::string, kStageCount> stage_errors;
 

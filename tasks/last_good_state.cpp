@@ -1,0 +1,48 @@
+#include "tasks/last_good_state.hpp"
+
+namespace gfem {
+
+void LastGoodState::keep(const Simulation& sim, const std::vector<std::uint64_t>& output_bytes) {
+  const NodeStore& n = sim.model_.nodes;
+  const ContactState& c = sim.contacts_;
+  kept_ = true;
+  steps_ = sim.steps_;
+  output_bytes_ = output_bytes;
+  position_ = n.position;
+  velocity_ = n.velocity;
+  angular_velocity_ = n.angular_velocity;
+  force_ = n.force;
+  torque_ = n.torque;
+  contact_force_ = n.contact_force;
+  sphere_pairs_ = c.sphere_pairs;
+  plane_pairs_ = c.plane_pairs;
+  sphere_incidence_ = c.sphere_incidence;
+  plane_incidence_ = c.plane_incidence;
+  facet_contacts_ = c.facet_contacts;
+  facet_incidence_ = c.facet_incidence;
+  shell_state_ = sim.model_.shells.state;
+}
+
+void LastGoodState::restore_into(Simulation& sim) const {
+  NodeStore& n = sim.model_.nodes;
+  ContactState& c = sim.contacts_;
+  sim.steps_ = steps_;
+  n.position = position_;
+  n.velocity = velocity_;
+  n.angular_velocity = angular_velocity_;
+  n.force = force_;
+  n.torque = torque_;
+  n.contact_force = contact_force_;
+  c.sphere_pairs = sphere_pairs_;
+  c.plane_pairs = plane_pairs_;
+  c.sphere_incidence = sphere_incidence_;
+  c.plane_incidence = plane_incidence_;
+  c.facet_contacts = facet_contacts_;
+  c.facet_incidence = facet_incidence_;
+  // The lists no longer match the grid of the failed step: a further step
+  // would rebuild them first.
+  c.rebuild_due = true;
+  sim.model_.shells.state = shell_state_;
+}
+
+}  // namespace gfem

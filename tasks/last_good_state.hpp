@@ -1,0 +1,39 @@
+#pragma once
+// The run's state at its last output row (or checkpoint), kept so that a
+// failed step, which has already overwritten the model, still leaves a
+// checkpoint to resume from and the particle table of a good state
+// (tasks/run_driver.hpp). A copy of what those two read: the nodes' state
+// and loads, the pair lists with their records and gather maps, and the
+// shell elements' resultants. Copies reuse their memory from row to row.
+#include <cstdint>
+#include <vector>
+
+#include "tasks/simulation.hpp"
+
+namespace gfem {
+
+class LastGoodState {
+ public:
+  // Copies the state of the step just taken, with the output files' lengths
+  // at its row.
+  void keep(const Simulation& sim, const std::vector<std::uint64_t>& output_bytes);
+  bool kept() const { return kept_; }
+  std::uint64_t steps() const { return steps_; }  // steps taken when it was kept
+  const std::vector<std::uint64_t>& output_bytes() const { return output_bytes_; }
+  // Puts it back into sim, replacing the state of the failed step; sim's
+  // tables and checkpoint are then those of the kept step.
+  void restore_into(Simulation& sim) const;
+
+ private:
+  bool kept_ = false;
+  std::uint64_t steps_ = 0;
+  std::vector<std::uint64_t> output_bytes_;
+  std::vector<Vec3> position_, velocity_, angular_velocity_, force_, torque_, contact_force_;
+  PairList sphere_pairs_, plane_pairs_;
+  NodeIncidence sphere_incidence_, plane_incidence_;
+  FacetContactList facet_contacts_;
+  FacetIncidence facet_incidence_;
+  std::vector<ShellState> shell_state_;
+};
+
+}  // namespace gfem
