@@ -31,7 +31,8 @@ std::size_t update_nodes_checked(NodeStore& nodes, const UpdateParameters& p, st
     const Vec3 position = nodes.position[v] + p.dt * velocity;
 
     Vec3 spin = nodes.angular_velocity[v];
-    if (nodes.rotary_inertia[v] > 0.0) {
+    const bool spins = nodes.rotary_inertia[v] > 0.0;
+    if (spins) {
       const double inverse_inertia = 1.0 / nodes.rotary_inertia[v];
       const Vec3& t = nodes.torque[v];
       spin = Vec3(advance(spin.x(), inverse_inertia * t.x(), 3), advance(spin.y(), inverse_inertia * t.y(), 4),
@@ -39,13 +40,13 @@ std::size_t update_nodes_checked(NodeStore& nodes, const UpdateParameters& p, st
     }
     // A NaN or infinity in any of them makes the sum one. Such a node keeps
     // its state of step n, so that the failure can say where it was.
-    if (!std::isfinite(position.sum() + velocity.sum() + spin.sum())) {
+    if (!std::isfinite(position.sum() + velocity.sum() + spin.sum())) [[unlikely]] {
       first_non_finite = std::min(first_non_finite, v);
       continue;
     }
     nodes.velocity[v] = velocity;
     nodes.position[v] = position;
-    nodes.angular_velocity[v] = spin;
+    if (spins) nodes.angular_velocity[v] = spin;
   }
   return first_non_finite;
 }

@@ -20,10 +20,23 @@ void separate(PairList& pairs, std::size_t p) {
   pairs.engaged[p] = 0;
 }
 
-// A pair past its limit: counted, and kept if it is the range's first.
-void note_failure(ContactTally& tally, const FailureRecord& failure) {
-  ++tally.excessive_overlaps;
-  keep_first(tally.first_failure, failure);
+// The record of pair p past its limit (overlap in m), out of line: the
+// kernels' loops stay as short as they were without it.
+[[gnu::cold, gnu::noinline]] FailureRecord pair_failure(const Model& model, const PairList& pairs, std::size_t p,
+                                                        FailureKind kind, double overlap) {
+  const auto& s = model.spheres;
+  const auto& x = model.nodes.position;
+  const std::uint32_t i = pairs.first[p], j = pairs.second[p];
+  FailureRecord r{kind, p, i, j, x[s.node[i]], Vec3::Zero(), overlap, 0.0};
+  if (kind == FailureKind::plane_overlap) {
+    const Plane& plane = model.planes[j];
+    r.other_position = x[s.node[i]] - plane.signed_distance(x[s.node[i]]) * plane.normal;  // its foot on the plane
+    r.limit = 0.5 * s.radius[i];
+  } else {
+    r.other_position = x[s.node[j]];
+    r.limit = 0.5 * std::min(s.radius[i], s.radius[j]);
+  }
+  return r;
 }
 
 // Sphere-sphere contacts of one law go through the law four at a time
@@ -132,7 +145,10 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
                                      std::size_t begin, std::size_t end) {
   const auto& s = model.spheres;
   const auto& n = model.nodes;
-  ContactTally tally;
+  // The tally's counts stay in registers; the first failure of the range
+  // (pairs go in ascending order) is written only on the rare failed pair.
+  std::uint32_t touching = 0, excessive = 0;
+  FailureRecord first_failure;
   std::size_t pending[kPairBlock];
   double pending_distance[kPairBlock];
   const ContactLaw* pending_law = nullptr;
@@ -151,15 +167,13 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     const double overlap = reach - distance;
     if (overlap <= 0.0 || distance == 0.0) {
       separate(pairs, p);
-      if (distance == 0.0)  // coincident centres: no normal exists
-        note_failure(tally, {FailureKind::sphere_coincident, p, i, j, n.position[s.node[i]], n.position[s.node[j]],
-                             0.0, 0.0});
+      if (distance == 0.0 && excessive++ == 0)  // coincident centres: no normal exists
+        first_failure = pair_failure(model, pairs, p, FailureKind::sphere_coincident, 0.0);
       continue;
     }
-    ++tally.touching;
-    if (overlap > 0.5 * std::min(ri, rj))
-      note_failure(tally, {FailureKind::sphere_overlap, p, i, j, n.position[s.node[i]], n.position[s.node[j]],
-                           overlap, 0.5 * std::min(ri, rj)});
+    ++touching;
+    if (overlap > 0.5 * std::min(ri, rj) && excessive++ == 0)
+      first_failure = pair_failure(model, pairs, p, FailureKind::sphere_overlap, overlap);
     const ContactLaw& law = model.interactions.get(s.material[i], s.material[j]);
     if (law.normal == NormalModel::winkler) {
       respond_alone(model, pairs, p, distance, dt);
@@ -175,14 +189,15 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     }
   }
   flush_alone();
-  return tally;
+  return {touching, excessive, first_failure};
 }
 
 ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double dt,
                                     std::size_t begin, std::size_t end) {
   const auto& s = model.spheres;
   const auto& n = model.nodes;
-  ContactTally tally;
+  std::uint32_t touching = 0, excessive = 0;  // as in compute_sphere_contacts
+  FailureRecord first_failure;
   for (std::size_t p = begin; p < end; ++p) {
     const std::uint32_t i = pairs.first[p];
     const Plane& plane = model.planes[pairs.second[p]];
@@ -207,12 +222,10 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     respond(model.interactions.get(s.material[i], plane.material), k, dt, pairs.history[p],
             pairs.record[p]);
     pairs.engaged[p] = 1;
-    ++tally.touching;
-    if (overlap > 0.5 * ri)
-      note_failure(tally, {FailureKind::plane_overlap, p, i, pairs.second[p], n.position[ni],
-                           n.position[ni] - plane.signed_distance(n.position[ni]) * plane.normal, overlap, 0.5 * ri});
+    ++touching;
+    if (overlap > 0.5 * ri && excessive++ == 0) first_failure = pair_failure(model, pairs, p, FailureKind::plane_overlap, overlap);
   }
-  return tally;
+  return {touching, excessive, first_failure};
 }
 
 }  // namespace gfem

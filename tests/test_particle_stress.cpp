@@ -501,7 +501,7 @@ TEST_CASE("particles.csv is written whole at the end of a run and when it stops 
   CHECK(rows == sim.model().spheres.size());
 }
 
-TEST_CASE("a failed run writes no particles.csv and leaves no older one behind", "[stress][output]") {
+TEST_CASE("a failed run leaves no older particles.csv behind: its table is its last good state's", "[stress][output]") {
   // Two spheres on a spring of 1 N/m meeting at 10 m/s run through each
   // other: the overlap passes half a radius and the step fails.
   TempDir dir("failed");
@@ -514,6 +514,12 @@ TEST_CASE("a failed run writes no particles.csv and leaves no older one behind",
   const gfem::RunSummary r = gfem::run_to_end(sim, plan);
   REQUIRE(r.failed);
   CHECK(fs::exists(dir.path / "series.csv"));
-  CHECK_FALSE(fs::exists(dir.path / "particles.csv"));
+  // The run falls back to its last output row and writes that state's table
+  // (tests/test_reliability_failures.cpp checks its rows).
+  REQUIRE(r.saved_steps);
+  std::ifstream table(dir.path / "particles.csv");
+  std::string header;
+  std::getline(table, header);
+  CHECK(header.rfind("id,x,y,z", 0) == 0);
   CHECK_FALSE(fs::exists(dir.path / "particles.csv.tmp"));
 }
