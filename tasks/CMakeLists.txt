@@ -5,6 +5,8 @@ add_library(gfem_tasks
   output_folder.cpp
   output_lock.cpp
   output_manifest.cpp
+  failure_report.cpp
+  last_good_state.cpp
   output_schedule.cpp
   particle_output.cpp
   run_driver.cpp

@@ -501,9 +501,7 @@ TEST_CASE("particles.csv is written whole at the end of a run and when it stops 
   CHECK(rows == sim.model().spheres.size());
 }
 
-// That a fresh run leaves no older run's particles.csv is the output
-// folder's business (tests/test_reliability_output.cpp).
-TEST_CASE("a failed run writes no particles.csv", "[stress][output]") {
+TEST_CASE("a failed run's particles.csv is its last good state's table, in place of an older one", "[stress][output]") {
   // Two spheres on a spring of 1 N/m meeting at 10 m/s run through each
   // other: the overlap passes half a radius and the step fails.
   TempDir dir("failed");
@@ -515,6 +513,12 @@ TEST_CASE("a failed run writes no particles.csv", "[stress][output]") {
   const gfem::RunSummary r = gfem::run_to_end(sim, plan);
   REQUIRE(r.failed);
   CHECK(fs::exists(dir.path / "series.csv"));
-  CHECK_FALSE(fs::exists(dir.path / "particles.csv"));
+  // The run falls back to its last output row and writes that state's table
+  // (tests/test_reliability_failures.cpp checks its rows).
+  REQUIRE(r.saved_steps);
+  std::ifstream table(dir.path / "particles.csv");
+  std::string header;
+  std::getline(table, header);
+  CHECK(header.rfind("id,x,y,z", 0) == 0);
   CHECK_FALSE(fs::exists(dir.path / "particles.csv.tmp"));
 }
