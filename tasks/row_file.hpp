@@ -28,8 +28,10 @@ class RowFile {
   void end_row();
   // Writes every whole row; throws std::runtime_error naming the file.
   void flush();
-  // Bytes in the file after the last flush.
-  std::uint64_t bytes_written() const { return bytes_; }
+  // Bytes the file holds once its whole rows are written: what it holds
+  // after a flush, and what a row kept in memory (tasks/last_good_state.hpp)
+  // ends at before one.
+  std::uint64_t bytes_written() const { return bytes_ + whole_; }
 
   static constexpr std::size_t kFlushBytes = 1 << 13;  // about what stdio buffered
 

@@ -39,7 +39,8 @@ class RunOutput {
   // Appends the rows for the step just taken.
   void write_rows(const Simulation& sim);
   void flush();
-  // Bytes in each file (series.csv, then the probes), after a flush.
+  // Bytes in each file (series.csv, then the probes) up to its last whole
+  // row, written or still buffered (tasks/row_file.hpp).
   std::vector<std::uint64_t> bytes_written() const;
   // Writes particles.csv (tasks/particle_output.hpp) and, with shells,
   // shells.csv (tasks/shell_output.hpp) for the step just taken.

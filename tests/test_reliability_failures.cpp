@@ -317,7 +317,9 @@ TEST_CASE("a failed run saves its last output row as a checkpoint that --restart
 
   // The checkpoint is a valid one of this scenario at the step after that row.
   const gfem::Scenario s = gfem::parse_scenario(text, "floor.toml");
-  const gfem::Checkpoint c = gfem::read_checkpoint(dir / "out" / "checkpoint.gfem", s.source_crc, s.model);
+  gfem::CheckpointIdentity identity{s.source_crc, {}, 0};
+  for (const gfem::ScenarioInput& input : s.input_files) identity.input_files.push_back({input.name, input.crc});
+  const gfem::Checkpoint c = gfem::read_checkpoint(dir / "out" / "checkpoint.gfem", identity, s.model);
   CHECK(static_cast<double>(c.steps - 1) * s.run.dt == Approx(row[0]));
   const std::string series = gfem_test::read_file(dir / "out" / "series.csv");
   CHECK(c.output_bytes.at(0) == series.size());
