@@ -175,7 +175,7 @@ std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, cons
                                                static_cast<double>(resume->steps) * s.run.dt)
         .run_id;
   } catch (const gfem::CheckpointError& e) {
-    fmt::print(stderr, "{}: error: {}\n", restart, e.what());
+    fmt::print(stderr, "gfem: error: {}\n", e.what());  // the message names the file at fault
     return std::nullopt;
   }
 }
@@ -219,7 +219,7 @@ int run(const std::string& file, const RunOptions& o) {
     try {
       resume = gfem::read_checkpoint(o.restart, plan.checkpoint_identity, s.model);
     } catch (const gfem::CheckpointError& e) {
-      fmt::print(stderr, "{}: error: {}\n", o.restart, e.what());
+      fmt::print(stderr, "gfem: error: {}\n", e.what());  // the message names the checkpoint
       return kExitBadInput;
     }
     plan.resume_output_bytes = resume->output_bytes;

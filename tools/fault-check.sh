@@ -186,7 +186,7 @@ first_hash=$(hash_of "$work/c1.out")
 if [ "$code" = 1 ] && grep -q "$pid" "$work/c2.out" && [ "$first" = 0 ] && [ "$first_hash" = "$reference" ] &&
    cmp -s "$work/c/series.csv" "$work/ref/series.csv"; then held=yes; else held=no; fi
 record "second run on a busy --out" "exit 1 naming the first's PID; the first unharmed" \
-  "exit $code, $(grep -o 'process [0-9]*' "$work/c2.out" | head -1); first exit $first, series.csv $(cmp -s "$work/c/series.csv" "$work/ref/series.csv" && echo identical || echo differs)" $held
+  "exit $code, $(grep -o 'PID [0-9]*' "$work/c2.out" | head -1); first exit $first, series.csv $(cmp -s "$work/c/series.csv" "$work/ref/series.csv" && echo identical || echo differs)" $held
 
 # 4. A fresh run into a folder holding the user's files and an older run's output.
 write_scenario "$work/v" "$dt" 0.003 $'[output]\nvtk_every = 0.001'
@@ -215,7 +215,7 @@ cp -r "$work/s" "$work/m"
 sed -i 's/vertex -0.2 0.2 0/vertex -0.2 0.21 0/' "$work/m/floor.stl"
 "$gfem" run "$work/m/pour.toml" --out "$work/mo" --restart "$work/mo/checkpoint.gfem" > "$work/m.out" 2>&1; code=$?
 if [ "$code" = 2 ] && grep -q "floor.stl" "$work/m.out"; then held=yes; else held=no; fi
-record "restart after floor.stl changed" "exit 2 naming floor.stl" "exit $code: $(head -c 160 "$work/m.out" | tr '\n|' '  ')" $held
+record "restart after floor.stl changed" "exit 2 naming floor.stl" "exit $code: $(grep -m1 'floor.stl' "$work/m.out" | sed "s|$work/||g" | cut -c1-140 | tr '|' ' ')" $held
 
 # 7. A full disk (a 1 MiB tmpfs; needs mount, as root).
 mkdir -p "$work/full"
@@ -233,13 +233,14 @@ fi
 
 # 8. A run that goes numerically wrong: exit 3, the last good state kept.
 write_scenario "$work/u" 2e-4 0.1 ""
+sed -i 's/^probe_every = .*/probe_every = 1e-3/' "$work/u/pour.toml"
 "$gfem" run "$work/u/pour.toml" --out "$work/uo" > "$work/u.out" 2>&1; code=$?
 "$gfem" run "$work/u/pour.toml" --out "$work/uo" --restart "$work/uo/checkpoint.gfem" --until 1e-9 > /dev/null 2>&1
 readable=$?
 if [ "$code" = 3 ] && [ -s "$work/uo/particles.csv" ] && [ -s "$work/uo/checkpoint.gfem" ] && [ "$readable" = 0 ] &&
    grep -q "sphere" "$work/u.out"; then held=yes; else held=no; fi
 record "dt 20 times the Rayleigh step" "exit 3 naming what failed; checkpoint and particles.csv of the last good state" \
-  "exit $code: $(grep -m1 -o 'went wrong:.\{0,90\}' "$work/u.out" | tr '|' ' '); checkpoint $([ "$readable" = 0 ] && echo reads || echo 'does not read')" $held
+  "exit $code: $(grep -A1 'went wrong:' "$work/u.out" | tail -1 | cut -c1-110 | tr '|' ' ')...; checkpoint $([ "$readable" = 0 ] && echo reads || echo 'does not read')" $held
 
 echo "| case | expected | observed | held |"
 echo "|---|---|---|---|"
