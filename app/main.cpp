@@ -163,8 +163,7 @@ gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
 // id, or nullopt after saying why the restart is refused.
 std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, const gfem::RunPlan& plan,
                                                    const gfem::FrameOutput& frames,
-                                                   const std::optional<gfem::Checkpoint>& resume,
-                                                   const std::string& restart) {
+                                                   const std::optional<gfem::Checkpoint>& resume) {
   gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
                           gfem::RunOutput::row_file_names(s.probed_spheres)};
   const std::vector<std::string> frame_files = frames.planned_files();
@@ -230,7 +229,7 @@ int run(const std::string& file, const RunOptions& o) {
   std::optional<gfem::OutputLock> lock;
   gfem::FrameOutput frames(s, plan);  // writes nothing yet; may refuse the scenario
   lock.emplace(*plan.output_dir);
-  const std::optional<std::uint64_t> run_id = prepare_output_folder(s, plan, frames, resume, o.restart);
+  const std::optional<std::uint64_t> run_id = prepare_output_folder(s, plan, frames, resume);
   if (!run_id) return kExitBadInput;
   plan.checkpoint_identity.run_id = *run_id;
   frames.attach(plan);
