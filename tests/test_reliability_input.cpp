@@ -342,7 +342,7 @@ max = [{}, {}, {}]
 }  // namespace
 
 TEST_CASE("the memory estimate of spheres with a large Verlet skin is within a factor 2 of the run's peak",
-          "[reliability][input]") {
+          "[reliability][input][memory]") {
   const TempDir dir("reliability_memory");
   const double skin_radii = GENERATE(3.0, 5.0);
   CAPTURE(skin_radii);
@@ -361,7 +361,7 @@ TEST_CASE("the memory estimate of spheres with a large Verlet skin is within a f
 }
 
 TEST_CASE("running out of memory while loading a scenario is exit 1, naming the stage, not a numerical failure",
-          "[reliability][input][cli]") {
+          "[reliability][input][cli][memory]") {
   const TempDir dir("reliability_oom_load");
   // About 2.4 million spheres (an hcp block of 1.2 m, radius 5 mm): their
   // node store alone is about 400 MB, more than the 600 MB of address space
@@ -373,7 +373,7 @@ TEST_CASE("running out of memory while loading a scenario is exit 1, naming the 
   CHECK_THAT(m.err, Contains("out of memory in stage 'loading the scenario'"));
 }
 
-TEST_CASE("running out of memory in a step stage is exit 1, naming the stage, not exit 3", "[reliability][input][cli]") {
+TEST_CASE("running out of memory in a step stage is exit 1, naming the stage, not exit 3", "[reliability][input][cli][memory]") {
   const TempDir dir("reliability_oom_step");
   // About 11 000 spheres: they load in a few MB; their first pair list (a
   // skin of 8 radii: about 370 pairs per sphere, 4 million pairs) needs

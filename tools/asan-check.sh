@@ -13,7 +13,11 @@ cmake --build "$build" -j "$jobs"
 # left to the Release suite: under ASan it takes over 20 minutes on two cores,
 # and the same kernels run here in the smaller [facet], [shell] and [stress]
 # tests. Everything else runs.
+# The [memory] tests (the memory estimate against a run's peak RSS, and
+# runs under `ulimit -v`) measure the program's own memory: under ASan its
+# shadow and quarantine dwarf that, and an address-space limit stops it
+# before main. They run in the Release suite.
 # Leaks inside Mesa's OSMesa (render/) are suppressed: tools/lsan.supp says why.
 LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0" \
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "a short hopper run"
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "a short hopper run|memory estimate|running out of memory"

@@ -36,5 +36,6 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFEM_SANITIZE=t
   -DTBB_DIR="$deps/install/lib/cmake/TBB"
 cmake --build "$build" -j "$jobs" --target gfem gfem_tests
 # Races reported inside Mesa's llvmpipe (render/) are suppressed: tools/tsan.supp says why.
+# The [memory] tests are left to the Release suite (tools/asan-check.sh says why).
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tools/tsan.supp" \
-  "$build/tests/gfem_tests" "[determinism],[detection],[energy],[cli],[scaling],[render]"
+  "$build/tests/gfem_tests" "[determinism],[detection],[energy],[cli]~[memory],[scaling],[render]~[memory]"

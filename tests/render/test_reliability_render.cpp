@@ -94,7 +94,7 @@ TEST_CASE("gfem render draws every readable instant, names each damaged file, an
   CHECK(fs::exists(dir / "out" / "redrawn" / "frame_00002.png"));
 }
 
-TEST_CASE("the memory estimate of a run with large frames is within a factor 2 of its peak", "[reliability][render]") {
+TEST_CASE("the memory estimate of a run with large frames is within a factor 2 of its peak", "[reliability][render][memory]") {
   TempDir dir("reliability_frame_memory");
   const int side = GENERATE(1024, 2048);
   CAPTURE(side);
