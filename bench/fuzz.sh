@@ -3,7 +3,8 @@
 #   bench/fuzz.sh parser [SECONDS]   the scenario parser (default 1800 s)
 #   bench/fuzz.sh meshes [SECONDS]   the mesh readers: .vtu, legacy .vtk, STL
 # Seeds: every scenario shipped in scenarios/ (parser), tests/fuzz/seeds/
-# (meshes; a first byte picks the reader, see tests/fuzz/mesh_reader_fuzz.cpp).
+# (meshes; a first byte picks the reader, see tests/fuzz/mesh_reader_fuzz.cpp)
+# and the earlier findings in tests/fuzz/findings/.
 # The corpus grows in build-fuzz/corpus-TARGET; crashes, hangs and their
 # inputs land in build-fuzz/findings-TARGET, the log in build-fuzz/fuzz-TARGET.log.
 set -euo pipefail
@@ -41,8 +42,14 @@ else
     esac
     { printf "$selector"; cat "$seed"; } > "$corpus/seed-$(basename "$seed")"
   done
+  # Earlier findings, selector byte included: each must now read or be refused.
+  cp "$here"/tests/fuzz/findings/mesh-* "$corpus/"
 fi
+# VTK's own leaks on broken files are suppressed for the mesh readers
+# (tests/fuzz/vtk-leaks.supp says why); the parser target suppresses nothing.
+lsan_options=""
+[ "$target" = meshes ] && lsan_options="suppressions=$here/tests/fuzz/vtk-leaks.supp:print_suppressions=0"
 cd "$findings"
-UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+LSAN_OPTIONS=$lsan_options UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   "$build/tests/fuzz/$binary" "$corpus" -max_total_time="$seconds" -timeout=10 \
   -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 2>&1 | tee "$build/fuzz-$target.log"

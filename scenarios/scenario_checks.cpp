@@ -24,6 +24,19 @@ const SphereSource& source_of(const Scenario& s, std::uint32_t sphere) {
   return *(it - 1);
 }
 
+// The run's cell grid over the spheres' start positions, without skin: the
+// start checks find their neighbours as the first list build will.
+SizeClasses grid_of_spheres(const Model& model, CellGrid& grid) {
+  const std::size_t n = model.spheres.size();
+  Bounds bounds;
+  for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
+  const SizeClasses sizes = classify_sizes(model.spheres);
+  plan_grid(grid, bounds, 2.0 * sizes.grid_radius, n);
+  assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
+  sort_into_cells(grid);
+  return sizes;
+}
+
 // dt / stable step with 3 digits, or all the digits it takes to show that a
 // ratio just above 1 is above 1 (one ulp over reads 1.0000000000000002).
 std::string ratio_text(double ratio) {
@@ -38,12 +51,7 @@ void check_initial_overlaps(const Scenario& scenario) {
   const Model& model = scenario.model;
   const std::size_t n = model.spheres.size();
   CellGrid grid;
-  Bounds bounds;
-  for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
-  const SizeClasses sizes = classify_sizes(model.spheres);
-  plan_grid(grid, bounds, 2.0 * sizes.grid_radius, n);
-  assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
-  sort_into_cells(grid);
+  const SizeClasses sizes = grid_of_spheres(model, grid);
   PairList touching;
   const DetectionInput in{model, grid, 0.0, sizes};
   const double tolerance = scenario.run.initial_overlap_tolerance;
@@ -109,12 +117,7 @@ void check_initial_wall_overlaps(const Scenario& scenario) {
   // facets binned into it by their boxes, and per sphere the facets whose
   // box lies within its radius plus the wall's half thickness.
   CellGrid grid;
-  Bounds bounds;
-  for (std::size_t i = 0; i < n; ++i) bounds.include(model.nodes.position[model.spheres.node[i]]);
-  const SizeClasses sizes = classify_sizes(model.spheres);
-  plan_grid(grid, bounds, 2.0 * sizes.grid_radius, n);
-  assign_cells(grid, model.nodes.position, model.spheres.node, 0, n);
-  sort_into_cells(grid);
+  const SizeClasses sizes = grid_of_spheres(model, grid);
   FacetBins bins;
   bin_facets(bins, grid, model, sizes.grid_radius);
   const DetectionInput in{model, grid, 0.0, sizes};
