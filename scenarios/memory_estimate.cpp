@@ -56,6 +56,14 @@ constexpr double kBytesPerSpherePair =
     2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) + sizeof(ForceRecord) +
     sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
 
+// The run's last good state (tasks/last_good_state.hpp), a copy kept at each
+// output row so that a failed step can be saved: per pair its list entry
+// (key, ids, history, record, engaged flag) and incidence entries, per node
+// its state and loads.
+constexpr double kBytesPerPairKept = sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) +
+                                     sizeof(ForceRecord) + sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
+constexpr double kBytesPerNodeKept = 6 * sizeof(Vec3);
+
 // Per node: the node store (six vectors of state, mass, inertia, fixity),
 // the positions at the last list build, the synchronised state of the rows
 // and checkpoints (position, velocity, angular velocity) and the gathered
@@ -97,6 +105,8 @@ std::size_t estimated_memory_bytes(const Scenario& s) {
   double bytes = kProcessBytes;
   bytes += static_cast<double>(m.nodes.size()) * kBytesPerNode + spheres * kBytesPerSphere;
   bytes += (sphere_pairs + plane_pairs) * kBytesPerSpherePair + facet_slots * kBytesPerFacetSlot;
+  bytes += (sphere_pairs + plane_pairs + facet_slots) * kBytesPerPairKept +
+           static_cast<double>(m.nodes.size()) * kBytesPerNodeKept;
   bytes += static_cast<double>(m.shells.size()) * kBytesPerShell + static_cast<double>(m.facets.size()) * kBytesPerFacet;
   if (s.output.wants_frames())
     bytes += kRendererBytes + kBytesPerPixel * static_cast<double>(s.output.frame_width) *
