@@ -104,12 +104,18 @@ bool whole_rows(const fs::path& file) {
 
 Result run_gfem(const TempDir& dir, const std::string& arguments) { return gfem_test::gfem(dir, arguments); }
 
-// Runs `gfem run ...` in the background, sends `signal` after `seconds`, and
-// waits; returns the shell's status for it (128 + N when killed by N).
-int run_and_signal(const TempDir& dir, const std::string& arguments, const char* signal, double seconds) {
-  const std::string command =
-      fmt::format("cd {} && {{ {} run {} > part.out 2> part.err & pid=$!; sleep {}; kill -{} $pid; wait $pid 2>/dev/null; }}",
-                  quoted(dir.path()), quoted(GFEM_EXECUTABLE), arguments, seconds, signal);
+// Runs `gfem run ...` in the background until its series.csv in `out` holds
+// more than `bytes` (so that the run is well under way however slow the
+// machine or the build: a sanitizer's is), then `seconds` more, sends
+// `signal` and waits; returns the shell's status for it (128 + N when killed
+// by N). Gives up waiting after 120 s.
+int run_and_signal(const TempDir& dir, const std::string& arguments, const std::string& out, std::uintmax_t bytes,
+                   const char* signal, double seconds) {
+  const std::string command = fmt::format(
+      "cd {} && {{ {} run {} --out {} > part.out 2> part.err & pid=$!; i=0; "
+      "while [ \"$(stat -c %s {}/series.csv 2>/dev/null || echo 0)\" -le {} ] && [ $i -lt 6000 ]; do "
+      "sleep 0.02; i=$((i+1)); done; sleep {}; kill -{} $pid; wait $pid 2>/dev/null; }}",
+      quoted(dir.path()), quoted(GFEM_EXECUTABLE), arguments, out, out, bytes, seconds, signal);
   const int raw = std::system(command.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
@@ -198,9 +204,10 @@ TEST_CASE("rows are whole after kill -9, and the killed run's folder takes the n
   const TempDir dir("kill9");
   write_file(dir / "s.toml", dropped_pair("1000.0", kPlaneFloor));
   int whole = 0;
-  for (const double seconds : {0.3, 0.4, 0.5}) {
+  for (const double seconds : {0.0, 0.1, 0.2}) {
     CAPTURE(seconds);
-    REQUIRE(run_and_signal(dir, "s.toml --out o", "KILL", seconds) == 128 + SIGKILL);
+    fs::remove_all(dir / "o");  // the wait below must see this run's rows, not the last one's
+    REQUIRE(run_and_signal(dir, "s.toml", "o", 8192, "KILL", seconds) == 128 + SIGKILL);
     INFO("series.csv: " << fs::file_size(dir / "o" / "series.csv") << " bytes");
     REQUIRE(fs::file_size(dir / "o" / "series.csv") > 8192);  // more than one buffer was written
     const bool both = whole_rows(dir / "o" / "series.csv") && whole_rows(dir / "o" / "probe_0.csv");
@@ -240,7 +247,7 @@ TEST_CASE("between any two steps the CSV files on disk end on a whole row", "[re
 TEST_CASE("SIGHUP writes a checkpoint and stops as SIGTERM does", "[reliability][checkpoint][cli]") {
   const TempDir dir("sighup");
   write_file(dir / "s.toml", dropped_pair("1000.0", kPlaneFloor));
-  const int status = run_and_signal(dir, "s.toml --out o", "HUP", 0.5);
+  const int status = run_and_signal(dir, "s.toml", "o", 0, "HUP", 0.1);
   INFO(read_file(dir / "part.err"));
   CHECK(status == 128 + SIGHUP);
   CHECK_THAT(read_file(dir / "part.err"), Contains(fmt::format("stopped by signal {}", SIGHUP)));
