@@ -330,3 +330,20 @@ TEST_CASE("a checkpoint larger than any of its model can be is refused before it
   identity.scenario_crc = s.source_crc;
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, identity, s.model), Contains("big.gfem") && Contains("more than"));
 }
+
+// /dev/full takes every write with ENOSPC: an output file linked to it is a
+// full disk for that file alone, without mounting anything.
+TEST_CASE("a full disk names the output file that could not be written, and the cause",
+          "[reliability][output][cli]") {
+  const TempDir dir("full_file");
+  write_file(dir / "s.toml", dropped_pair("0.05", kPlaneFloor));
+  const std::string name = GENERATE("series.csv", "probe_0.csv", "particles.csv.tmp");
+  CAPTURE(name);
+  fs::create_directories(dir / "o");
+  fs::create_symlink("/dev/full", dir / "o" / name);
+  const Result r = run_gfem(dir, "run s.toml --out o");
+  INFO(r.err);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Contains((dir / "o" / name).string()) || Contains("o/" + name));
+  CHECK_THAT(r.err, Contains("No space left on device"));
+}
