@@ -30,10 +30,22 @@ std::string file_text(const std::filesystem::path& file) {
 constexpr std::uintmax_t kStlHeaderBytes = 84;    // 80-byte header and the uint32 triangle count
 constexpr std::uintmax_t kStlTriangleBytes = 50;  // 12 floats and a 2-byte attribute
 
-bool starts_with_solid(const std::string& head) {
-  std::size_t i = 0;
-  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
-  return head.compare(i, 5, "solid") == 0;
+// Whether VTK's STL reader will read the file as binary. VTK 9.1 does not
+// look for "solid": it asks kwsys' DetectFileType, which calls the first 256
+// bytes binary when 5 % or more of them are neither printable ASCII
+// (0x20-0x7f) nor tab, newline or carriage return (an empty file: binary
+// too). The checks must follow the same call, or a file that starts with
+// "solid" but has a few stray bytes is checked as ASCII while VTK reads its
+// bytes 80-83 as a triangle count (the fuzzer found one that asked for 18 GB).
+bool vtk_reads_stl_as_binary(const std::string& first_bytes) {
+  if (first_bytes.empty()) return true;
+  std::size_t text = 0;
+  for (const char c : first_bytes) {
+    const auto byte = static_cast<unsigned char>(c);
+    text += (byte >= 0x20 && byte <= 0x7f) || byte == '\n' || byte == '\r' || byte == '\t';
+  }
+  const double binary_fraction = static_cast<double>(first_bytes.size() - text) / static_cast<double>(first_bytes.size());
+  return binary_fraction >= 0.05;
 }
 
 // Whitespace-separated words of a text, one at a time.
@@ -93,28 +105,32 @@ void check_stl_file(const std::filesystem::path& file) {
   const std::uintmax_t size = std::filesystem::file_size(file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw MeshImportError(fmt::format("{}: cannot be opened", file.string()));
-  std::string head(kStlHeaderBytes, '\0');
+  constexpr std::size_t kSniffedBytes = 256;  // what VTK looks at to choose
+  std::string head(kSniffedBytes, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  std::uint32_t count = 0;
-  const bool has_count = head.size() == kStlHeaderBytes;
-  if (has_count)
-    for (int k = 3; k >= 0; --k) count = (count << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(k)]);
-  const std::uintmax_t binary_size = kStlHeaderBytes + kStlTriangleBytes * std::uintmax_t{count};
-  // A binary file may start with "solid" too (some CAD exporters write it in
-  // the header); its size then tells it apart from an ASCII one.
-  if (starts_with_solid(head) && !(has_count && size == binary_size)) {
+  if (!vtk_reads_stl_as_binary(head)) {
     check_ascii_stl(file, file_text(file));
     return;
   }
+  std::uint32_t count = 0;
+  const bool has_count = head.size() >= kStlHeaderBytes;
+  if (has_count)
+    for (int k = 3; k >= 0; --k) count = (count << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(k)]);
+  const std::uintmax_t binary_size = kStlHeaderBytes + kStlTriangleBytes * std::uintmax_t{count};
+  const std::size_t first = head.find_first_not_of(" \t\r\n");
+  const std::string why_binary = first != std::string::npos && head.compare(first, 5, "solid") == 0
+                                     ? " (it starts like ASCII STL, but 5 % or more of its first 256 bytes are not "
+                                       "ASCII text, so it is read as binary)"
+                                     : "";
   if (!has_count)
-    throw MeshImportError(fmt::format("{}: the binary STL file is truncated: {} bytes, less than its {}-byte header",
-                                      file.string(), size, kStlHeaderBytes));
+    throw MeshImportError(fmt::format("{}: the binary STL file is truncated: {} bytes, less than its {}-byte header{}",
+                                      file.string(), size, kStlHeaderBytes, why_binary));
   if (size < binary_size)
     throw MeshImportError(fmt::format("{}: the binary STL header declares {} triangles ({} bytes), but the file has "
-                                      "{} bytes: room for {} triangles; it is truncated or its count is wrong",
+                                      "{} bytes: room for {} triangles; it is truncated or its count is wrong{}",
                                       file.string(), count, binary_size, size,
-                                      (size - kStlHeaderBytes) / kStlTriangleBytes));
+                                      (size - kStlHeaderBytes) / kStlTriangleBytes, why_binary));
 }
 
 void check_legacy_vtk_file(const std::filesystem::path& file) {

@@ -263,6 +263,22 @@ TEST_CASE("a binary STL whose triangle count is beyond its size is refused befor
                         Contains(std::to_string(bytes.size())));
 }
 
+// Found by the mesh-reader fuzzer (bench/RESULTS.md): VTK chooses ASCII or
+// binary by the share of non-text bytes in the first 256, not by "solid", so
+// a text STL with stray bytes early on had its bytes 80-83 read as a count.
+TEST_CASE("an STL that starts with solid but that VTK reads as binary is checked as binary", "[reliability][import]") {
+  const TempDir dir("reliability_stl_sniff");
+  const std::string facet = " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+                            "  endloop\n endfacet\n";
+  const std::string stray(20, '\xec');  // 20 of the first 256 bytes: over VTK's 5 %
+  write(dir / "stray.stl", "solid t\n" + facet + stray + facet + "endsolid t\n");
+  CHECK_THROWS_WITH(gfem::read_triangle_mesh(dir / "stray.stl"),
+                    Contains("stray.stl") && Contains("read as binary") && Contains("triangles"));
+  // A few such bytes (in its name), under 5 %, leave it text to VTK and to the checks.
+  write(dir / "few.stl", "solid t" + std::string(5, '\xec') + "\n" + facet + facet + "endsolid t\n");
+  CHECK(gfem::read_triangle_mesh(dir / "few.stl").triangles.size() == 2);
+}
+
 TEST_CASE("a binary STL cut mid-triangle is refused as truncated", "[reliability][import]") {
   const TempDir dir("reliability_stl_cut");
   const std::string whole = binary_stl(2, 2);
