@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -141,6 +142,20 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
   std::string line;
   for (int k = 0; k < 3 && std::getline(lines, line); ++k) {}
   if (line.rfind("ASCII", 0) != 0) return;
+  // VTK's legacy reader dereferences a null pointer on a NUL byte where it
+  // reads a keyword (a fuzzer finding, bench/RESULTS.md); an ASCII file has no
+  // business holding any byte that is not text.
+  const auto binary = std::find_if(text.begin(), text.end(), [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') || byte == 0x7f;
+  });
+  if (binary != text.end()) {
+    const auto offset = static_cast<std::size_t>(binary - text.begin());
+    const auto line_number = 1 + std::count(text.begin(), binary, '\n');
+    throw MeshImportError(fmt::format("{}: line {} (byte {}) holds a control character (code {}), which an ASCII "
+                                      "VTK file cannot hold",
+                                      file.string(), line_number, offset, static_cast<int>(static_cast<unsigned char>(*binary))));
+  }
   Words words(text);
   std::string_view w;
   auto truncated = [&](const std::string& what) {

@@ -229,6 +229,20 @@ TEST_CASE("a legacy .vtk file that is truncated or has a NaN point says so, nami
                     Contains(c.name + ".vtk") && Contains(c.expected) && !Contains("no quads"));
 }
 
+// Found by the mesh-reader fuzzer: VTK 9.1's legacy reader crashes (a null
+// dereference in vtkDataReader::ReadString) on a NUL byte after a keyword.
+TEST_CASE("an ASCII legacy .vtk file holding a control character is refused, naming its line", "[reliability][import]") {
+  const TempDir dir("reliability_legacy_nul");
+  std::string text = legacy_quad();
+  const std::size_t at = text.find("POLYGONS");
+  REQUIRE(at != std::string::npos);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  text.insert(at, std::string(4, '\0'));
+  write(dir / "nul.vtk", text);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "nul.vtk"),
+                    Contains("nul.vtk") && Contains(fmt::format("line {}", line)) && Contains("control character"));
+}
+
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
   const TempDir dir("reliability_bowtie");
   write(dir / "bowtie.vtk", legacy_quad("0 2 1 3"));  // (0,0) (1,1) (1,0) (0,1): edges 0-1 and 2-3 cross
