@@ -184,9 +184,15 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
         if (!words.next(size_word)) truncated(fmt::format("it ends inside the {} line", keyword));
         values = count_of(size_word).value_or(0);
       }
-      for (long long i = 0; i < values; ++i)
+      // Every value is a count or a point id: VTK 9.1's reader crashes on a
+      // word it cannot read as an integer there (a fuzzer finding).
+      for (long long i = 0; i < values; ++i) {
         if (!words.next(w))
           truncated(fmt::format("its {} section declares {} values and ends after {}", keyword, values, i));
+        if (!count_of(w))
+          throw MeshImportError(fmt::format("{}: value {} of the {} section is not a non-negative integer",
+                                            file.string(), i, keyword));
+      }
     }
   }
 }

@@ -243,6 +243,15 @@ TEST_CASE("an ASCII legacy .vtk file holding a control character is refused, nam
                     Contains("nul.vtk") && Contains(fmt::format("line {}", line)) && Contains("control character"));
 }
 
+// Found by the mesh-reader fuzzer: the same reader crashes on a word in a
+// cell section that is not an integer.
+TEST_CASE("a legacy .vtk cell section with a value that is not an integer is refused, naming it", "[reliability][import]") {
+  const TempDir dir("reliability_legacy_word");
+  write(dir / "word.vtk", legacy_quad("type1 1 2 3"));  // the cell's values: 4, then its corners
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "word.vtk"),
+                    Contains("word.vtk") && Contains("value 1 of the POLYGONS section") && !Contains("type1"));
+}
+
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
   const TempDir dir("reliability_bowtie");
   write(dir / "bowtie.vtk", legacy_quad("0 2 1 3"));  // (0,0) (1,1) (1,0) (0,1): edges 0-1 and 2-3 cross
