@@ -179,16 +179,20 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
       std::string_view n_word, size_word;
       if (!words.next(n_word)) truncated(fmt::format("it ends inside the {} line", keyword));
       const auto n = count_of(n_word);
-      long long values = n.value_or(0);
+      std::optional<long long> values = n;
       if (keyword != "CELL_TYPES") {
         if (!words.next(size_word)) truncated(fmt::format("it ends inside the {} line", keyword));
-        values = count_of(size_word).value_or(0);
+        values = count_of(size_word);
       }
+      // The counts too: VTK 9.1 crashes on a count it cannot read.
+      if (!n || !values)
+        throw MeshImportError(
+            fmt::format("{}: the {} line's counts are not non-negative integers", file.string(), keyword));
       // Every value is a count or a point id: VTK 9.1's reader crashes on a
       // word it cannot read as an integer there (a fuzzer finding).
-      for (long long i = 0; i < values; ++i) {
+      for (long long i = 0; i < *values; ++i) {
         if (!words.next(w))
-          truncated(fmt::format("its {} section declares {} values and ends after {}", keyword, values, i));
+          truncated(fmt::format("its {} section declares {} values and ends after {}", keyword, *values, i));
         if (!count_of(w))
           throw MeshImportError(fmt::format("{}: value {} of the {} section is not a non-negative integer",
                                             file.string(), i, keyword));

@@ -245,11 +245,17 @@ TEST_CASE("an ASCII legacy .vtk file holding a control character is refused, nam
 
 // Found by the mesh-reader fuzzer: the same reader crashes on a word in a
 // cell section that is not an integer.
-TEST_CASE("a legacy .vtk cell section with a value that is not an integer is refused, naming it", "[reliability][import]") {
+TEST_CASE("a legacy .vtk cell section with a value or count that is not an integer is refused, naming it", "[reliability][import]") {
   const TempDir dir("reliability_legacy_word");
   write(dir / "word.vtk", legacy_quad("type1 1 2 3"));  // the cell's values: 4, then its corners
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "word.vtk"),
                     Contains("word.vtk") && Contains("value 1 of the POLYGONS section") && !Contains("type1"));
+  // and on a count of the section's own line (a later finding)
+  std::string text = legacy_quad();
+  text.replace(text.find("POLYGONS 1 5"), 12, "POLYGONS 1 5x");
+  write(dir / "count.vtk", text);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "count.vtk"),
+                    Contains("count.vtk") && Contains("POLYGONS line's counts are not non-negative integers"));
 }
 
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
