@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scenarios/mesh_import.hpp"
 
@@ -134,6 +135,26 @@ void check_stl_file(const std::filesystem::path& file) {
                                       (size - kStlHeaderBytes) / kStlTriangleBytes, why_binary));
 }
 
+namespace {
+// A legacy cell section is, per cell, its point count and that many point
+// ids: the values must be exactly n such runs. VTK 9.1 trusts the cell count
+// and reads past a shorter section (a fuzzer finding: CELLS 341 3).
+void check_cell_section(const std::filesystem::path& file, const std::string& keyword, long long cells,
+                        const std::vector<long long>& values) {
+  std::size_t at = 0;
+  for (long long c = 0; c < cells; ++c) {
+    if (at >= values.size() || values[at] > static_cast<long long>(values.size() - at - 1))
+      throw MeshImportError(fmt::format("{}: the {} line declares {} cells in {} values, but cell {} does not fit in "
+                                        "them",
+                                        file.string(), keyword, cells, values.size(), c));
+    at += 1 + static_cast<std::size_t>(values[at]);
+  }
+  if (at != values.size())
+    throw MeshImportError(fmt::format("{}: the {} line declares {} cells in {} values, but the cells take {}",
+                                      file.string(), keyword, cells, values.size(), at));
+}
+}  // namespace
+
 void check_legacy_vtk_file(const std::filesystem::path& file) {
   const std::string text = file_text(file);
   // The third line says ASCII or BINARY; binary data VTK checks against the
@@ -190,13 +211,17 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
             fmt::format("{}: the {} line's counts are not non-negative integers", file.string(), keyword));
       // Every value is a count or a point id: VTK 9.1's reader crashes on a
       // word it cannot read as an integer there (a fuzzer finding).
+      std::vector<long long> section;
       for (long long i = 0; i < *values; ++i) {
         if (!words.next(w))
           truncated(fmt::format("its {} section declares {} values and ends after {}", keyword, *values, i));
-        if (!count_of(w))
+        const auto value = count_of(w);
+        if (!value)
           throw MeshImportError(fmt::format("{}: value {} of the {} section is not a non-negative integer",
                                             file.string(), i, keyword));
+        section.push_back(*value);
       }
+      if (keyword != "CELL_TYPES") check_cell_section(file, keyword, *n, section);
     }
   }
 }

@@ -256,6 +256,12 @@ TEST_CASE("a legacy .vtk cell section with a value or count that is not an integ
   write(dir / "count.vtk", text);
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "count.vtk"),
                     Contains("count.vtk") && Contains("POLYGONS line's counts are not non-negative integers"));
+  // and on more cells than the section's values hold (VTK reads past them)
+  text = legacy_quad();
+  text.replace(text.find("POLYGONS 1 5"), 12, "POLYGONS 341 5");
+  write(dir / "cells.vtk", text);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "cells.vtk"),
+                    Contains("cells.vtk") && Contains("declares 341 cells in 5 values") && Contains("cell 1"));
 }
 
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
