@@ -141,7 +141,7 @@ wait_for() {  # file, seconds: until the file exists
 }
 
 dt=3e-6
-write_scenario "$work/s" "$dt" 0.1 ""
+write_scenario "$work/s" "$dt" 0.2 ""
 scenario=$work/s/pour.toml
 
 # The reference: the uninterrupted run.
@@ -157,7 +157,7 @@ for delay in 0.3 0.8 1.3; do
   "$gfem" run "$scenario" --out "$work/k" --threads 2 > "$work/k.out" 2>&1 &
   pid=$!
   wait_for "$work/k/checkpoint.gfem" 60; sleep "$delay"
-  kill -9 "$pid"; wait "$pid" 2>/dev/null
+  kill -9 "$pid" 2>/dev/null || rows_ok="the run ended before the kill after ${delay} s"; wait "$pid" 2>/dev/null
   problem=$(whole_rows "$work/k") || rows_ok="after ${delay} s: $problem"
 done
 "$gfem" run "$scenario" --out "$work/k" --threads 1 --restart "$work/k/checkpoint.gfem" > "$work/k2.out" 2>&1
