@@ -136,6 +136,27 @@ void check_stl_file(const std::filesystem::path& file) {
 }
 
 namespace {
+// Whether VTK's legacy reader takes the word for `keyword` (lower case): it
+// compares a word's lower-cased start with it, so "CELLSxyz" is CELLS to it
+// (a fuzzer finding), and the checks must see what it will read.
+bool vtk_keyword(std::string_view word, std::string_view keyword) {
+  if (word.size() < keyword.size()) return false;
+  for (std::size_t k = 0; k < keyword.size(); ++k)
+    if (std::tolower(static_cast<unsigned char>(word[k])) != keyword[k]) return false;
+  return true;
+}
+
+// The cell section a word opens for VTK, by the name used in messages, or
+// null (no name is a prefix of another, nor of CELL_DATA or POINT_DATA).
+const char* cell_section_keyword(std::string_view word) {
+  for (const char* keyword : {"POLYGONS", "CELLS", "CELL_TYPES", "LINES", "VERTICES", "TRIANGLE_STRIPS"}) {
+    std::string lower(keyword);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (vtk_keyword(word, lower)) return keyword;
+  }
+  return nullptr;
+}
+
 // A legacy cell section is, per cell, its point count and that many point
 // ids: the values must be exactly n such runs. VTK 9.1 trusts the cell count
 // and reads past a shorter section (a fuzzer finding: CELLS 341 3).
@@ -183,7 +204,7 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
     throw MeshImportError(fmt::format("{}: the file is truncated: {}", file.string(), what));
   };
   while (words.next(w)) {
-    if (w == "POINTS") {
+    if (vtk_keyword(w, "points")) {
       std::string_view n_word, type;
       if (!words.next(n_word) || !words.next(type)) truncated("it ends inside the POINTS line");
       const auto n = count_of(n_word);
@@ -195,8 +216,8 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
         if (!std::isfinite(*x))
           throw MeshImportError(fmt::format("{}: point {} is not finite (a coordinate is {})", file.string(), i / 3, *x));
       }
-    } else if (w == "POLYGONS" || w == "CELLS" || w == "CELL_TYPES" || w == "LINES" || w == "VERTICES") {
-      const std::string keyword(w);
+    } else if (const char* keyword_name = cell_section_keyword(w)) {
+      const std::string keyword(keyword_name);
       std::string_view n_word, size_word;
       if (!words.next(n_word)) truncated(fmt::format("it ends inside the {} line", keyword));
       const auto n = count_of(n_word);

@@ -262,6 +262,12 @@ TEST_CASE("a legacy .vtk cell section with a value or count that is not an integ
   write(dir / "cells.vtk", text);
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "cells.vtk"),
                     Contains("cells.vtk") && Contains("declares 341 cells in 5 values") && Contains("cell 1"));
+  // VTK takes a keyword by its start, in any case: so do the checks
+  text = legacy_quad();
+  text.replace(text.find("POLYGONS 1 5"), 12, "polygons\xe0\xcc 341 5");
+  write(dir / "prefix.vtk", text);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "prefix.vtk"),
+                    Contains("prefix.vtk") && Contains("POLYGONS line declares 341 cells in 5 values"));
 }
 
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
