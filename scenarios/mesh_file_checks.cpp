@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -161,13 +162,23 @@ const char* cell_section_keyword(std::string_view word) {
 // ids: the values must be exactly n such runs. VTK 9.1 trusts the cell count
 // and reads past a shorter section (a fuzzer finding: CELLS 341 3).
 void check_cell_section(const std::filesystem::path& file, const std::string& keyword, long long cells,
-                        const std::vector<long long>& values) {
+                        const std::vector<long long>& values, long long points) {
+  // VTK reads these as int: a larger value overflows its reader (a fuzzer
+  // finding), and a point id must name a declared point.
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (values[k] > std::numeric_limits<int>::max())
+      throw MeshImportError(fmt::format("{}: value {} of the {} section is too large", file.string(), k, keyword));
   std::size_t at = 0;
   for (long long c = 0; c < cells; ++c) {
     if (at >= values.size() || values[at] > static_cast<long long>(values.size() - at - 1))
       throw MeshImportError(fmt::format("{}: the {} line declares {} cells in {} values, but cell {} does not fit in "
                                         "them",
                                         file.string(), keyword, cells, values.size(), c));
+    for (std::size_t k = at + 1; k <= at + static_cast<std::size_t>(values[at]); ++k)
+      if (values[k] >= points)
+        throw MeshImportError(fmt::format("{}: cell {} of the {} section names point {}, but the file declares {} "
+                                          "points",
+                                          file.string(), c, keyword, values[k], points));
     at += 1 + static_cast<std::size_t>(values[at]);
   }
   if (at != values.size())
@@ -199,6 +210,7 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
                                       file.string(), line_number, offset, static_cast<int>(static_cast<unsigned char>(*binary))));
   }
   Words words(text);
+  long long declared_points = 0;  // cells may only name these
   std::string_view w;
   auto truncated = [&](const std::string& what) {
     throw MeshImportError(fmt::format("{}: the file is truncated: {}", file.string(), what));
@@ -209,6 +221,7 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
       if (!words.next(n_word) || !words.next(type)) truncated("it ends inside the POINTS line");
       const auto n = count_of(n_word);
       if (!n) throw MeshImportError(fmt::format("{}: the POINTS line has no valid point count", file.string()));
+      declared_points = *n;
       for (long long i = 0; i < 3 * *n; ++i) {
         if (!words.next(w)) truncated(fmt::format("it declares {} points and ends inside point {}", *n, i / 3));
         const auto x = number_of(w);
@@ -242,7 +255,7 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
                                             file.string(), i, keyword));
         section.push_back(*value);
       }
-      if (keyword != "CELL_TYPES") check_cell_section(file, keyword, *n, section);
+      if (keyword != "CELL_TYPES") check_cell_section(file, keyword, *n, section, declared_points);
     }
   }
 }

@@ -268,6 +268,12 @@ TEST_CASE("a legacy .vtk cell section with a value or count that is not an integ
   write(dir / "prefix.vtk", text);
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "prefix.vtk"),
                     Contains("prefix.vtk") && Contains("POLYGONS line declares 341 cells in 5 values"));
+  // a point id beyond an int, or beyond the points declared
+  write(dir / "big.vtk", legacy_quad("0 1 16666666666666666 3"));
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "big.vtk"), Contains("big.vtk") && Contains("value 3 of the POLYGONS section is too large"));
+  write(dir / "beyond.vtk", legacy_quad("0 1 2 4"));
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "beyond.vtk"),
+                    Contains("beyond.vtk") && Contains("cell 0 of the POLYGONS section names point 4") && Contains("declares 4 points"));
 }
 
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
