@@ -59,8 +59,9 @@ std::string vector_problem(const char* option, const std::vector<double>& v) {
 std::string render_option_problem(const RenderOptions& o) {
   for (const auto& [option, v] : {std::pair{"--camera-direction", &o.camera_direction}, std::pair{"--camera-up", &o.camera_up}})
     if (std::string problem = vector_problem(option, *v); !problem.empty()) return problem;
+  const CameraSettings defaults;  // one object: begin() and end() of the same array
   const std::vector<double> direction =
-      o.camera_direction.empty() ? std::vector<double>(CameraSettings{}.direction.begin(), CameraSettings{}.direction.end())
+      o.camera_direction.empty() ? std::vector<double>(defaults.direction.begin(), defaults.direction.end())
                                  : o.camera_direction;
   if (!o.camera_up.empty() && degrees_between_lines(o.camera_up, direction) < kMinCameraUpDegrees)
     return fmt::format("--camera-up {} {} {} lies along the camera direction {} {} {}; it must be at least {} degree "
