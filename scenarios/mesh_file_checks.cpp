@@ -221,6 +221,10 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
       if (!words.next(n_word) || !words.next(type)) truncated("it ends inside the POINTS line");
       const auto n = count_of(n_word);
       if (!n) throw MeshImportError(fmt::format("{}: the POINTS line has no valid point count", file.string()));
+      // VTK counts points in an int; three coordinates each must not overflow the loop below either.
+      if (*n > std::numeric_limits<int>::max())
+        throw MeshImportError(fmt::format("{}: the POINTS line declares {} points, more than a VTK file can hold",
+                                          file.string(), *n));
       declared_points = *n;
       for (long long i = 0; i < 3 * *n; ++i) {
         if (!words.next(w)) truncated(fmt::format("it declares {} points and ends inside point {}", *n, i / 3));
@@ -240,7 +244,7 @@ void check_legacy_vtk_file(const std::filesystem::path& file) {
         values = count_of(size_word);
       }
       // The counts too: VTK 9.1 crashes on a count it cannot read.
-      if (!n || !values)
+      if (!n || !values || *n > std::numeric_limits<int>::max() || *values > std::numeric_limits<int>::max())
         throw MeshImportError(
             fmt::format("{}: the {} line's counts are not non-negative integers", file.string(), keyword));
       // Every value is a count or a point id: VTK 9.1's reader crashes on a

@@ -271,6 +271,11 @@ TEST_CASE("a legacy .vtk cell section with a value or count that is not an integ
   // a point id beyond an int, or beyond the points declared
   write(dir / "big.vtk", legacy_quad("0 1 16666666666666666 3"));
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "big.vtk"), Contains("big.vtk") && Contains("value 3 of the POLYGONS section is too large"));
+  // a point count whose coordinates would overflow a count (a fuzzer finding of gfem's own: UBSan)
+  std::string huge = legacy_quad();
+  huge.replace(huge.find("POINTS 4"), 8, "POINTS 6555555555555555555");
+  write(dir / "huge.vtk", huge);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "huge.vtk"), Contains("huge.vtk") && Contains("more than a VTK file can hold"));
   write(dir / "beyond.vtk", legacy_quad("0 1 2 4"));
   CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "beyond.vtk"),
                     Contains("beyond.vtk") && Contains("cell 0 of the POLYGONS section names point 4") && Contains("declares 4 points"));
