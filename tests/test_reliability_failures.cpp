@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "program_support.hpp"
+#include "support.hpp"
 #include "scenarios/scenario.hpp"
 #include "solver/facet_geometry.hpp"
 #include "solver/shell_quad.hpp"
@@ -34,31 +35,8 @@ poisson = 0.3
 density = 7860.0
 )";
 
-const std::string kOreOnSteel = R"(
-[[material]]
-name = "ore"
-young = 6.25e10
-poisson = 0.2
-density = 2367.0
-
-[[material]]
-name = "steel"
-young = 2.1e11
-poisson = 0.29
-density = 7860.0
-
-[[interaction]]
-materials = ["ore", "ore"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-
-[[interaction]]
-materials = ["ore", "steel"]
-normal = "hertz"
-restitution = 0.5
-friction = 0.5
-)";
+// The hopper's ore and steel with Hertz contact (tests/support.hpp).
+const std::string& kOreOnSteel = gfem::test::kOreAndSteelToml;
 
 // A pinned square steel plate (1 m, 10 mm thick) of elements `size` wide,
 // with `load` as its [[shell_mesh.load]] body.
