@@ -185,16 +185,32 @@ void check_cell_section(const std::filesystem::path& file, const std::string& ke
     throw MeshImportError(fmt::format("{}: the {} line declares {} cells in {} values, but the cells take {}",
                                       file.string(), keyword, cells, values.size(), at));
 }
+
+// Whether VTK's legacy reader takes the file for ASCII: it reads two lines,
+// then one word, and compares the word's lower-cased start with "ascii", so
+// "aSCII" is ASCII to it, and so is a word after a blank third line. A check
+// that only knew "ASCII" at the start of line 3 let such a file through
+// unchecked, and VTK 9.1 crashed on a byte 0xff in its POLYGONS section (a
+// fuzzer finding).
+bool vtk_reads_as_ascii(const std::string& text) {
+  std::size_t at = 0;
+  for (int k = 0; k < 2 && at != std::string::npos; ++k) {
+    at = text.find('\n', at);
+    if (at != std::string::npos) ++at;
+  }
+  if (at == std::string::npos) return false;  // VTK stops at the header
+  Words words(std::string_view(text).substr(at));
+  std::string_view type;
+  return words.next(type) && vtk_keyword(type, "ascii");
+}
 }  // namespace
 
 void check_legacy_vtk_file(const std::filesystem::path& file) {
   const std::string text = file_text(file);
-  // The third line says ASCII or BINARY; binary data VTK checks against the
-  // declared sizes itself, and gfem compares the counts after reading.
-  std::istringstream lines(text);
-  std::string line;
-  for (int k = 0; k < 3 && std::getline(lines, line); ++k) {}
-  if (line.rfind("ASCII", 0) != 0) return;
+  // The word after the two header lines says ASCII or BINARY; binary data
+  // VTK checks against the declared sizes itself, and gfem compares the
+  // counts after reading.
+  if (!vtk_reads_as_ascii(text)) return;
   // VTK's legacy reader dereferences a null pointer on a NUL byte where it
   // reads a keyword (a fuzzer finding, bench/RESULTS.md); an ASCII file has no
   // business holding any byte that is not text.

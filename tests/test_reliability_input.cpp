@@ -281,6 +281,33 @@ TEST_CASE("a legacy .vtk cell section with a value or count that is not an integ
                     Contains("beyond.vtk") && Contains("cell 0 of the POLYGONS section names point 4") && Contains("declares 4 points"));
 }
 
+// Found by the mesh-reader fuzzer: VTK takes the file type from the first
+// word after two header lines, lower-cased, so "aSCII" is ASCII to it; the
+// checks skipped such a file as binary, and VTK 9.1 crashed (in ReadString)
+// on a byte 0xff as the last value of its POLYGONS section.
+TEST_CASE("a legacy .vtk file that VTK reads as ASCII is checked as ASCII, whatever the case of its type word",
+          "[reliability][import]") {
+  const TempDir dir("reliability_legacy_type");
+  struct Case {
+    std::string name, type_line;
+  };
+  const Case c = GENERATE_COPY(values<Case>({
+      {"mixed_case", "aSCII"},
+      {"lower_case", "ascii"},
+      {"after_blank_line", "\n  ASCII"},
+      {"longer_word", "ASCIIfied"},
+  }));
+  CAPTURE(c.name);
+  std::string text = legacy_quad("0 1 2 3");
+  text.replace(text.find("\nASCII\n"), 7, "\n" + c.type_line + "\n");
+  write(dir / "good.vtk", text);
+  CHECK(gfem::read_quad_mesh(dir / "good.vtk").quads.size() == 1);
+  text.replace(text.rfind("3\n"), 2, "\xff\n");
+  write(dir / "bad.vtk", text);
+  CHECK_THROWS_WITH(gfem::read_quad_mesh(dir / "bad.vtk"),
+                    Contains("bad.vtk") && Contains("value 4 of the POLYGONS section is not a non-negative integer"));
+}
+
 TEST_CASE("a bow-tie quad is refused as self-intersecting, naming its cell", "[reliability][import]") {
   const TempDir dir("reliability_bowtie");
   write(dir / "bowtie.vtk", legacy_quad("0 2 1 3"));  // (0,0) (1,1) (1,0) (0,1): edges 0-1 and 2-3 cross
