@@ -4,7 +4,7 @@
 #include <map>
 #include <numeric>
 
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 #include "tasks/particle_output.hpp"
 
 namespace gfem::render {

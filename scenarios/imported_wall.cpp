@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "solver/facet_contact_selection.hpp"
+#include "solver/contact/facet_contact_selection.hpp"
 
 namespace gfem {
 

@@ -10,9 +10,9 @@
 #include <cstdint>
 
 #include "scenarios/scenario.hpp"
-#include "solver/facet_contact_selection.hpp"
-#include "solver/pair_list.hpp"
-#include "solver/shell_elements.hpp"
+#include "solver/contact/facet_contact_selection.hpp"
+#include "solver/contact/pair_list.hpp"
+#include "solver/elements/shell_elements.hpp"
 
 namespace gfem {
 

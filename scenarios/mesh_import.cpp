@@ -29,7 +29,7 @@
 #include <string>
 #include <system_error>
 
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 
 namespace gfem {
 

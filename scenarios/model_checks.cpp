@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "solver/shell_quad.hpp"
-#include "solver/stable_time_step.hpp"
+#include "solver/elements/shell_quad.hpp"
+#include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
 

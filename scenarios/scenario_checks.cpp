@@ -7,13 +7,13 @@
 #include <limits>
 #include <string>
 
-#include "solver/cell_grid.hpp"
-#include "solver/facet_detection.hpp"
-#include "solver/facet_geometry.hpp"
-#include "solver/pair_detection.hpp"
-#include "solver/restitution.hpp"
-#include "solver/shell_quad.hpp"
-#include "solver/stable_time_step.hpp"
+#include "solver/detection/cell_grid.hpp"
+#include "solver/detection/facet_detection.hpp"
+#include "solver/contact/facet_geometry.hpp"
+#include "solver/detection/pair_detection.hpp"
+#include "solver/contact/restitution.hpp"
+#include "solver/elements/shell_quad.hpp"
+#include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
 

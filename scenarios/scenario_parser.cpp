@@ -19,8 +19,8 @@
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
 #include "scenarios/wall_input.hpp"
-#include "solver/shell_quad.hpp"
-#include "solver/pair_detection.hpp"
+#include "solver/elements/shell_quad.hpp"
+#include "solver/detection/pair_detection.hpp"
 
 namespace gfem {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 
 namespace gfem {
 

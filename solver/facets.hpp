@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/facet_contact_selection.hpp"
+#include "solver/contact/facet_contact_selection.hpp"
 
 namespace gfem {
 

@@ -4,12 +4,12 @@
 #include <vector>
 
 #include "solver/facets.hpp"
-#include "solver/interaction_table.hpp"
+#include "solver/contact/interaction_table.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
 #include "solver/plane.hpp"
-#include "solver/shell_elements.hpp"
-#include "solver/sphere_elements.hpp"
+#include "solver/elements/shell_elements.hpp"
+#include "solver/elements/sphere_elements.hpp"
 
 namespace gfem {
 

@@ -1,13 +1,13 @@
 #pragma once
 // The end-of-run particle table, particles.csv: each sphere's synchronised
-// state and its two stresses (solver/particle_stress.hpp), written whole or
+// state and its two stresses (solver/elements/particle_stress.hpp), written whole or
 // not at all.
 #include <cstddef>
 #include <filesystem>
 #include <vector>
 
-#include "solver/central_difference.hpp"
-#include "solver/particle_stress.hpp"
+#include "solver/integration/central_difference.hpp"
+#include "solver/elements/particle_stress.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 #include "tasks/atomic_file.hpp"
 
 namespace gfem {

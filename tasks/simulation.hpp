@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "solver/central_difference.hpp"
-#include "solver/contact_state.hpp"
-#include "solver/energy.hpp"
+#include "solver/integration/central_difference.hpp"
+#include "solver/contact/contact_state.hpp"
+#include "solver/integration/energy.hpp"
 #include "solver/model.hpp"
 #include "tasks/step_graph.hpp"
 

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <functional>
 
-#include "solver/facet_detection.hpp"
-#include "solver/node_incidence.hpp"
-#include "solver/pair_detection.hpp"
+#include "solver/detection/facet_detection.hpp"
+#include "solver/gather/node_incidence.hpp"
+#include "solver/detection/pair_detection.hpp"
 #include "tasks/parallel.hpp"
 
 namespace gfem {

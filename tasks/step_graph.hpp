@@ -19,13 +19,13 @@
 #include <string>
 #include <string_view>
 
-#include "solver/central_difference.hpp"
-#include "solver/contact_forces.hpp"
-#include "solver/contact_state.hpp"
-#include "solver/corner_incidence.hpp"
-#include "solver/shell_quad.hpp"
+#include "solver/integration/central_difference.hpp"
+#include "solver/contact/contact_forces.hpp"
+#include "solver/contact/contact_state.hpp"
+#include "solver/gather/corner_incidence.hpp"
+#include "solver/elements/shell_quad.hpp"
 #include "solver/model.hpp"
-#include "solver/pair_detection.hpp"
+#include "solver/detection/pair_detection.hpp"
 
 namespace gfem {
 

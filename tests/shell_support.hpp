@@ -7,11 +7,11 @@
 
 #include <Eigen/Core>
 
-#include "solver/central_difference.hpp"
+#include "solver/integration/central_difference.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
-#include "solver/shell_quad.hpp"
-#include "solver/shell_stiffness.hpp"
+#include "solver/elements/shell_quad.hpp"
+#include "solver/elements/shell_stiffness.hpp"
 
 namespace gfem::test {
 

@@ -1,12 +1,12 @@
 // The sphere-sphere contact stage sends touching pairs of one Hooke or Hertz
-// law through the law four at a time (solver/contact_law_lanes.hpp) and the
+// law through the law four at a time (solver/contact/contact_law_lanes.hpp) and the
 // rest one by one. Which pairs share a block depends on the threads' ranges,
 // so a pair's force and history must have the same bits either way.
 #include <catch2/catch.hpp>
 
 #include <random>
 
-#include "solver/contact_forces.hpp"
+#include "solver/contact/contact_forces.hpp"
 #include "support.hpp"
 
 namespace {

@@ -14,10 +14,10 @@
 #include <numbers>
 #include <string>
 
-#include "solver/contact_law.hpp"
+#include "solver/contact/contact_law.hpp"
 #include "solver/material.hpp"
-#include "solver/overlap_volume.hpp"
-#include "solver/restitution.hpp"
+#include "solver/contact/overlap_volume.hpp"
+#include "solver/contact/restitution.hpp"
 #include "tests/support.hpp"
 
 namespace {

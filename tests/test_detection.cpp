@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <random>
 
-#include "solver/pair_list.hpp"
+#include "solver/contact/pair_list.hpp"
 #include "support.hpp"
 
 namespace {

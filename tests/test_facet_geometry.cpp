@@ -14,8 +14,8 @@
 #include <random>
 #include <vector>
 
-#include "solver/facet_contact_selection.hpp"
-#include "solver/facet_geometry.hpp"
+#include "solver/contact/facet_contact_selection.hpp"
+#include "solver/contact/facet_geometry.hpp"
 
 namespace {
 

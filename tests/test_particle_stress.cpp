@@ -1,4 +1,4 @@
-// The one-node element's stress (solver/particle_stress.hpp): the Love-Weber
+// The one-node element's stress (solver/elements/particle_stress.hpp): the Love-Weber
 // tensor and the cross-section stress of Wang et al. (2006), eq. 22, against
 // closed forms for spheres held at rest, their internal consistency over
 // whole packings, their bits on 1 and 2 threads, and particles.csv.
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/particle_stress.hpp"
+#include "solver/elements/particle_stress.hpp"
 #include "scenario_texts.hpp"
 #include "support.hpp"
 #include "tasks/particle_output.hpp"

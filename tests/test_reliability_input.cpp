@@ -23,8 +23,8 @@
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/model_checks.hpp"
 #include "scenarios/scenario_file.hpp"
-#include "solver/sphere_elements.hpp"
-#include "solver/stable_time_step.hpp"
+#include "solver/elements/sphere_elements.hpp"
+#include "solver/integration/stable_time_step.hpp"
 #include "support.hpp"
 
 namespace {

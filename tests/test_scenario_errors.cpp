@@ -15,7 +15,7 @@
 
 #include "input_support.hpp"
 #include "scenarios/scenario.hpp"
-#include "solver/pair_detection.hpp"
+#include "solver/detection/pair_detection.hpp"
 
 namespace {
 

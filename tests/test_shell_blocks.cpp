@@ -1,5 +1,5 @@
 // The explicit shell kernel applies B, C and B^T without forming them, over
-// blocks of elements side by side (solver/shell_kinematics.hpp,
+// blocks of elements side by side (solver/elements/shell_kinematics.hpp,
 // solver/lanes.hpp). These tests hold it to the dense operator the stiffness
 // uses, and to the kernel run on one element at a time.
 #include <catch2/catch.hpp>

@@ -4,7 +4,7 @@
 
 #include "input_support.hpp"
 #include "support.hpp"
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 
 namespace {
 

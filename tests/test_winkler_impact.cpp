@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "solver/overlap_volume.hpp"
+#include "solver/contact/overlap_volume.hpp"
 #include "support.hpp"
 
 namespace {

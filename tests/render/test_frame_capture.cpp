@@ -7,7 +7,7 @@
 
 #include "../support.hpp"
 #include "render/frame_capture.hpp"
-#include "solver/shell_quad.hpp"
+#include "solver/elements/shell_quad.hpp"
 
 using namespace gfem;
 using namespace gfem::test;

@@ -1,0 +1,130 @@
+#include "solver/contact/contact_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "solver/contact/contact_law_lanes.hpp"
+#include "solver/contact/contact_response.hpp"
+#include "solver/contact/overlap_volume.hpp"
+#include "solver/contact/restitution.hpp"
+
+namespace gfem {
+
+ContactLaw make_contact_law(ContactLaw law, const Material& a, const Material& b) {
+  law.effective_young = effective_young(a, b);
+  law.effective_shear = effective_shear(a, b);
+  switch (law.normal) {
+    case NormalModel::hooke:
+      law.damping_coefficient = 2.0 * linear_damping_ratio(law.restitution);
+      break;
+    case NormalModel::hertz:
+      law.damping_coefficient = tsuji_alpha(law.restitution);
+      break;
+    case NormalModel::winkler:
+      // V ~ pi R* delta^2 for small overlaps: a power law of exponent 2. Its
+      // overdamped limit has no closed form, so e below 1e-3 is taken as 1e-3.
+      law.damping_coefficient = power_law_damping_for_restitution(2.0, std::max(law.restitution, 1e-3));
+      break;
+  }
+  return law;
+}
+
+namespace {
+
+// The Winkler law (elastic foundation: F = k V, the overlap volume), which
+// has no lane form.
+contact::Normal<double> winkler_normal(const ContactLaw& law, const NormalGeometry& g) {
+  contact::Normal<double> out;
+  const double k = law.stiffness;
+  double volume, area;  // m3, m2: area of the overlap's mid-section = dV/d(delta)
+  if (g.r2 > 0.0) {
+    const double d = g.r1 + g.r2 - g.delta;
+    volume = sphere_lens_volume(g.r1, g.r2, d);
+    // dV/d(delta) is the area of the lens' circle of intersection.
+    const double a2 = g.r1 * g.r1 - std::pow((d * d - g.r2 * g.r2 + g.r1 * g.r1) / (2 * d), 2);
+    area = std::numbers::pi * std::max(a2, 0.0);
+  } else {
+    volume = sphere_cap_volume(g.r1, g.delta);
+    area = std::numbers::pi * g.delta * (2.0 * g.r1 - g.delta);
+  }
+  out.force = k * volume;
+  // The integral of k V over the overlap: exact for a cap (a wall); for a
+  // lens the small-overlap V = pi R* delta^2, off by O(delta / R).
+  const double d3 = g.delta * g.delta * g.delta;
+  out.elastic_energy = g.r2 > 0.0 ? k * std::numbers::pi * g.r_eff * d3 / 3.0
+                                  : k * std::numbers::pi * (g.r1 * d3 / 3.0 - d3 * g.delta / 12.0);
+  out.stiffness = k * area;
+  out.root_delta = std::sqrt(g.delta);
+  const double k_power = k * std::numbers::pi * g.r_eff;  // F ~ k_power delta^2
+  const double damping = law.damping_coefficient * std::sqrt(g.m_eff * k_power * g.delta);
+  out.force += damping * g.delta_rate;
+  if (law.clip_attraction && out.force < 0.0) out.force = 0.0;
+  return out;
+}
+
+contact::Normal<double> any_normal(const ContactLaw& law, const NormalGeometry& g) {
+  if (law.normal == NormalModel::winkler) return winkler_normal(law, g);
+  return contact::normal_law(law, g.delta, g.delta_rate, g.r_eff, g.m_eff);
+}
+
+using contact::eigen;
+using contact::of;
+
+}  // namespace
+
+NormalResponse normal_response(const ContactLaw& law, const NormalGeometry& g) {
+  const contact::Normal<double> n = any_normal(law, g);
+  return {n.force, n.elastic_energy, n.stiffness};
+}
+
+double tangential_stiffness(const ContactLaw& law, double r_eff, double delta) {
+  return contact::tangential_law_stiffness(law, r_eff, std::sqrt(delta));
+}
+
+Vec3 corotate_tangential(const TangentialHistory& history, const Vec3& normal,
+                         double twist_angle) {
+  const contact::History<double> h{of(history.force), of(history.normal)};
+  if (contact::has_common_path(h, of(normal), twist_angle))
+    return eigen(contact::corotate_common(h, of(normal), twist_angle));
+  // The general rotation: a normal that turned by more than about 150
+  // degrees in one step (Eigen's construction of the smallest rotation), or
+  // a fast twist (libm's sine and cosine).
+  const double length_squared = history.force.squaredNorm();
+  if (length_squared == 0.0 || history.normal.isZero()) return Vec3::Zero();
+  const Vec3 tilted = Eigen::Quaterniond::FromTwoVectors(history.normal, normal) * history.force;
+  const double s = std::sin(twist_angle), co = std::cos(twist_angle);
+  Vec3 rotated = co * tilted + s * normal.cross(tilted) + ((1.0 - co) * normal.dot(tilted)) * normal;
+  rotated -= rotated.dot(normal) * normal;  // remove round-off out of the plane
+  const double rotated_squared = rotated.squaredNorm();
+  if (rotated_squared == 0.0) return Vec3::Zero();
+  return rotated * std::sqrt(length_squared / rotated_squared);
+}
+
+Vec3 tangential_force(const Vec3& corotated_force, const Vec3& slip_increment, double kt,
+                      double coulomb_bound) {
+  return eigen(contact::coulomb(of(corotated_force), of(slip_increment), kt, coulomb_bound));
+}
+
+// The law applied to one touching pair (solver/contact/contact_response.hpp); here,
+// in the law's own file, so that the compiler inlines the law into it.
+double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
+               TangentialHistory& history, ForceRecord& record) {
+  const contact::Kinematics<double> kin{of(k.normal), k.overlap, k.lever_first, k.lever_second,
+                                        of(k.relative_velocity), k.twist_rate, k.r_eff, k.m_eff};
+  const double normal_speed = dot(kin.relative_velocity, kin.normal);  // > 0 approaching
+  const contact::Normal<double> normal = any_normal(law, {k.overlap, normal_speed, k.r_eff, k.m_eff, k.r1, k.r2});
+  const Vec3 corotated =
+      law.friction > 0.0 ? corotate_tangential(history, k.normal, k.twist_rate * dt) : Vec3::Zero();
+  const contact::Outcome<double> out = contact::respond_with(law, kin, normal_speed, normal, dt, of(corotated));
+  history.force = eigen(out.history.force);
+  history.normal = eigen(out.history.normal);
+  record.force = eigen(out.force);
+  record.torque_first = eigen(out.torque_first);
+  record.torque_second = eigen(out.torque_second);
+  record.elastic_energy = out.elastic_energy;
+  record.touching = true;
+  return out.normal_force;
+}
+
+}  // namespace gfem

@@ -1,0 +1,27 @@
+#pragma once
+// The contact law applied to one touching pair of any kind (sphere-sphere,
+// sphere-plane, sphere-facet): the pair's geometry and motion in, its force
+// record and updated history out.
+#include "solver/contact/contact_law.hpp"
+#include "solver/contact/pair_list.hpp"
+
+namespace gfem {
+
+// Geometry and motion of one contact, from the first body's point of view.
+struct ContactKinematics {
+  Vec3 normal;              // unit, from the first body towards the second
+  double overlap;           // m
+  double lever_first;       // m, centre of the first body to the contact point
+  double lever_second;      // m; 0 for a wall
+  Vec3 relative_velocity;   // m/s, contact point of the first relative to the second
+  double twist_rate;        // rad/s, mean spin of the pair about the normal
+  double r_eff, m_eff;      // R*, m*
+  double r1, r2;            // radii; r2 = 0 for a wall
+};
+
+// Evaluates the law for one touching pair, writes its record and updates its
+// history; returns the normal force (N, > 0 pushing apart).
+double respond(const ContactLaw& law, const ContactKinematics& k, double dt, TangentialHistory& history,
+               ForceRecord& record);
+
+}  // namespace gfem

@@ -1,0 +1,56 @@
+#pragma once
+// Candidate contact pairs of one kind (sphere-sphere, sphere-plane), sorted by
+// their stable 64-bit key, with the per-pair history and the per-step force
+// record each pair writes (docs/architecture.md rules 1 and 3).
+#include <cstdint>
+#include <vector>
+
+#include "solver/contact/contact_law.hpp"
+#include "solver/vec3.hpp"
+
+namespace gfem {
+
+// (first id, second id) packed so that sorting keys sorts by first, then second.
+inline std::uint64_t pair_key(std::uint32_t first, std::uint32_t second) {
+  return (std::uint64_t{first} << 32) | second;
+}
+
+// What one pair contributes this step; written only by its own pair.
+struct ForceRecord {
+  Vec3 force = Vec3::Zero();          // N, on the first element (the second gets -force)
+  Vec3 torque_first = Vec3::Zero();   // N m
+  Vec3 torque_second = Vec3::Zero();  // N m
+  double elastic_energy = 0.0;        // J, normal and tangential springs
+  bool touching = false;
+};
+
+struct PairList {
+  std::vector<std::uint64_t> key;
+  std::vector<std::uint32_t> first;   // sphere id
+  std::vector<std::uint32_t> second;  // sphere id (first < second) or plane index
+  std::vector<TangentialHistory> history;
+  std::vector<ForceRecord> record;
+  // Sphere and plane lists: 1 where the pair touched at its last contact
+  // stage, 0 where its record and history are known to be clear, so that the
+  // many pairs of a Verlet list that are in range but apart cost the contact
+  // stage no writes and the gather no reads of their records. After the
+  // contact stage engaged[p] == record[p].touching. Facet lists leave it 0.
+  std::vector<std::uint8_t> engaged;
+
+  std::size_t size() const { return key.size(); }
+  void resize(std::size_t n) {
+    key.resize(n);
+    first.resize(n);
+    second.resize(n);
+    history.resize(n);
+    record.resize(n);
+    engaged.resize(n);
+  }
+};
+
+// Gives each pair of `fresh` (keys filled, sorted) the history its key had in
+// `previous` (sorted), or none: one merge over both lists. Clears the records
+// (resize keeps stale ones) and marks the pairs with history engaged.
+void carry_history(const PairList& previous, PairList& fresh);
+
+}  // namespace gfem

@@ -1,0 +1,122 @@
+#include "solver/detection/pair_detection.hpp"
+
+#include <algorithm>
+
+namespace gfem {
+
+namespace {
+
+// Calls visit(j) for every sphere j > i in the 27 cells around sphere i
+// whose surface lies within the skin of sphere i's surface.
+template <class Visit>
+void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit) {
+  const auto& spheres = in.model.spheres;
+  const auto& x = in.model.nodes.position;
+  const Vec3& xi = x[spheres.node[i]];
+  const double ri = spheres.radius[i];
+  const auto& large = in.sizes.is_large;
+  if (large[i]) {
+    for (std::uint32_t j = i + 1; j < spheres.size(); ++j)
+      if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+    return;
+  }
+  for (const std::uint32_t j : in.sizes.large)
+    if (j > i && within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+  const auto c = in.grid.coordinates(xi);
+  for (std::int64_t dz = -1; dz <= 1; ++dz) {
+    const std::int64_t cz = c[2] + dz;
+    if (cz < 0 || cz >= in.grid.dims[2]) continue;
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+      const std::int64_t cy = c[1] + dy;
+      if (cy < 0 || cy >= in.grid.dims[1]) continue;
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::int64_t cx = c[0] + dx;
+        if (cx < 0 || cx >= in.grid.dims[0]) continue;
+        const std::size_t cell = in.grid.cell_index({cx, cy, cz});
+        for (std::uint32_t s = in.grid.cell_start[cell]; s < in.grid.cell_start[cell + 1]; ++s) {
+          const std::uint32_t j = in.grid.sphere_in_cell[s];
+          if (j <= i || large[j]) continue;
+          if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+        }
+      }
+    }
+  }
+}
+
+template <class Visit>
+void for_each_plane(const DetectionInput& in, std::uint32_t i, Visit&& visit) {
+  const Vec3& xi = in.model.nodes.position[in.model.spheres.node[i]];
+  const double ri = in.model.spheres.radius[i];
+  for (std::uint32_t p = 0; p < in.model.planes.size(); ++p)
+    if (in.model.planes[p].signed_distance(xi) < ri + in.skin) visit(p);
+}
+
+}  // namespace
+
+std::uint32_t count_sphere_candidates(const DetectionInput& in, std::uint32_t i) {
+  std::uint32_t count = 0;
+  for_each_neighbour(in, i, [&](std::uint32_t) { ++count; });
+  return count;
+}
+
+void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                            PairList& pairs) {
+  const std::size_t begin = offset;
+  for_each_neighbour(in, i, [&](std::uint32_t j) { pairs.second[offset++] = j; });
+  std::sort(pairs.second.begin() + static_cast<std::ptrdiff_t>(begin),
+            pairs.second.begin() + static_cast<std::ptrdiff_t>(offset));
+  for (std::size_t k = begin; k < offset; ++k) {
+    pairs.first[k] = i;
+    pairs.key[k] = pair_key(i, pairs.second[k]);
+  }
+}
+
+std::uint32_t count_plane_candidates(const DetectionInput& in, std::uint32_t i) {
+  std::uint32_t count = 0;
+  for_each_plane(in, i, [&](std::uint32_t) { ++count; });
+  return count;
+}
+
+void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                           PairList& pairs) {
+  for_each_plane(in, i, [&](std::uint32_t p) {
+    pairs.first[offset] = i;
+    pairs.second[offset] = p;
+    pairs.key[offset] = pair_key(i, p);
+    ++offset;
+  });
+}
+
+void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets) {
+  offsets.resize(counts.size() + 1);
+  offsets[0] = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i) offsets[i + 1] = offsets[i] + counts[i];
+}
+
+double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
+                                std::size_t begin, std::size_t end) {
+  double largest = 0.0;
+  for (std::size_t v = begin; v < end; ++v) largest = std::max(largest, (nodes.position[v] - reference[v]).squaredNorm());
+  return largest;
+}
+
+SizeClasses classify_sizes(const SphereElements& spheres) {
+  SizeClasses c;
+  c.is_large.assign(spheres.size(), 0);
+  if (spheres.size() == 0) return c;
+  std::vector<double> radii = spheres.radius;
+  const auto p90 = radii.begin() + static_cast<std::ptrdiff_t>((radii.size() - 1) * 9 / 10);
+  std::nth_element(radii.begin(), p90, radii.end());
+  const double cut = 2.0 * *p90;
+  for (std::uint32_t i = 0; i < spheres.size(); ++i) {
+    if (spheres.radius[i] > cut) {
+      c.large.push_back(i);
+      c.is_large[i] = 1;
+    } else {
+      c.grid_radius = std::max(c.grid_radius, spheres.radius[i]);
+    }
+  }
+  return c;
+}
+
+}  // namespace gfem

@@ -1,0 +1,64 @@
+#pragma once
+// Candidate pairs for the Verlet list: every pair whose surfaces are closer
+// than the skin. Works per sphere so that the step graph can split the
+// spheres over threads; two passes (count, fill) give every sphere a fixed
+// slot range, so the list comes out sorted by (first, second) whatever the
+// split.
+#include <cstdint>
+#include <vector>
+
+#include "solver/detection/cell_grid.hpp"
+#include "solver/model.hpp"
+#include "solver/contact/pair_list.hpp"
+
+namespace gfem {
+
+// Spheres much larger than the rest would make every cell as wide as they
+// are, and detection quadratic. So the grid is sized for the ordinary
+// spheres, and the few large ones are paired with everything by a plain loop.
+struct SizeClasses {
+  double grid_radius = 0.0;              // m, the largest ordinary radius; cells are sized for it
+  std::vector<std::uint32_t> large;      // ids of larger spheres, ascending
+  std::vector<std::uint8_t> is_large;    // per sphere
+};
+
+// Ordinary: a radius up to twice the 90th percentile of all radii, so that
+// at most a tenth of the spheres (in practice, of polydisperse packings,
+// none) take the plain loop.
+SizeClasses classify_sizes(const SphereElements& spheres);
+
+struct DetectionInput {
+  const Model& model;
+  const CellGrid& grid;
+  double skin;  // m
+  const SizeClasses& sizes;
+};
+
+// Number of spheres j > i within range of sphere i.
+std::uint32_t count_sphere_candidates(const DetectionInput& in, std::uint32_t i);
+
+// Writes those j, ascending, and their keys into pairs at [offset, offset + count).
+void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                            PairList& pairs);
+
+// The same for the planes within range of sphere i.
+std::uint32_t count_plane_candidates(const DetectionInput& in, std::uint32_t i);
+void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
+                           PairList& pairs);
+
+// Exclusive prefix sum of per-sphere counts into offsets (size n + 1).
+void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets);
+
+// Largest squared distance any node has moved from `reference` (m2), over
+// nodes [begin, end): spheres and the walls' facets alike. Max is exact, so
+// splitting the range changes nothing.
+double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
+                                std::size_t begin, std::size_t end);
+
+// Whether sphere i and j (radii ri, rj) are within the skin of touching.
+inline bool within_range(const Vec3& xi, double ri, const Vec3& xj, double rj, double skin) {
+  const double range = ri + rj + skin;
+  return (xj - xi).squaredNorm() < range * range;
+}
+
+}  // namespace gfem

@@ -1,0 +1,34 @@
+#pragma once
+// Small-displacement linear stiffness of a shell mesh and a static solve,
+// built from the same strain operator and material matrix as the explicit
+// kernel (shell_quad.hpp). DOF 6 node + k: k = 0-2 translations, 3-5 rotations
+// (global frame), the NodeStore's DofMask bits.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+
+#include "solver/material.hpp"
+#include "solver/node_store.hpp"
+#include "solver/elements/shell_elements.hpp"
+
+namespace gfem {
+
+// Default drilling penalty: k_d = 1e-6 G t A per element on each corner's
+// theta_z - (membrane in-plane rotation), local frame; zero work in rigid
+// motion, only there to make K non-singular (docs/shells.md).
+inline constexpr double kShellDrillingFraction = 1e-6;
+
+// K on the positions in nodes (6 n x 6 n, N/m, N, N m per rad). Throws
+// std::invalid_argument for a degenerate or non-convex element.
+Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const std::vector<Material>& materials,
+                                            const NodeStore& nodes,
+                                            double drilling_fraction = kShellDrillingFraction);
+
+// Solves K u = F on the free DOFs (DofMask of nodes; fixed DOFs get u = 0)
+// with SimplicialLDLT. Throws std::runtime_error naming the problem if the
+// factorisation fails or a pivot is not positive (a mechanism).
+Eigen::VectorXd shell_static_solve(const Eigen::SparseMatrix<double>& stiffness, const NodeStore& nodes,
+                                   const Eigen::VectorXd& load);
+
+}  // namespace gfem
