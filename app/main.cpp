@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 
@@ -81,9 +82,12 @@ int check(const std::string& file) {
       for (std::uint32_t v = w.first_node; v < w.first_node + w.node_count; ++v) wall_mass += s.model.nodes.mass[v];
     fmt::print("walls: {} ({} facets, {:.6g} kg)\n", s.walls.size(), s.model.facets.size(), wall_mass);
   }
-  if (ts.shell_step > 0.0)
-    fmt::print("shell_elements: {}\nshell_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.shells.size(), ts.shell_step,
-               s.run.dt / ts.shell_step);
+  gfem::for_each_element_kind([&]<class Kind>() {
+    const double step = ts.element_step[gfem::kind_index<Kind>];
+    if (step > 0.0)
+      fmt::print("{}_elements: {}\n{}_step_s: {:.6g} (dt is {:.3g} of it)\n", Kind::step_name,
+                 s.model.elements.of<Kind>().size(), Kind::step_name, step, s.run.dt / step);
+  });
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);
@@ -116,6 +120,40 @@ std::size_t megabytes_to_bytes(double mb) {
   return bytes >= kLimit ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
 }
 
+std::size_t element_total(const gfem::Model& model) {
+  const gfem::ElementCounts counts = gfem::element_counts(model);
+  return std::accumulate(counts.begin(), counts.end(), std::size_t{0});
+}
+
+// " (and shells.csv)": the element tables a run of the model writes.
+std::string element_tables_written(const gfem::Model& model) {
+  std::string names;
+  gfem::for_each_element_kind([&]<class Kind>() {
+    if (model.elements.of<Kind>().size() > 0) names += fmt::format("{}{}", names.empty() ? "" : ", ", Kind::csv_file);
+  });
+  return names.empty() ? "" : " (and " + names + ")";
+}
+
+// Per element kind with elements in a wall: its largest von Mises stress,
+// where, and in which wall.
+void print_largest_element_stress(const gfem::RunSummary& r, const std::vector<gfem::WallSource>& walls) {
+  gfem::for_each_element_kind([&]<class Kind>() {
+    constexpr std::size_t kind = gfem::kind_index<Kind>;
+    const gfem::LargestStress& m = r.element_stress[kind];
+    std::string wall;
+    bool any = false;
+    for (const auto& w : walls) {
+      if (w.element_kind != kind) continue;
+      any = true;
+      if (m.element >= w.first_element && m.element < w.first_element + w.element_count) wall = w.name;
+    }
+    if (!any) return;
+    fmt::print("largest {} von Mises stress: {:.4g} Pa, {} of element {} (wall '{}') at [{:.4f}, {:.4f}, {:.4f}] m\n",
+               Kind::step_name, m.von_mises, Kind::location_names[m.location], m.element, wall, m.centroid.x(),
+               m.centroid.y(), m.centroid.z());
+  });
+}
+
 // What failed, and where the last good state went (tasks/run_driver.hpp).
 void print_failure(const std::string& file, const gfem::RunSummary& r, const gfem::Simulation& sim,
                    const gfem::RunPlan& plan) {
@@ -129,7 +167,7 @@ void print_failure(const std::string& file, const gfem::RunSummary& r, const gfe
                "a checkpoint belongs to its scenario's exact text, so a run with a smaller dt starts afresh)\n",
                (static_cast<double>(*r.saved_steps) - 1.0) * sim.dt(), *r.saved_steps, plan.checkpoint_path->string(),
                (*plan.output_dir / "particles.csv").string(),
-               sim.model().shells.size() > 0 ? " (and shells.csv)" : "", file, dir, plan.checkpoint_path->string());
+               element_tables_written(sim.model()), file, dir, plan.checkpoint_path->string());
   } else if (!r.save_error.empty()) {
     fmt::print(stderr, "{}: error: the last good state could not be saved: {}\n", file, r.save_error);
   } else {
@@ -164,7 +202,7 @@ gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
 std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, const gfem::RunPlan& plan,
                                                    const gfem::FrameOutput& frames,
                                                    const std::optional<gfem::Checkpoint>& resume) {
-  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, s.model.shells.size() > 0),
+  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, gfem::element_counts(s.model)),
                           gfem::RunOutput::row_file_names(s.probed_spheres)};
   const std::vector<std::string> frame_files = frames.planned_files();
   folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
@@ -257,7 +295,7 @@ int run(const std::string& file, const RunOptions& o) {
   }
   if (o.profile) {
     fmt::print(stderr, "{}", gfem::format_profile({sim.graph().stage_seconds(), r.output_s, r.wall_s, r.steps,
-                                                   r.particles, sim.model().shells.size()}));
+                                                   r.particles, element_total(sim.model())}));
   } else {
     std::string stages;
     for (std::size_t k = 0; k < gfem::kStageCount; ++k)
@@ -286,15 +324,7 @@ int run(const std::string& file, const RunOptions& o) {
       counts += fmt::format("in_{}={} ", plan.census.regions[k].name, r.census.in_region[k]);
     fmt::print("particles: {}elsewhere={} lost={}\n", counts, r.census.elsewhere, r.census.lost);
   }
-  if (!walls.empty()) {
-    const auto& m = r.shell_stress;
-    std::string wall;
-    for (const auto& w : walls)
-      if (m.element >= w.first_element && m.element < w.first_element + w.element_count) wall = w.name;
-    constexpr const char* kSurface[3] = {"bottom", "middle", "top"};
-    fmt::print("largest shell von Mises stress: {:.4g} Pa, {} surface of element {} (wall '{}') at [{:.4f}, {:.4f}, {:.4f}] m\n",
-               m.von_mises, kSurface[m.surface], m.element, wall, m.centroid.x(), m.centroid.y(), m.centroid.z());
-  }
+  print_largest_element_stress(r, walls);
   if (r.failed) return kExitRunFailed;
   if (r.interrupted) return 128 + static_cast<int>(g_stop_signal);
   return kExitOk;

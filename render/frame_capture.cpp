@@ -45,8 +45,8 @@ FrameCapture::FrameCapture(const Model& initial_model, const Vec3& gravity, bool
   }
   // A shell facet has its element's corners (scenarios/wall_input.cpp makes both).
   std::map<std::array<std::uint32_t, 4>, std::uint32_t> element_of_corners;
-  for (std::size_t e = 0; e < initial_model.shells.size(); ++e)
-    element_of_corners.emplace(initial_model.shells.nodes[e], static_cast<std::uint32_t>(e));
+  for (std::size_t e = 0; e < shell_elements(initial_model).size(); ++e)
+    element_of_corners.emplace(shell_elements(initial_model).nodes[e], static_cast<std::uint32_t>(e));
   for (std::size_t f = 0; f < facets.size(); ++f) {
     std::array<std::uint32_t, 4> cell{kNoCorner, kNoCorner, kNoCorner, kNoCorner};
     for (std::size_t c = 0; c < facets.corner_count(f); ++c) cell[c] = point_of_node.at(facets.nodes[f][c]);
@@ -110,7 +110,7 @@ FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& 
   w.von_mises.assign(wall_cell_.size(), 0.0);
   for (std::size_t c = 0; c < wall_cell_.size(); ++c) {
     if (cell_element_[c] == kNoCorner) continue;
-    const ShellStress s = shell_stress(model.shells, cell_element_[c], model.materials);
+    const ShellStress s = shell_stress(shell_elements(model), cell_element_[c], model.materials);
     w.von_mises[c] = *std::max_element(s.von_mises.begin(), s.von_mises.end());
   }
   return frame;

@@ -55,7 +55,7 @@ ShellMesh add_rigid_triangle_wall(const TriangleMesh& mesh, double thickness_m, 
                                   Model& model, WallSource& wall) {
   wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
   wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
-  wall.first_element = static_cast<std::uint32_t>(model.shells.size());
+  wall.first_element = static_cast<std::uint32_t>(shell_elements(model).size());
   wall.element_count = 0;
   wall.first_facet = static_cast<std::uint32_t>(model.facets.size());
   for (const Vec3& x : mesh.points) model.nodes.add(x, 0.0, 0.0);

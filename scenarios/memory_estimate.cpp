@@ -12,7 +12,6 @@
 #include "scenarios/scenario.hpp"
 #include "solver/contact/facet_contact_selection.hpp"
 #include "solver/contact/pair_list.hpp"
-#include "solver/elements/shell_elements.hpp"
 
 namespace gfem {
 
@@ -78,11 +77,15 @@ constexpr double kBytesPerSphere = sizeof(double) + sizeof(std::uint16_t) + size
                                    2 * sizeof(std::uint32_t) + 2 * sizeof(std::size_t) + sizeof(std::uint32_t) +
                                    2 * 9 * sizeof(double);
 
-// Per shell element: corners, thickness, material, state, the corner loads
-// (force and moment at four corners), the corner incidence (four entries)
-// and its facet (corners, half thickness, material, the bins it is in).
-constexpr double kBytesPerShell = sizeof(std::array<std::uint32_t, 4>) + sizeof(double) + sizeof(std::uint16_t) +
-                                  sizeof(ShellState) + 2 * sizeof(std::array<Vec3, 4>) + 4 * sizeof(std::uint32_t);
+// Per element of a kind: its own arrays (Kind::memory_bytes_per_element),
+// the corner loads (force, and moment where rotational), the corner
+// incidence (one entry per corner), and the state a kept last good state
+// copies. Per facet: corners, half thickness, material, the bins it is in.
+template <class Kind>
+constexpr double bytes_per_element() {
+  return Kind::memory_bytes_per_element + (Kind::rotational ? 2 : 1) * sizeof(std::array<Vec3, Kind::corners>) +
+         Kind::corners * sizeof(std::uint32_t) + sizeof(typename Kind::State);
+}
 constexpr double kBytesPerFacet =
     sizeof(std::array<std::uint32_t, 4>) + sizeof(double) + sizeof(std::uint16_t) + 27 * sizeof(std::uint32_t);
 // Per sphere-facet contact slot (a few per sphere near a wall), both lists.
@@ -107,7 +110,10 @@ std::size_t estimated_memory_bytes(const Scenario& s) {
   bytes += (sphere_pairs + plane_pairs) * kBytesPerSpherePair + facet_slots * kBytesPerFacetSlot;
   bytes += (sphere_pairs + plane_pairs + facet_slots) * kBytesPerPairKept +
            static_cast<double>(m.nodes.size()) * kBytesPerNodeKept;
-  bytes += static_cast<double>(m.shells.size()) * kBytesPerShell + static_cast<double>(m.facets.size()) * kBytesPerFacet;
+  for_each_element_kind([&]<class Kind>() {
+    bytes += static_cast<double>(m.elements.of<Kind>().size()) * bytes_per_element<Kind>();
+  });
+  bytes += static_cast<double>(m.facets.size()) * kBytesPerFacet;
   if (s.output.wants_frames())
     bytes += kRendererBytes + kBytesPerPixel * static_cast<double>(s.output.frame_width) *
                                   static_cast<double>(s.output.frame_height);

@@ -52,7 +52,7 @@ void check_spheres(const Scenario& s, std::vector<bool>& claimed) {
     }
 }
 
-// What is wrong with facet f or the shell elements of `wall`, or empty.
+// What is wrong with facet f or the elements of `wall`, or empty.
 std::string surface_defect(const Model& model, const WallSource& wall) {
   const auto& x = model.nodes.position;
   for (std::uint32_t f = wall.first_facet; f < wall.first_facet + wall.facet_count; ++f) {
@@ -65,13 +65,17 @@ std::string surface_defect(const Model& model, const WallSource& wall) {
     if (!finite_positive(h)) return fmt::format("facet {} has a half thickness of {} m ({})", f - wall.first_facet, h,
                                                 out_of_range_word(h));
   }
-  for (std::uint32_t e = wall.first_element; e < wall.first_element + wall.element_count; ++e) {
-    const double step = shell_element_stable_step(model.shells, e, model.materials, model.nodes);
-    if (!finite_positive(step))
-      return fmt::format("shell element {} has a stable step of {} s ({})", e - wall.first_element, step,
-                         out_of_range_word(step));
-  }
-  return {};
+  std::string defect;
+  for_each_element_kind([&]<class Kind>() {
+    if (wall.element_kind != kind_index<Kind> || !defect.empty()) return;
+    for (std::uint32_t e = wall.first_element; e < wall.first_element + wall.element_count && defect.empty(); ++e) {
+      const double step = Kind::stable_step(model.elements.of<Kind>(), e, model.materials, model.nodes);
+      if (!finite_positive(step))
+        defect = fmt::format("{} {} has a stable step of {} s ({})", Kind::name, e - wall.first_element, step,
+                             out_of_range_word(step));
+    }
+  });
+  return defect;
 }
 
 void check_walls(const Scenario& s, std::vector<bool>& claimed) {

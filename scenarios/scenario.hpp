@@ -1,5 +1,6 @@
 #pragma once
 // A scenario file (TOML, docs/scenarios.md) turned into a model and a run plan.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -34,6 +35,7 @@ struct WallSource {
   SourceLocation size_where;
   bool rigid = false;  // facets on fixed nodes, no elements
   std::uint32_t first_node = 0, node_count = 0;
+  std::size_t element_kind = 0;  // kind_index of its elements' kind (solver/elements/element_kinds.hpp)
   std::uint32_t first_element = 0, element_count = 0;
   std::uint32_t first_facet = 0, facet_count = 0;
 };
@@ -55,7 +57,9 @@ struct TimeStepEstimate {
   double smallest_contact_time = 0.0;  // s, over hooke laws and Hertz at the fastest initial speed; 0: none
   std::string contact_time_source;     // what sets it
   double critical_contact_step = 0.0;  // s, stable step of the stiffest hooke spring; 0: none
-  double shell_step = 0.0;             // s, stable step of the smallest shell element; 0: no shells
+  // s, per element kind (kind_index): the stable step of its smallest
+  // element (Kind::stable_step); 0: none of that kind.
+  std::array<double, kElementKindCount> element_step{};
 };
 
 // A file the scenario reads besides itself (an imported mesh): a checkpoint

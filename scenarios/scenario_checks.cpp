@@ -12,7 +12,6 @@
 #include "solver/contact/facet_geometry.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/contact/restitution.hpp"
-#include "solver/elements/shell_quad.hpp"
 #include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
@@ -224,15 +223,17 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   if (std::isfinite(critical_step))
     check(critical_step, fmt::format("the critical step {:.4g} s of the {}", critical_step, critical_source));
   est.critical_contact_step = std::isfinite(critical_step) ? critical_step : 0.0;
-  if (model.shells.size() > 0) {
-    est.shell_step = shell_stable_time_step(model.shells, model.materials, model.nodes);
-    // L_s / c is the textbook estimate; the one-point element's highest mode
-    // reaches omega dt = 2.28 at dt = L_s / c on a lone square element
-    // (docs/shells.md), so the step allowed is 0.85 of it.
-    check(0.85 * est.shell_step,
-          fmt::format("the shells' stable step {:.4g} s (0.85 L_s/c of the smallest shell element)",
-                      0.85 * est.shell_step));
-  }
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model.elements.of<Kind>();
+    if (arrays.size() == 0) return;
+    double step = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < arrays.size(); ++e)
+      step = std::min(step, Kind::stable_step(arrays, e, model.materials, model.nodes));
+    est.element_step[kind_index<Kind>] = step;
+    const double allowed = Kind::stable_step_fraction * step;
+    check(allowed, fmt::format("the {}' stable step {:.4g} s ({:.2g} {})", Kind::plural, allowed,
+                               Kind::stable_step_fraction, Kind::stable_step_basis));
+  });
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
         dt_where, "warning",

@@ -323,10 +323,10 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   read_shell_meshes(root, file_name, p.material_index, out);
   out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
-  add_shell_lumped_mass(out.model.shells, out.model.materials, out.model.nodes);
+  add_shell_lumped_mass(shell_elements(out.model), out.model.materials, out.model.nodes);
   check_model_quantities(out);
   read_regions(root, file_name, out);
-  if (out.model.spheres.size() == 0 && out.model.shells.size() == 0)
+  if (out.model.spheres.size() == 0 && shell_elements(out.model).size() == 0)
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no shell elements");
   const double smallest_radius =
       out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());

@@ -144,9 +144,9 @@ void read_loads(const toml::table& table, const TableReader& mesh_reader, const 
         t.fail("pressure", "give either a pressure or a point with a force or moment, not both");
       if (wall.rigid) t.fail("pressure", "a rigid mesh has no elements to carry a pressure");
       const double p = t.number("pressure");
-      model.shell_pressure.resize(model.shells.size(), 0.0);
+      shell_elements(model).pressure.resize(shell_elements(model).size(), 0.0);
       for (std::uint32_t e = wall.first_element; e < wall.first_element + wall.element_count; ++e)
-        model.shell_pressure[e] += p;
+        shell_elements(model).pressure[e] += p;
       continue;
     }
     const Vec3 point = t.vector("point");
@@ -225,7 +225,8 @@ bool wants_triangles(const TableReader& t, bool rigid) {
 void add_quad_wall(const ShellMesh& mesh, double thickness, std::uint16_t material, Model& model, WallSource& wall) {
   wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
   wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
-  wall.first_element = static_cast<std::uint32_t>(model.shells.size());
+  wall.element_kind = kind_index<ShellKind>;
+  wall.first_element = static_cast<std::uint32_t>(shell_elements(model).size());
   wall.first_facet = static_cast<std::uint32_t>(model.facets.size());
   for (const Vec3& x : mesh.points) model.nodes.add(x, 0.0, 0.0);
   const Material& m = model.materials[material];
@@ -234,7 +235,7 @@ void add_quad_wall(const ShellMesh& mesh, double thickness, std::uint16_t materi
                                                wall.first_node + q[3]};
     model.facets.add(corners, 0.5 * thickness, material);
     if (!wall.rigid) {
-      model.shells.add(corners, thickness, material);
+      shell_elements(model).add(corners, thickness, material);
       continue;
     }
     // A rigid wall keeps the mass its plate would have, for the energies'
@@ -246,7 +247,7 @@ void add_quad_wall(const ShellMesh& mesh, double thickness, std::uint16_t materi
   if (wall.rigid)
     for (std::uint32_t v = wall.first_node; v < wall.first_node + wall.node_count; ++v)
       model.nodes.fixed[v] = kAllDofsFixed;
-  wall.element_count = static_cast<std::uint32_t>(model.shells.size()) - wall.first_element;
+  wall.element_count = static_cast<std::uint32_t>(shell_elements(model).size()) - wall.first_element;
   wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
 }
 
@@ -305,7 +306,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
 }
 
 void finish_shell_loads(Model& model) {
-  if (!model.shell_pressure.empty()) model.shell_pressure.resize(model.shells.size(), 0.0);
+  if (!shell_elements(model).pressure.empty()) shell_elements(model).pressure.resize(shell_elements(model).size(), 0.0);
 }
 
 void read_regions(const toml::table& root, const std::string& file, Scenario& out) {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "solver/elements/shell_quad.hpp"
 
 namespace gfem {
 
@@ -36,21 +35,11 @@ Census take_census(const CensusPlan& plan, const Model& model, const std::vector
   return c;
 }
 
-LargestShellStress largest_shell_stress(const Model& model) {
-  LargestShellStress largest;
-  for (std::uint32_t e = 0; e < model.shells.size(); ++e) {
-    const ShellStress s = shell_stress(model.shells, e, model.materials);
-    for (int k = 0; k < 3; ++k)
-      if (s.von_mises[k] > largest.von_mises) {
-        largest.von_mises = s.von_mises[k];
-        largest.element = e;
-        largest.surface = k;
-      }
-  }
-  if (model.shells.size() > 0) {
-    largest.centroid = Vec3::Zero();
-    for (const std::uint32_t v : model.shells.nodes[largest.element]) largest.centroid += 0.25 * model.nodes.position[v];
-  }
+std::array<LargestStress, kElementKindCount> largest_element_stress(const Model& model) {
+  std::array<LargestStress, kElementKindCount> largest{};
+  for_each_element_kind([&]<class Kind>() {
+    largest[kind_index<Kind>] = Kind::largest_stress(model.elements.of<Kind>(), model.materials, model.nodes);
+  });
   return largest;
 }
 

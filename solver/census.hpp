@@ -1,8 +1,9 @@
 #pragma once
-// Where the spheres are and how hard the shells work: the per-row figures
+// Where the spheres are and how hard the elements work: the per-row figures
 // of a run's series.csv and of its final report (a hopper user asks how many
 // particles reached the bin, whether any got lost, and where the walls are
 // most stressed).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,14 +41,8 @@ struct Census {
 
 Census take_census(const CensusPlan& plan, const Model& model, const std::vector<Vec3>& position);
 
-struct LargestShellStress {
-  double von_mises = 0.0;          // Pa, the largest over elements and their three surfaces
-  std::uint32_t element = 0;
-  int surface = 0;                 // 0 bottom, 1 middle, 2 top
-  Vec3 centroid = Vec3::Zero();    // m, of that element
-};
-
-// Over every shell element, in element order; none when there are none.
-LargestShellStress largest_shell_stress(const Model& model);
+// Per element kind (kind_index), the largest von Mises stress over its
+// elements in element order; zero when it has none.
+std::array<LargestStress, kElementKindCount> largest_element_stress(const Model& model);
 
 }  // namespace gfem

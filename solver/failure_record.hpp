@@ -4,7 +4,8 @@
 // (the lowest `order`, their loop index) in their tally, so that the record a
 // step reports is the same on any thread count; the words are made only
 // once a step has failed (tasks/failure_report.hpp). Every element kind
-// reports through this record: a new kind adds its FailureKind values.
+// reports through this record, its elements' failures as element_* with the
+// kind's index (the step graph sets it) and the kind's FailureWords.
 #include <cstdint>
 #include <limits>
 
@@ -19,9 +20,9 @@ enum class FailureKind : std::uint8_t {
   plane_overlap,        // index: sphere, other: plane; value: overlap, limit: half the radius
   facet_overlap,        // index: sphere, other: facet; value: depth into the wall's face, limit: half the radius
   facet_centre_on_wall, // index: sphere, other: facet; the centre on the mid-surface (no contact normal)
-  shell_inverted,       // index: element, other: its corner with the smallest Jacobian;
-                        // value: area, limit: that corner's Jacobian (both m2)
-  shell_non_finite,     // index: element; its internal forces came out NaN or infinite
+  element_inverted,     // index: element, other: its corner with the smallest measure;
+                        // value: its size, limit: that corner's measure (Kind::failure_words)
+  element_non_finite,   // index: element; its internal forces came out NaN or infinite
 };
 
 inline constexpr std::uint32_t kNoFailureIndex = std::numeric_limits<std::uint32_t>::max();
@@ -35,6 +36,7 @@ struct FailureRecord {
   Vec3 other_position = Vec3::Zero();       // m: the other sphere's centre, the closest point on a facet
   double value = 0.0;                       // the measure that broke its limit (see FailureKind)
   double limit = 0.0;
+  std::uint8_t element_kind = 0;            // element_*: its kind's index in ElementKinds
 
   bool found() const { return kind != FailureKind::none; }
 };

@@ -1,6 +1,8 @@
 #pragma once
 // Everything the step needs to know about the system: the node store, the
 // element arrays, rigid walls, materials and their contact laws.
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "solver/facets.hpp"
@@ -8,7 +10,7 @@
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
 #include "solver/plane.hpp"
-#include "solver/elements/shell_elements.hpp"
+#include "solver/elements/element_kinds.hpp"
 #include "solver/elements/sphere_elements.hpp"
 
 namespace gfem {
@@ -17,21 +19,19 @@ struct Model {
   NodeStore nodes;
   SphereElements spheres;
   std::vector<Plane> planes;
-  ShellElements shells;
+  ElementArrays elements;  // every finite-element kind's arrays, by kind (solver/elements/element_kinds.hpp)
   Facets facets;  // wall surfaces spheres touch
   std::vector<Material> materials;
   InteractionTable interactions;
   Vec3 gravity = Vec3::Zero();  // m/s2
   // Constant external loads: point forces (N) and moments (N m) on nodes,
-  // sorted by node, one entry per node; and a follower pressure (Pa, along
-  // each element's +e3 normal) per shell element (empty: none).
+  // sorted by node, one entry per node (pressures belong to their elements).
   struct PointLoad {
     std::uint32_t node = 0;
     Vec3 force = Vec3::Zero();
     Vec3 moment = Vec3::Zero();
   };
   std::vector<PointLoad> point_loads;
-  std::vector<double> shell_pressure;
   double mass_damping = 0.0;    // alpha of C = alpha M, 1/s
 
   // Adds a sphere element with its own node; returns the sphere id.
@@ -44,5 +44,23 @@ struct Model {
     return spheres.size() - 1;
   }
 };
+
+// How many elements of each kind (kind_index) the model has.
+using ElementCounts = std::array<std::size_t, kElementKindCount>;
+inline ElementCounts element_counts(const Model& model) {
+  ElementCounts counts{};
+  for_each_element_kind([&]<class Kind>() { counts[kind_index<Kind>] = model.elements.of<Kind>().size(); });
+  return counts;
+}
+
+// Every kind's per-element state (what a checkpoint or a kept state holds of
+// the elements), copied out of and back into a model.
+using ElementStates = PerElementKind<StatesOf>;
+inline void copy_element_states(const Model& model, ElementStates& into) {
+  for_each_element_kind([&]<class Kind>() { into.of<Kind>() = model.elements.of<Kind>().state; });
+}
+inline void put_element_states(Model& model, const ElementStates& from) {
+  for_each_element_kind([&]<class Kind>() { model.elements.of<Kind>().state = from.of<Kind>(); });
+}
 
 }  // namespace gfem

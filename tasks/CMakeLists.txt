@@ -13,7 +13,7 @@ add_library(gfem_tasks
   run_profile.cpp
   row_file.cpp
   run_output.cpp
-  shell_output.cpp
+  element_output.cpp
   simulation.cpp
   step_graph.cpp
 )

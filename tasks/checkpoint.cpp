@@ -154,6 +154,36 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
   return list;
 }
 
+// Per element kind, in list order: the count, then each element's state as
+// its bytes (doubles only: ElementKind requires it, so no padding is written).
+void put_element_states(Writer& w, const Model& model) {
+  for_each_element_kind([&]<class Kind>() {
+    const auto& states = model.elements.of<Kind>().state;
+    w.put(static_cast<std::uint64_t>(states.size()));
+    for (const typename Kind::State& s : states) w.put(s);
+  });
+}
+
+void get_element_states(Reader& r, const Model& model, ElementStates& states, const std::string& file) {
+  for_each_element_kind([&]<class Kind>() {
+    const std::uint64_t n = r.count(sizeof(typename Kind::State));
+    const std::size_t expected = model.elements.of<Kind>().size();
+    if (n != expected)
+      throw CheckpointError(fmt::format("{}: {} {} in the checkpoint, {} in the scenario", file, n, Kind::plural, expected));
+    auto& into = states.of<Kind>();
+    into.resize(n);
+    for (typename Kind::State& s : into) s = r.get<typename Kind::State>();
+  });
+}
+
+double element_state_bytes(const Model& model) {
+  double bytes = 0.0;
+  for_each_element_kind([&]<class Kind>() {
+    bytes += 8.0 + static_cast<double>(sizeof(typename Kind::State)) * static_cast<double>(model.elements.of<Kind>().size());
+  });
+  return bytes;
+}
+
 constexpr std::size_t kInputFileBytes = 4 + 8;  // at least: an empty name and its CRC
 
 void put_input_files(Writer& w, const std::vector<InputFileCrc>& files) {
@@ -231,7 +261,7 @@ std::uint64_t checkpoint_size_limit(const Model& model) {
                        8.0 + static_cast<double>(kPairBytes) * sphere_pairs +
                        8.0 + static_cast<double>(kPairBytes) * spheres * static_cast<double>(model.planes.size()) +
                        8.0 + static_cast<double>(kFacetContactBytes) * spheres * static_cast<double>(model.facets.size()) +
-                       8.0 + 8.0 * static_cast<double>(kShellResultantCount) * static_cast<double>(model.shells.size());
+                       element_state_bytes(model);
   return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
 }
 
@@ -257,9 +287,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   put_pairs(payload, sim.contacts().sphere_pairs);
   put_pairs(payload, sim.contacts().plane_pairs);
   put_facet_contacts(payload, sim.contacts().facet_contacts);
-  payload.put(static_cast<std::uint64_t>(sim.model().shells.size()));
-  for (const ShellState& s : sim.model().shells.state)
-    for (const double value : s.resultant) payload.put(value);
+  put_element_states(payload, sim.model());
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -318,13 +346,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   c.sphere_pairs = get_pairs(r, model.spheres.size(), model.spheres.size(), file);
   c.plane_pairs = get_pairs(r, model.spheres.size(), model.planes.size(), file);
   c.facet_contacts = get_facet_contacts(r, model, file);
-  const std::uint64_t shells = r.count(kShellResultantCount * sizeof(double));
-  if (shells != model.shells.size())
-    throw CheckpointError(fmt::format("{}: {} shell elements in the checkpoint, {} in the scenario", file, shells,
-                                      model.shells.size()));
-  c.shell_state.resize(shells);
-  for (ShellState& s : c.shell_state)
-    for (double& value : s.resultant) value = r.get<double>();
+  get_element_states(r, model, c.element_states, file);
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }
@@ -332,7 +354,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
 void restore(Simulation& sim, const Checkpoint& c) {
   sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs,
                     c.facet_contacts);
-  sim.model().shells.state = c.shell_state;
+  put_element_states(sim.model(), c.element_states);
 }
 
 }  // namespace gfem

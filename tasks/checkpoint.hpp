@@ -11,7 +11,9 @@
 //            file at the checkpoint, the sphere and plane pair lists (key,
 //            ids, tangential history) and the touching sphere-facet
 //            contacts (the same, with the feature and point they lie on),
-//            and the resultants of every shell element.
+//            and per element kind, in the order of ElementKinds
+//            (solver/elements/element_kinds.hpp), the element count and each
+//            element's state (for shells, the 14 resultants).
 // The Verlet lists themselves are not needed: the list is rebuilt on the
 // first step after a restart and the history is carried by pair key, which
 // gives the same forces (only touching pairs add, in key order).
@@ -58,7 +60,7 @@ struct Checkpoint {
   std::vector<std::uint64_t> output_bytes;  // series.csv, then each probe file
   PairList sphere_pairs, plane_pairs;       // keys, ids and history only
   FacetContactList facet_contacts;          // keys, ids, history, feature and point
-  std::vector<ShellState> shell_state;      // resultants of every shell element
+  ElementStates element_states;             // every element's state, per kind (shell resultants)
 };
 
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,

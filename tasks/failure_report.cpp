@@ -11,19 +11,32 @@ namespace {
 
 std::string at(const Vec3& x) { return fmt::format("({:.6g}, {:.6g}, {:.6g}) m", x.x(), x.y(), x.z()); }
 
-std::string corners_of(const std::array<std::uint32_t, 4>& nodes) {
-  std::string text = fmt::format("{}, {}, {}", nodes[0], nodes[1], nodes[2]);
-  if (nodes[3] != kNoNode) text += fmt::format(", {}", nodes[3]);
+// A facet's corners (a triangle's fourth is kNoNode), or an element's.
+template <std::size_t Corners>
+std::string corners_of(const std::array<std::uint32_t, Corners>& nodes) {
+  std::string text;
+  for (std::size_t k = 0; k < Corners && nodes[k] != kNoNode; ++k) text += fmt::format("{}{}", k ? ", " : "", nodes[k]);
   return text;
 }
 
-std::string shell_line(const Model& model, const FailureRecord& f) {
-  const auto& nodes = model.shells.nodes[f.index];
-  const std::string element = fmt::format("shell element {} (nodes {}) centred at {}", f.index, corners_of(nodes), at(f.position));
-  if (f.kind == FailureKind::shell_non_finite) return element + ": its internal forces came out not finite";
-  return fmt::format("{} is inverted or degenerate: area {:.3g} m2, corner {} (node {}) has a Jacobian of {:.3g} m2 "
-                     "(twice its corner triangle's area; it must be positive)",
-                     element, f.value, f.other, nodes[f.other], f.limit);
+template <class Kind>
+std::string element_line(const Model& model, const FailureRecord& f) {
+  const auto& nodes = model.elements.of<Kind>().nodes[f.index];
+  const std::string element =
+      fmt::format("{} {} (nodes {}) centred at {}", Kind::name, f.index, corners_of(nodes), at(f.position));
+  if (f.kind == FailureKind::element_non_finite) return element + ": its internal forces came out not finite";
+  const FailureWords& w = Kind::failure_words;
+  return fmt::format("{} is inverted or degenerate: {} {:.3g} {}, corner {} (node {}) has a {} of {:.3g} {} {}",
+                     element, w.size_name, f.value, w.size_unit, f.other, nodes[f.other], w.corner_measure, f.limit,
+                     w.size_unit, w.corner_note);
+}
+
+std::string element_line(const Model& model, const FailureRecord& f) {
+  std::string line = "an element of an unknown kind failed";
+  for_each_element_kind([&]<class Kind>() {
+    if (f.element_kind == kind_index<Kind>) line = element_line<Kind>(model, f);
+  });
+  return line;
 }
 
 std::string facet_line(const Model& model, const FailureRecord& f) {
@@ -54,8 +67,8 @@ std::string describe_failure_record(const Model& model, const FailureRecord& f) 
                          f.index, f.other, f.value, f.limit, at(f.position), at(f.other_position));
     case FailureKind::facet_overlap:
     case FailureKind::facet_centre_on_wall: return facet_line(model, f);
-    case FailureKind::shell_inverted:
-    case FailureKind::shell_non_finite: return shell_line(model, f);
+    case FailureKind::element_inverted:
+    case FailureKind::element_non_finite: return element_line(model, f);
     case FailureKind::none: break;
   }
   return "no failure recorded";
@@ -67,13 +80,17 @@ std::string describe_non_finite_node(const Model& model, std::size_t node) {
   const auto& sphere_nodes = model.spheres.node;
   const auto sphere = std::find(sphere_nodes.begin(), sphere_nodes.end(), node);
   if (sphere != sphere_nodes.end()) owner = fmt::format("sphere {}", sphere - sphere_nodes.begin());
-  for (std::size_t e = 0; e < model.shells.size() && sphere == sphere_nodes.end(); ++e) {
-    const auto& c = model.shells.nodes[e];
-    const auto k = std::find(c.begin(), c.end(), node);
-    if (k == c.end()) continue;
-    owner = fmt::format("corner {} of shell element {}", k - c.begin(), e);
-    break;
-  }
+  bool found = sphere != sphere_nodes.end();
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model.elements.of<Kind>();
+    for (std::size_t e = 0; e < arrays.size() && !found; ++e) {
+      const auto& c = arrays.nodes[e];
+      const auto k = std::find(c.begin(), c.end(), node);
+      if (k == c.end()) continue;
+      owner = fmt::format("corner {} of {} {}", k - c.begin(), Kind::name, e);
+      found = true;
+    }
+  });
   auto vector = [](const Vec3& v) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x(), v.y(), v.z()); };
   std::string why;
   if (!n.force[node].allFinite()) why = fmt::format("its force {} N is not finite", vector(n.force[node]));
@@ -91,13 +108,16 @@ std::vector<std::string> failure_lines(const Model& model, const StepReport& rep
     if (!report.stage_errors[k].empty())
       lines.push_back(fmt::format("stage '{}' failed: {}", stage_name(static_cast<Stage>(k)), report.stage_errors[k]));
   if (!lines.empty()) return lines;
-  auto add = [&](const FailureRecord& first, std::uint32_t count, const char* what) {
+  auto add = [&](const FailureRecord& first, std::uint32_t count, const std::string& what) {
     if (!first.found()) return;
     std::string line = describe_failure_record(model, first);
     if (count > 1) line += fmt::format(" (the lowest of {} {} this step)", count, what);
     lines.push_back(std::move(line));
   };
-  add(report.shells.first_failure, report.shells.inverted + report.shells.non_finite, "shell elements that failed");
+  for_each_element_kind([&]<class Kind>() {
+    const ElementTally& t = report.elements[kind_index<Kind>];
+    add(t.first_failure, t.failed(), fmt::format("{} that failed", Kind::plural));
+  });
   add(report.facet_contacts.first_failure, report.facet_contacts.excessive_overlaps, "spheres too deep in a wall");
   add(report.sphere_contacts.first_failure, report.sphere_contacts.excessive_overlaps, "sphere pairs too deep");
   add(report.plane_contacts.first_failure, report.plane_contacts.excessive_overlaps, "spheres too deep in a plane");

@@ -20,7 +20,7 @@ void LastGoodState::keep(const Simulation& sim, const std::vector<std::uint64_t>
   plane_incidence_ = c.plane_incidence;
   facet_contacts_ = c.facet_contacts;
   facet_incidence_ = c.facet_incidence;
-  shell_state_ = sim.model_.shells.state;
+  copy_element_states(sim.model_, element_states_);
 }
 
 void LastGoodState::restore_into(Simulation& sim) const {
@@ -42,7 +42,7 @@ void LastGoodState::restore_into(Simulation& sim) const {
   // The lists no longer match the grid of the failed step: a further step
   // would rebuild them first.
   c.rebuild_due = true;
-  sim.model_.shells.state = shell_state_;
+  put_element_states(sim.model_, element_states_);
 }
 
 }  // namespace gfem

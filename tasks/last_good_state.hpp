@@ -4,7 +4,7 @@
 // checkpoint to resume from and the particle table of a good state
 // (tasks/run_driver.hpp). A copy of what those two read: the nodes' state
 // and loads, the pair lists with their records and gather maps, and the
-// shell elements' resultants. Copies reuse their memory from row to row.
+// elements' state (shell resultants). Copies reuse their memory from row to row.
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +33,7 @@ class LastGoodState {
   NodeIncidence sphere_incidence_, plane_incidence_;
   FacetContactList facet_contacts_;
   FacetIncidence facet_incidence_;
-  std::vector<ShellState> shell_state_;
+  ElementStates element_states_;
 };
 
 }  // namespace gfem

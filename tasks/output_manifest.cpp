@@ -8,6 +8,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "solver/elements/element_kinds.hpp"
 #include "tasks/atomic_file.hpp"
 
 namespace gfem {
@@ -66,9 +67,25 @@ void write_output_manifest(const fs::path& dir, const OutputManifest& m) {
   });
 }
 
+namespace {
+// Every element kind's end-of-run table ("shells\.csv|"), as regex text.
+std::string element_table_names() {
+  std::string names;
+  for_each_element_kind([&]<class Kind>() {
+    for (const char c : Kind::csv_file) {
+      if (c == '.') names += '\\';
+      names += c;
+    }
+    names += '|';
+  });
+  return names;
+}
+}  // namespace
+
 bool is_gfem_output_name(std::string_view relative) {
   static const std::regex pattern(
-      R"((series\.csv|particles\.csv|shells\.csv|probe_[0-9]+\.csv|(particles|walls|contacts)\.pvd|)"
+      "(series\\.csv|particles\\.csv|" + element_table_names() +
+      R"(probe_[0-9]+\.csv|(particles|walls|contacts)\.pvd|)"
       R"(frames/frame_[0-9]{5,}\.png|vtk/(particles|contacts)_[0-9]{5,}\.vtp|vtk/walls_[0-9]{5,}\.vtu)(\.tmp)?)");
   return std::regex_match(relative.begin(), relative.end(), pattern);
 }

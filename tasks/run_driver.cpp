@@ -29,7 +29,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   const std::uint64_t rows_every = every(plan.probe_every);
   const std::uint64_t checkpoint_every = plan.checkpoint_every > 0.0 ? every(plan.checkpoint_every) : 0;
   std::unique_ptr<RunOutput> output;
-  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, sim.model().shells.size() > 0,
+  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, element_counts(sim.model()),
                                          plan.resume_output_bytes);
 
   // What a failed step falls back to: the state at each output row and each
@@ -123,7 +123,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   summary.state_hash = state_hash(sim.model().nodes);
   summary.rebuilds = sim.contacts().rebuild_count;
   summary.census = take_census(plan.census, sim.model(), sim.model().nodes.position);
-  summary.shell_stress = largest_shell_stress(sim.model());
+  summary.element_stress = largest_element_stress(sim.model());
   return summary;
 }
 

@@ -65,7 +65,7 @@ struct RunSummary {
   bool interrupted = false;  // stopped on request, after writing a checkpoint
   std::uint64_t checkpoints = 0;
   Census census;                  // of the final state
-  LargestShellStress shell_stress;  // of the final state
+  std::array<LargestStress, kElementKindCount> element_stress{};  // per element kind, of the final state
 };
 
 // Steps of dt that reach end_time (the last step may overshoot by < dt).

@@ -2,10 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
 
 #include "tasks/particle_output.hpp"
-#include "tasks/shell_output.hpp"
+#include "tasks/element_output.hpp"
 
 namespace gfem {
 
@@ -15,19 +16,22 @@ std::vector<std::string> RunOutput::row_file_names(const std::vector<std::uint32
   return names;
 }
 
-std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>& probed_spheres, bool has_shells) {
+std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>& probed_spheres,
+                                               const ElementCounts& elements) {
   std::vector<std::string> names = row_file_names(probed_spheres);
   names.push_back("particles.csv");
-  if (has_shells) names.push_back("shells.csv");
+  for_each_element_kind([&]<class Kind>() {
+    if (elements[kind_index<Kind>] > 0) names.emplace_back(Kind::csv_file);
+  });
   return names;
 }
 
 RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
-                     bool has_shells, const std::vector<std::uint64_t>& resume_bytes)
+                     const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes)
     : probed_(std::move(probed_spheres)),
       census_(std::move(census)),
       census_columns_(!census_.regions.empty() || census_.has_domain),
-      shell_columns_(has_shells),
+      elements_(elements),
       dir_(dir) {
   std::filesystem::create_directories(dir);
   const bool resuming = resume_bytes.size() == probed_.size() + 1;
@@ -40,7 +44,9 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
     for (const Region& r : census_.regions) header += ",in_" + r.name;
     header += ",elsewhere,lost";
   }
-  if (shell_columns_) header += ",max_von_mises_pa,max_von_mises_element";
+  for_each_element_kind([&]<class Kind>() {
+    if (elements_[kind_index<Kind>] > 0) (header += ',') += Kind::series_columns;
+  });
   header += "\n";
   series_ = open(0, header);
   for (std::size_t k = 0; k < probed_.size(); ++k) probes_.push_back(open(k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
@@ -60,10 +66,11 @@ void RunOutput::write_rows(const Simulation& sim) {
     for (const std::uint32_t count : c.in_region) fmt::format_to(std::back_inserter(row), ",{}", count);
     fmt::format_to(std::back_inserter(row), ",{},{}", c.elsewhere, c.lost);
   }
-  if (shell_columns_) {
-    // Resultants of step n, on the geometry of step n: the same instant.
-    const LargestShellStress s = largest_shell_stress(sim.model());
-    fmt::format_to(std::back_inserter(row), ",{},{}", s.von_mises, s.element);
+  if (std::any_of(elements_.begin(), elements_.end(), [](std::size_t n) { return n > 0; })) {
+    // The elements' stress of step n, on the geometry of step n: the same instant.
+    const auto largest = largest_element_stress(sim.model());
+    for (std::size_t k = 0; k < kElementKindCount; ++k)
+      if (elements_[k] > 0) fmt::format_to(std::back_inserter(row), ",{},{}", largest[k].von_mises, largest[k].element);
   }
   row += '\n';
   series_->end_row();
@@ -88,7 +95,7 @@ void RunOutput::flush() {
 void RunOutput::write_particles(const Simulation& sim) {
   sim.synchronised(state_);
   write_particles_csv(dir_, sim, state_);
-  write_shells_csv(dir_, sim);
+  write_element_tables(dir_, sim);
 }
 
 std::vector<std::uint64_t> RunOutput::bytes_written() const {

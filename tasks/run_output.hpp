@@ -23,10 +23,10 @@ class RunOutput {
   // are cut back to them and appended to; others start afresh.
   // series.csv has, after the energies and contacts, a column per census
   // region, then elsewhere and lost (when the census has regions or a
-  // domain), then the largest shell von Mises stress and its element (when
-  // the model has shells).
+  // domain), then per element kind that the model has (element_counts) the
+  // largest von Mises stress and its element (Kind::series_columns).
   RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
-            bool has_shells, const std::vector<std::uint64_t>& resume_bytes = {});
+            const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -34,7 +34,8 @@ class RunOutput {
   // The files it writes, relative to dir: the row files (series.csv, then the
   // probes, in the order of bytes_written), then the tables of the end.
   static std::vector<std::string> row_file_names(const std::vector<std::uint32_t>& probed_spheres);
-  static std::vector<std::string> file_names(const std::vector<std::uint32_t>& probed_spheres, bool has_shells);
+  static std::vector<std::string> file_names(const std::vector<std::uint32_t>& probed_spheres,
+                                             const ElementCounts& elements);
 
   // Appends the rows for the step just taken.
   void write_rows(const Simulation& sim);
@@ -42,8 +43,8 @@ class RunOutput {
   // Bytes in each file (series.csv, then the probes) up to its last whole
   // row, written or still buffered (tasks/row_file.hpp).
   std::vector<std::uint64_t> bytes_written() const;
-  // Writes particles.csv (tasks/particle_output.hpp) and, with shells,
-  // shells.csv (tasks/shell_output.hpp) for the step just taken.
+  // Writes particles.csv (tasks/particle_output.hpp) and each element kind's
+  // table (tasks/element_output.hpp) for the step just taken.
   void write_particles(const Simulation& sim);
 
  private:
@@ -52,7 +53,7 @@ class RunOutput {
   std::vector<std::unique_ptr<RowFile>> probes_;
   CensusPlan census_;
   bool census_columns_ = false;
-  bool shell_columns_ = false;
+  ElementCounts elements_{};  // per kind: columns in series.csv where not 0
   SynchronisedState state_;  // reused between rows
   std::filesystem::path dir_;
 };

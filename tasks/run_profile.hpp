@@ -16,14 +16,14 @@ struct RunProfile {
   double wall_s = 0.0;    // the whole run loop (RunSummary::wall_s)
   std::uint64_t steps = 0;
   std::size_t particles = 0;
-  std::size_t elements = 0;  // shell elements: with any, element forces overlap the contact branch
+  std::size_t elements = 0;  // finite elements of every kind: with any, element forces overlap the contact branch
 };
 
 // A table, one row per stage, then output, other and total: wall seconds,
 // percent of the total, and ns per particle-step ("-" without particles).
 // "other" is what no timer covers (the graph's own scheduling, progress
 // reports, the loop); element forces run beside bin/detect/contact, so with
-// shells the stages overlap and "other" can be negative (the table says so).
+// elements the stages overlap and "other" can be negative (the table says so).
 std::string format_profile(const RunProfile& p);
 
 }  // namespace gfem

@@ -70,8 +70,11 @@ StepGraph::StepGraph(Model& model, ContactState& contacts, const UpdateParameter
                      GrainSizes grains)
     : model_(model), contacts_(contacts), update_(update), grains_(grains),
       graph_(std::make_unique<Graph>(*this)) {
-  shell_loads_.resize(model_.shells.size());
-  build_corner_incidence(shell_incidence_, model_.shells.nodes, model_.nodes.size());
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model_.elements.of<Kind>();
+    corner_loads_.of<Kind>().resize(arrays.size(), Kind::rotational);
+    build_corner_incidence(corner_incidence_[kind_index<Kind>], arrays.nodes, model_.nodes.size());
+  });
 }
 
 StepGraph::~StepGraph() = default;
@@ -227,16 +230,17 @@ void StepGraph::compute_element_forces() {
   // Runs alongside detection and contact forces: it reads x and v, which
   // only the update stage writes, and writes the element state and records.
   timed(Stage::element_forces, [&] {
-    report_.shells = reduce_over(
-        model_.shells.size(), grains_.elements, ShellTally{},
-        [&](std::size_t b, std::size_t e) {
-          const ShellTally tally =
-              shell_internal_forces(model_.shells, model_.materials, model_.nodes, update_.dt, b, e, shell_loads_);
-          if (!model_.shell_pressure.empty())
-            add_shell_pressure_loads(model_.shells, model_.nodes, model_.shell_pressure, b, e, shell_loads_);
-          return tally;
-        },
-        [](ShellTally a, const ShellTally& b) { return a += b; });
+    for_each_element_kind([&]<class Kind>() {
+      auto& arrays = model_.elements.of<Kind>();
+      auto& loads = corner_loads_.of<Kind>();
+      report_.elements[kind_index<Kind>] = reduce_over(
+          arrays.size(), grains_.elements, ElementTally{},
+          [&](std::size_t b, std::size_t e) {
+            return Kind::internal_forces(arrays, model_.materials, model_.nodes, update_.dt, b, e, loads);
+          },
+          [](ElementTally a, const ElementTally& b) { return a += b; });
+      report_.elements[kind_index<Kind>].first_failure.element_kind = static_cast<std::uint8_t>(kind_index<Kind>);
+    });
   });
 }
 
@@ -246,7 +250,10 @@ void StepGraph::gather() {
       gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
                             contacts_.plane_incidence, contacts_.plane_pairs, contacts_.facet_incidence,
                             contacts_.facet_contacts, b, e);
-      if (!shell_loads_.force.empty()) add_corner_loads(model_.nodes, shell_incidence_, shell_loads_, b, e);
+      for_each_element_kind([&]<class Kind>() {
+        const auto& loads = corner_loads_.of<Kind>();
+        if (!loads.force.empty()) add_corner_loads(model_.nodes, corner_incidence_[kind_index<Kind>], loads, b, e);
+      });
       add_point_loads(model_.nodes, model_.point_loads, b, e);
     });
   });

@@ -23,7 +23,7 @@
 #include "solver/contact/contact_forces.hpp"
 #include "solver/contact/contact_state.hpp"
 #include "solver/gather/corner_incidence.hpp"
-#include "solver/elements/shell_quad.hpp"
+#include "solver/elements/element_kinds.hpp"
 #include "solver/model.hpp"
 #include "solver/detection/pair_detection.hpp"
 
@@ -47,7 +47,7 @@ struct StepReport {
   ContactTally sphere_contacts;         // touching sphere-sphere pairs
   ContactTally plane_contacts;          // touching sphere-plane pairs
   ContactTally facet_contacts;          // sphere-facet contacts (one per touched feature)
-  ShellTally shells;                    // shell elements that went wrong
+  std::array<ElementTally, kElementKindCount> elements;  // per element kind (kind_index): elements that went wrong
   bool finite = true;                   // every updated value finite
   std::size_t first_non_finite_node = kAllNodesFinite;  // else the lowest node that was not (it kept x(n))
   // Per stage: what an exception inside it said; empty when none was thrown.
@@ -64,7 +64,8 @@ struct StepReport {
 
   bool failed() const {
     return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
-           facet_contacts.excessive_overlaps > 0 || shells.inverted > 0 || shells.non_finite > 0 ||
+           facet_contacts.excessive_overlaps > 0 ||
+           std::any_of(elements.begin(), elements.end(), [](const ElementTally& t) { return t.failed() > 0; }) ||
            std::any_of(stage_errors.begin(), stage_errors.end(), [](const std::string& m) { return !m.empty(); });
   }
 };
@@ -103,9 +104,10 @@ class StepGraph {
   StepReport report_;
   std::array<double, kStageCount> stage_seconds_{};
   std::atomic<bool> aborted_{false};  // a stage threw: skip the rest, for good
-  // Shell corner loads of the step, and the map that gathers them (built once).
-  ShellCornerLoads shell_loads_;
-  CornerIncidence shell_incidence_;
+  // Per element kind: the corner loads of the step, and the map that
+  // gathers them (built once).
+  PerElementKind<CornerLoadsOf> corner_loads_;
+  std::array<CornerIncidence, kElementKindCount> corner_incidence_;
   std::unique_ptr<Graph> graph_;
 };
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "solver/elements/element_kinds.hpp"
 #include "solver/integration/central_difference.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
@@ -17,7 +18,7 @@ namespace gfem::test {
 
 struct ShellMesh {
   NodeStore nodes;
-  ShellElements shells;
+  ElementArrays elements;  // the shell quads: shell_elements(mesh)
   std::vector<Material> materials;
   std::size_t nx = 0, ny = 0;  // elements; node (i, j) is j (nx + 1) + i
   std::uint32_t node(std::size_t i, std::size_t j) const { return static_cast<std::uint32_t>(j * (nx + 1) + i); }
@@ -35,8 +36,8 @@ inline ShellMesh rectangular_plate(double lx, double ly, std::size_t nx, std::si
       m.nodes.add(Vec3(lx * double(i) / double(nx), ly * double(j) / double(ny), 0.0), 0.0, 0.0);
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i)
-      m.shells.add({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)}, thickness_m, 0);
-  add_shell_lumped_mass(m.shells, m.materials, m.nodes);
+      gfem::shell_elements(m).add({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)}, thickness_m, 0);
+  add_shell_lumped_mass(gfem::shell_elements(m), m.materials, m.nodes);
   return m;
 }
 
@@ -58,8 +59,8 @@ inline ShellMesh cylinder_quarter(double radius, double half_length, double half
   // Counter-clockwise seen from outside (+radial): edge 1-2 along the arc.
   for (std::size_t j = 0; j < n_axis; ++j)
     for (std::size_t i = 0; i < n_arc; ++i)
-      m.shells.add({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)}, thickness_m, 0);
-  add_shell_lumped_mass(m.shells, m.materials, m.nodes);
+      gfem::shell_elements(m).add({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)}, thickness_m, 0);
+  add_shell_lumped_mass(gfem::shell_elements(m), m.materials, m.nodes);
   return m;
 }
 
@@ -80,11 +81,11 @@ inline void gather(const ShellElements& shells, const ShellCornerLoads& loads, N
 // A load vector of 6 DOFs per node from a uniform pressure or area load.
 inline Eigen::VectorXd pressure_load_vector(const ShellMesh& m, double pressure_pa) {
   ShellCornerLoads loads;
-  loads.resize(m.shells.size());
-  shell_pressure_loads(m.shells, m.nodes, pressure_pa, 0, m.shells.size(), loads);
+  loads.resize(gfem::shell_elements(m).size());
+  shell_pressure_loads(gfem::shell_elements(m), m.nodes, pressure_pa, 0, gfem::shell_elements(m).size(), loads);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
-  for (std::size_t e = 0; e < m.shells.size(); ++e)
-    for (int i = 0; i < 4; ++i) f.segment<3>(6 * m.shells.nodes[e][i]) += loads.force[e][i];
+  for (std::size_t e = 0; e < gfem::shell_elements(m).size(); ++e)
+    for (int i = 0; i < 4; ++i) f.segment<3>(6 * gfem::shell_elements(m).nodes[e][i]) += loads.force[e][i];
   return f;
 }
 

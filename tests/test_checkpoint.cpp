@@ -258,7 +258,7 @@ TEST_CASE("a run with shell walls resumes from a checkpoint to the same bits on 
   CAPTURE(restart_step);
   const TempDir dir("restart_shells");
   const gfem::Scenario scenario = gfem::test::scenario_from(gfem::test::pile_in_shell_bin_toml());
-  REQUIRE(scenario.model.shells.size() > 0);
+  REQUIRE(gfem::shell_elements(scenario.model).size() > 0);
   std::uint64_t one_thread = 0;
   for (const int threads : {1, 2}) {
     CAPTURE(threads);
@@ -274,7 +274,7 @@ TEST_CASE("a run with shell walls resumes from a checkpoint to the same bits on 
       INFO("facet contacts carry history and the shells are stressed at the checkpoint");
       REQUIRE(with_history(first_part.contacts().facet_contacts.pairs) > 10);
       double stressed = 0.0;
-      for (const auto& s : first_part.model().shells.state) stressed = std::max(stressed, std::abs(s.resultant[0]));
+      for (const auto& s : gfem::shell_elements(first_part.model()).state) stressed = std::max(stressed, std::abs(s.resultant[0]));
       REQUIRE(stressed > 0.0);
     }
     const fs::path file = dir.path / "checkpoint.gfem";

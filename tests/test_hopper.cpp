@@ -33,7 +33,7 @@ TEST_CASE("the hopper scenario has the paper's 8768 spheres in 13 close-packed l
     CHECK(s.model.nodes.velocity[node].isZero());
   }
   // Stable: dt is below the shells' and the spheres' stable steps.
-  CHECK(s.run.dt < s.time_step.shell_step);
+  CHECK(s.run.dt < s.time_step.element_step[gfem::kind_index<gfem::ShellKind>]);
   CHECK(s.run.dt < s.time_step.rayleigh_step);
 }
 

@@ -315,7 +315,7 @@ TEST_CASE("an STL wall becomes fixed nodes carrying the facets' mass, and triang
   CHECK(w.node_count == 4);
   CHECK(w.element_count == 0);
   REQUIRE(w.facet_count == 2);
-  CHECK(s.model.shells.size() == 0);
+  CHECK(gfem::shell_elements(s.model).size() == 0);
   double mass = 0.0;
   for (std::uint32_t v = w.first_node; v < w.first_node + w.node_count; ++v) {
     CHECK(s.model.nodes.fixed[v] == gfem::kAllDofsFixed);

@@ -160,7 +160,7 @@ TEST_CASE("a shell failure names the lowest inverted element, its centre, area a
   INFO(failed->message);
   // The kernel's test, redone on the state the step started from: the
   // geometry at x(n) and at the mid-step x(n) - dt/2 v(n-1/2).
-  const auto& shells = sim.model().shells;
+  const auto& shells = gfem::shell_elements(sim.model());
   std::optional<std::size_t> first;
   gfem::ShellGeometry geometry;
   Vec3 centre = Vec3::Zero();

@@ -129,7 +129,7 @@ TEST_CASE("gfem's output names are recognised and nothing else is", "[reliabilit
       {"vtk/walls_00003.vtu", true}, {"vtk/contacts_00003.vtp", true}, {"series.csv.tmp", true},
       {"notes.txt", false},          {"vtk/mesh.vtu", false},         {"frames/frame_7.png", false},
       {"probe_.csv", false},         {"frames", false},               {"sub/series.csv", false},
-      {"checkpoint.gfem", false},
+      {"checkpoint.gfem", false},     {"shellsxcsv", false},  // the element tables' dots are literal
   }));
   CAPTURE(name);
   CHECK(gfem::is_gfem_output_name(name) == ours);

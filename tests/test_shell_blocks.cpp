@@ -96,8 +96,8 @@ TEST_CASE("shell kernel over blocks gives every element the loads and resultants
     const std::array<gfem::Vec3, 4> x = random_quad(random, 0.02);
     std::array<std::uint32_t, 4> corner;
     for (int i = 0; i < 4; ++i) corner[i] = static_cast<std::uint32_t>(m.nodes.add(x[i], 0.0, 0.0));
-    m.shells.add(corner, e % 2 == 0 ? 0.004 : 0.02, static_cast<std::uint16_t>(e % 3 == 0 ? 1 : 0));
-    for (double& r : m.shells.state.back().resultant) r = 1e3 * unit(random);
+    gfem::shell_elements(m).add(corner, e % 2 == 0 ? 0.004 : 0.02, static_cast<std::uint16_t>(e % 3 == 0 ? 1 : 0));
+    for (double& r : gfem::shell_elements(m).state.back().resultant) r = 1e3 * unit(random);
   }
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
     for (int d = 0; d < 3; ++d) m.nodes.velocity[n][d] = unit(random);
@@ -105,12 +105,12 @@ TEST_CASE("shell kernel over blocks gives every element the loads and resultants
   }
   const double dt = 1e-6;
 
-  gfem::ShellElements alone = m.shells;
+  gfem::ShellElements alone = gfem::shell_elements(m);
   gfem::ShellCornerLoads expected;
   expected.resize(count);
   for (std::size_t e = first; e < count; ++e) gfem::shell_internal_forces(alone, m.materials, m.nodes, dt, e, e + 1, expected);
 
-  gfem::ShellElements blocked = m.shells;
+  gfem::ShellElements blocked = gfem::shell_elements(m);
   gfem::ShellCornerLoads loads;
   loads.resize(count);
   const gfem::ShellTally tally = gfem::shell_internal_forces(blocked, m.materials, m.nodes, dt, first, count, loads);
@@ -124,7 +124,7 @@ TEST_CASE("shell kernel over blocks gives every element the loads and resultants
       CHECK(loads.force[e][i] == expected.force[e][i]);
       CHECK(loads.moment[e][i] == expected.moment[e][i]);
     }
-    if (e < first) CHECK(blocked.state[e].resultant == m.shells.state[e].resultant);  // outside the range: untouched
+    if (e < first) CHECK(blocked.state[e].resultant == gfem::shell_elements(m).state[e].resultant);  // outside the range: untouched
   }
 }
 
@@ -137,27 +137,27 @@ TEST_CASE("an inverted shell element in a block is skipped without disturbing it
     std::array<gfem::Vec3, 4> x = random_quad(random, 0.0);
     std::array<std::uint32_t, 4> corner;
     for (int i = 0; i < 4; ++i) corner[i] = static_cast<std::uint32_t>(m.nodes.add(x[i], 0.0, 0.0));
-    m.shells.add(corner, 0.01, 0);
-    for (double& r : m.shells.state.back().resultant) r = 1e3 * unit(random);
+    gfem::shell_elements(m).add(corner, 0.01, 0);
+    for (double& r : gfem::shell_elements(m).state.back().resultant) r = 1e3 * unit(random);
   }
   // Corner 1 of element 2 pushed through the diagonal 0-2: a re-entrant corner.
   {
-    const auto& c = m.shells.nodes[2];
+    const auto& c = gfem::shell_elements(m).nodes[2];
     const gfem::Vec3 centre = 0.5 * (m.nodes.position[c[0]] + m.nodes.position[c[2]]);
     m.nodes.position[c[1]] = centre + 0.1 * (centre - m.nodes.position[c[1]]);
   }
   for (std::size_t n = 0; n < m.nodes.size(); ++n)
     for (int d = 0; d < 2; ++d) m.nodes.velocity[n][d] = unit(random);
-  const gfem::ShellElements before = m.shells;
+  const gfem::ShellElements before = gfem::shell_elements(m);
   gfem::ShellCornerLoads loads;
   loads.resize(4);
-  const gfem::ShellTally tally = gfem::shell_internal_forces(m.shells, m.materials, m.nodes, 1e-6, 0, 4, loads);
+  const gfem::ShellTally tally = gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, 1e-6, 0, 4, loads);
   CHECK(tally.inverted == 1);
-  CHECK(m.shells.state[2].resultant == before.state[2].resultant);
+  CHECK(gfem::shell_elements(m).state[2].resultant == before.state[2].resultant);
   for (int i = 0; i < 4; ++i) CHECK(loads.force[2][i] == gfem::Vec3::Zero());
   for (int e : {0, 1, 3}) {
     CAPTURE(e);
-    CHECK(m.shells.state[e].resultant != before.state[e].resultant);
+    CHECK(gfem::shell_elements(m).state[e].resultant != before.state[e].resultant);
     double largest = 0.0;
     for (int i = 0; i < 4; ++i) largest = std::max(largest, loads.force[e][i].norm());
     CHECK(largest > 0.0);

@@ -63,7 +63,7 @@ TEST_CASE("a plate under pressure relaxes to Timoshenko's deflection in the runn
   // omega_11 = 2 pi^2 / a^2 sqrt(D / (rho t)) for the simply supported plate.
   const double omega = 2.0 * M_PI * M_PI / (a * a) * std::sqrt(D / (rho * t));
   gfem::Scenario s = gfem::test::scenario_from(loaded_plate(fix, q, 2.0 * omega));
-  REQUIRE(s.model.shells.size() == 256);
+  REQUIRE(gfem::shell_elements(s.model).size() == 256);
   std::uint32_t centre = 0;
   for (std::uint32_t v = 0; v < s.model.nodes.size(); ++v)
     if ((s.model.nodes.position[v] - gfem::Vec3(0.5, 0.5, 0.0)).norm() < 1e-9) centre = v;

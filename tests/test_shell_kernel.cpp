@@ -23,8 +23,8 @@ gfem::test::ShellMesh distorted_element(double thickness_m, double warp_m = 0.0)
   const gfem::Vec3 shift(0.4, -1.2, 2.0);
   const gfem::Vec3 flat[4] = {{0.0, 0.0, 0.0}, {1.1, 0.15, 0.0}, {1.25, 0.9, warp_m}, {-0.05, 1.0, 0.0}};
   for (const auto& p : flat) m.nodes.add(turn * p + shift, 0.0, 0.0);
-  m.shells.add({0, 1, 2, 3}, thickness_m, 0);
-  gfem::add_shell_lumped_mass(m.shells, m.materials, m.nodes);
+  gfem::shell_elements(m).add({0, 1, 2, 3}, thickness_m, 0);
+  gfem::add_shell_lumped_mass(gfem::shell_elements(m), m.materials, m.nodes);
   return m;
 }
 
@@ -49,11 +49,11 @@ TEST_CASE("shell kernel: one step from rest gives the internal force K u", "[she
   }
   gfem::ShellCornerLoads loads;
   loads.resize(1);
-  const gfem::ShellTally tally = gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
+  const gfem::ShellTally tally = gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, 1, loads);
   REQUIRE(tally.inverted == 0);
   REQUIRE(tally.non_finite == 0);
 
-  const Eigen::VectorXd ku = gfem::shell_stiffness(m.shells, m.materials, m.nodes, 0.0) * u;
+  const Eigen::VectorXd ku = gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes, 0.0) * u;
   Eigen::VectorXd internal(24);
   for (int i = 0; i < 4; ++i) {
     internal.segment<3>(6 * i) = -loads.force[0][i];
@@ -89,7 +89,7 @@ TEST_CASE("shell kernel: a large rigid rotation and translation make no stress",
       m.nodes.angular_velocity[i] = axis * (2.0 * std::tan(0.5 * total_angle / double(steps)) / dt);
       m.nodes.position[i] = x;
     }
-    const gfem::ShellTally tally = gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
+    const gfem::ShellTally tally = gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, 1, loads);
     REQUIRE(tally.inverted + tally.non_finite == 0);
     for (int i = 0; i < 4; ++i) {
       largest_force = std::max(largest_force, loads.force[0][i].norm());
@@ -101,7 +101,7 @@ TEST_CASE("shell kernel: a large rigid rotation and translation make no stress",
   INFO("largest corner force " << largest_force << " N, moment " << largest_moment << " N m");
   CHECK(largest_force < force_scale);
   CHECK(largest_moment < force_scale * 0.05);
-  for (double r : m.shells.state[0].resultant) CHECK(std::abs(r) < force_scale);
+  for (double r : gfem::shell_elements(m).state[0].resultant) CHECK(std::abs(r) < force_scale);
 }
 
 namespace {
@@ -109,7 +109,7 @@ namespace {
 // omega_max of lumped M and K on the DOFs for which keep(dof) is true (rad/s).
 template <class Keep>
 double highest_frequency(const gfem::test::ShellMesh& m, Keep keep) {
-  const Eigen::MatrixXd k = Eigen::MatrixXd(gfem::shell_stiffness(m.shells, m.materials, m.nodes, 0.0));
+  const Eigen::MatrixXd k = Eigen::MatrixXd(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes, 0.0));
   std::vector<int> dofs;
   for (int d = 0; d < int(k.rows()); ++d)
     if (keep(d)) dofs.push_back(d);
@@ -138,9 +138,9 @@ TEST_CASE("shell rotary inertia keeps the rotational modes inside the stable ste
       {{0, 0, 0}, {4, 0, 0}, {4, 1, 0}, {0, 1, 0}},
       {{0, 0, 0}, {1.1, 0.15, 0}, {1.25, 0.9, 0}, {-0.05, 1.0, 0}}};
   for (const auto& p : corners[shape]) m.nodes.add(p, 0.0, 0.0);
-  m.shells.add({0, 1, 2, 3}, thickness, 0);
-  gfem::add_shell_lumped_mass(m.shells, m.materials, m.nodes);
-  const double dt = gfem::shell_stable_time_step(m.shells, m.materials, m.nodes);
+  gfem::shell_elements(m).add({0, 1, 2, 3}, thickness, 0);
+  gfem::add_shell_lumped_mass(gfem::shell_elements(m), m.materials, m.nodes);
+  const double dt = gfem::shell_stable_time_step(gfem::shell_elements(m), m.materials, m.nodes);
   const double rotational = highest_frequency(m, [](int d) { return d % 6 >= 3; });
   const double all = highest_frequency(m, [](int) { return true; });
   INFO("rotational omega_max dt = " << rotational * dt << ", all DOFs " << all * dt);
@@ -155,7 +155,7 @@ TEST_CASE("shell stable step bounds the highest frequency of a free plate mesh",
   const std::size_t nx = GENERATE(4, 8);
   CAPTURE(thickness, nx);
   const gfem::test::ShellMesh m = gfem::test::rectangular_plate(1.0, 1.0, nx, nx, thickness, kSteel);
-  const double dt = gfem::shell_stable_time_step(m.shells, m.materials, m.nodes);
+  const double dt = gfem::shell_stable_time_step(gfem::shell_elements(m), m.materials, m.nodes);
   const double all = highest_frequency(m, [](int d) { return d % 6 != 5; });  // drilling: no stiffness
   // Measured at dt = L_s / c: omega_max dt = 2.014 (4 x 4) and 2.006 (8 x 8),
   // from the dilatation of the free corner elements; the safety factor 0.9
@@ -175,7 +175,7 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
   for (std::size_t j = 0; j <= 8; ++j)
     for (std::size_t i = 0; i <= 8; ++i)
       if (i == 0 || j == 0 || i == 8 || j == 8) m.nodes.fixed[m.node(i, j)] = 0x07;
-  const Eigen::SparseMatrix<double> k = gfem::shell_stiffness(m.shells, m.materials, m.nodes, 0.0);
+  const Eigen::SparseMatrix<double> k = gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes, 0.0);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   const std::size_t n = m.nodes.size();
@@ -184,7 +184,7 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
       if (!(m.nodes.fixed[v] & (1u << d))) m.nodes.velocity[v][d] = 1e-4 * uniform(random);  // m/s
       if (d < 2) m.nodes.angular_velocity[v][d] = 1e-3 * uniform(random);                  // rad/s
     }
-  const double dt = 0.9 * gfem::shell_stable_time_step(m.shells, m.materials, m.nodes);
+  const double dt = 0.9 * gfem::shell_stable_time_step(gfem::shell_elements(m), m.materials, m.nodes);
   // The rate form reads the stored velocities as v(-1/2): the unstrained
   // configuration is x(-1) = x(0) - dt v(-1/2), and u(0) = dt v(-1/2).
   std::vector<gfem::Vec3> reference(n);
@@ -195,7 +195,7 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
     u.segment<3>(6 * v + 3) = dt * m.nodes.angular_velocity[v];
   }
   gfem::ShellCornerLoads loads;
-  loads.resize(m.shells.size());
+  loads.resize(gfem::shell_elements(m).size());
   gfem::UpdateParameters p;
   p.dt = dt;
   auto kinetic = [&] {
@@ -208,8 +208,8 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
   double first = 0.0, lowest = INFINITY, highest = 0.0;
   const int steps = 20000;
   for (int s = 0; s < steps; ++s) {
-    gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, m.shells.size(), loads);
-    gfem::test::gather(m.shells, loads, m.nodes);
+    gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, gfem::shell_elements(m).size(), loads);
+    gfem::test::gather(gfem::shell_elements(m), loads, m.nodes);
     REQUIRE(gfem::update_nodes(m.nodes, p, 0, n));
     for (std::size_t v = 0; v < n; ++v) {
       u_next.segment<3>(6 * v) = m.nodes.position[v] - reference[v];
@@ -237,7 +237,7 @@ TEST_CASE("shell element has no zero-energy mode beyond rigid motion and drillin
   const double warp = GENERATE(0.0, 0.05);
   CAPTURE(drilling, thickness, warp);
   gfem::test::ShellMesh m = distorted_element(thickness, warp);
-  const Eigen::MatrixXd k = Eigen::MatrixXd(gfem::shell_stiffness(m.shells, m.materials, m.nodes, drilling));
+  const Eigen::MatrixXd k = Eigen::MatrixXd(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes, drilling));
   // Rotations scaled by a length so that all DOFs have comparable units.
   Eigen::VectorXd scale(24);
   for (int d = 0; d < 24; ++d) scale[d] = d % 6 < 3 ? 1.0 : 1.0 / thickness;
@@ -266,8 +266,8 @@ TEST_CASE("shell kernel: a stressed element turned rigidly keeps its resultants"
   }
   gfem::ShellCornerLoads loads;
   loads.resize(1);
-  gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
-  const auto initial = m.shells.state[0].resultant;
+  gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, 1, loads);
+  const auto initial = gfem::shell_elements(m).state[0].resultant;
   const auto initial_force = loads.force[0];
   const std::vector<gfem::Vec3> reference = m.nodes.position;
   const gfem::Vec3 centre = 0.25 * (reference[0] + reference[1] + reference[2] + reference[3]);
@@ -281,14 +281,14 @@ TEST_CASE("shell kernel: a stressed element turned rigidly keeps its resultants"
       m.nodes.angular_velocity[i] = axis * (2.0 * std::tan(0.5 * total_angle / steps) / dt);
       m.nodes.position[i] = x;
     }
-    gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, 1, loads);
+    gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, 1, loads);
   }
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(total_angle, axis).toRotationMatrix();
   double force_scale = 0.0;
   for (int i = 0; i < 4; ++i) force_scale = std::max(force_scale, initial_force[i].norm());
   for (std::size_t r = 0; r < gfem::kShellResultantCount; ++r) {
     CAPTURE(r);
-    CHECK(m.shells.state[0].resultant[r] == Approx(initial[r]).margin(1e-9 * std::abs(initial[r]) + 1e-12));
+    CHECK(gfem::shell_elements(m).state[0].resultant[r] == Approx(initial[r]).margin(1e-9 * std::abs(initial[r]) + 1e-12));
   }
   // Round-off of 1000 frame updates: about 2e-9 of the force.
   for (int i = 0; i < 4; ++i) CHECK((loads.force[0][i] - turn * initial_force[i]).norm() < 1e-8 * force_scale);

@@ -43,7 +43,7 @@ TEST_CASE("square plate under uniform pressure: centre deflection alpha q a^4 / 
   const double expected = alpha * q * std::pow(a, 4) / gfem::test::plate_rigidity(steel, t);
   const std::uint32_t centre = m.node(n, n);
 
-  const Eigen::VectorXd u = gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes,
+  const Eigen::VectorXd u = gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes,
                                                      gfem::test::pressure_load_vector(m, q));
   const double w_static = u[6 * centre + 2];
   INFO("static w " << w_static << " expected " << expected << " deviation " << (w_static / expected - 1.0) * 100
@@ -56,19 +56,19 @@ TEST_CASE("square plate under uniform pressure: centre deflection alpha q a^4 / 
       2.0 * std::numbers::pi * std::numbers::pi / (a * a) *
       std::sqrt(gfem::test::plate_rigidity(steel, t) / (steel.density * t));  // rad/s
   gfem::UpdateParameters p;
-  p.dt = 0.9 * gfem::shell_stable_time_step(m.shells, m.materials, m.nodes);
+  p.dt = 0.9 * gfem::shell_stable_time_step(gfem::shell_elements(m), m.materials, m.nodes);
   p.mass_damping = 2.0 * omega_1;
   const int steps = static_cast<int>(std::ceil(15.0 / (omega_1 * p.dt)));
   gfem::ShellCornerLoads internal, pressure;
-  internal.resize(m.shells.size());
-  pressure.resize(m.shells.size());
-  const std::size_t ne = m.shells.size();
+  internal.resize(gfem::shell_elements(m).size());
+  pressure.resize(gfem::shell_elements(m).size());
+  const std::size_t ne = gfem::shell_elements(m).size();
   for (int s = 0; s < steps; ++s) {
-    const gfem::ShellTally tally = gfem::shell_internal_forces(m.shells, m.materials, m.nodes, p.dt, 0, ne, internal);
+    const gfem::ShellTally tally = gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, p.dt, 0, ne, internal);
     REQUIRE(tally.inverted + tally.non_finite == 0);
-    gfem::shell_pressure_loads(m.shells, m.nodes, q, 0, ne, pressure);
-    gfem::test::gather(m.shells, internal, m.nodes);
-    gfem::test::gather(m.shells, pressure, m.nodes, true);
+    gfem::shell_pressure_loads(gfem::shell_elements(m), m.nodes, q, 0, ne, pressure);
+    gfem::test::gather(gfem::shell_elements(m), internal, m.nodes);
+    gfem::test::gather(gfem::shell_elements(m), pressure, m.nodes, true);
     p.half_kick = s == 0;
     REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
   }
@@ -91,7 +91,7 @@ TEST_CASE("MacNeal-Harder straight cantilever, 6 x 1 elements, unit tip loads", 
   f[6 * m.node(6, 0) + direction] = 0.5;
   f[6 * m.node(6, 1) + direction] = 0.5;
   const Eigen::VectorXd u =
-      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+      gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes, f);
   const double tip = 0.5 * (u[6 * m.node(6, 0) + direction] + u[6 * m.node(6, 1) + direction]);
   INFO("tip " << tip << " expected " << expected[direction] << " deviation "
               << (tip / expected[direction] - 1.0) * 100 << " %");
@@ -120,7 +120,7 @@ TEST_CASE("MacNeal-Harder cantilever on distorted meshes, out-of-plane tip load"
   f[6 * m.node(6, 0) + 2] = 0.5;
   f[6 * m.node(6, 1) + 2] = 0.5;
   const Eigen::VectorXd u =
-      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+      gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes, f);
   const double tip = 0.5 * (u[6 * m.node(6, 0) + 2] + u[6 * m.node(6, 1) + 2]);
   INFO("tip " << tip << " expected 0.4321, deviation " << (tip / 0.4321 - 1.0) * 100 << " %");
   CHECK(tip == Approx(0.4321).epsilon(0.05));
@@ -142,15 +142,15 @@ TEST_CASE("Scordelis-Lo roof: vertical midspan free-edge displacement", "[shell]
       if (i == 0) f |= bit(kUx) | bit(kRy) | bit(kRz);
     }
   Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.nodes.size());
-  for (std::size_t e = 0; e < m.shells.size(); ++e) {
-    const auto& c = m.shells.nodes[e];
+  for (std::size_t e = 0; e < gfem::shell_elements(m).size(); ++e) {
+    const auto& c = gfem::shell_elements(m).nodes[e];
     const double area = gfem::shell_geometry({m.nodes.position[c[0]], m.nodes.position[c[1]],
                                               m.nodes.position[c[2]], m.nodes.position[c[3]]})
                             .area;
     for (std::uint32_t v : c) f[6 * v + 2] -= 90.0 * area / 4.0;  // gravity, 90 per unit area
   }
   const Eigen::VectorXd u =
-      gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+      gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes, f);
   const double w = -u[6 * m.node(n, n) + 2];
   INFO("midspan free-edge w " << w << " expected 0.3024, deviation " << (w / 0.3024 - 1.0) * 100 << " %");
   CHECK(w == Approx(0.3024).epsilon(0.05));
@@ -175,16 +175,16 @@ TEST_CASE("MacNeal-Harder cantilever: stress resultants along the span", "[shell
   f[6 * m.node(6, 1) + direction] = 0.5;
   const double scale = 1e-8;  // keeps the kernel in its small-displacement range
   const Eigen::VectorXd u =
-      scale * gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f);
+      scale * gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes, f);
   const double dt = 1e-3;
   for (std::size_t v = 0; v < m.nodes.size(); ++v) {
     m.nodes.velocity[v] = u.segment<3>(6 * v) / dt;
     m.nodes.angular_velocity[v] = u.segment<3>(6 * v + 3) / dt;
   }
   gfem::ShellCornerLoads loads;
-  loads.resize(m.shells.size());
-  gfem::shell_internal_forces(m.shells, m.materials, m.nodes, dt, 0, m.shells.size(), loads);
-  const gfem::ShellStress s = gfem::shell_stress(m.shells, 2, m.materials);
+  loads.resize(gfem::shell_elements(m).size());
+  gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, gfem::shell_elements(m).size(), loads);
+  const gfem::ShellStress s = gfem::shell_stress(gfem::shell_elements(m), 2, m.materials);
   if (direction == 0) {
     const double n = 1.0 / b;  // N/m
     CHECK(s.membrane[0] / scale == Approx(n).epsilon(1e-3));
@@ -205,9 +205,9 @@ TEST_CASE("shell static solve reports a mechanism and a degenerate element", "[s
   const Eigen::VectorXd f = gfem::test::pressure_load_vector(m, 1.0);
   // Simply supported at one corner only: rigid motions remain.
   m.nodes.fixed[m.node(0, 0)] = 0x07;
-  CHECK_THROWS_WITH(gfem::shell_static_solve(gfem::shell_stiffness(m.shells, m.materials, m.nodes), m.nodes, f),
+  CHECK_THROWS_WITH(gfem::shell_static_solve(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), m.nodes, f),
                     Catch::Contains("mechanism"));
   // A corner pulled across the element: not convex.
   m.nodes.position[m.node(1, 1)] = gfem::Vec3(-0.2, -0.2, 0.0);
-  CHECK_THROWS_WITH(gfem::shell_stiffness(m.shells, m.materials, m.nodes), Catch::Contains("element 0"));
+  CHECK_THROWS_WITH(gfem::shell_stiffness(gfem::shell_elements(m), m.materials, m.nodes), Catch::Contains("element 0"));
 }

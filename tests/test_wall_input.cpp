@@ -63,7 +63,7 @@ TEST_CASE("a shell mesh becomes nodes, shell elements and facets, with its suppo
   CHECK(bin.facet_count == bin.element_count);
   CHECK(lid.element_count == 0);  // rigid: facets only
   CHECK(lid.facet_count == 4);
-  CHECK(s.model.shells.size() == bin.element_count);
+  CHECK(gfem::shell_elements(s.model).size() == bin.element_count);
   CHECK(s.model.facets.size() == bin.facet_count + lid.facet_count);
   // Clamped floor edges: the 16 nodes of the floor's perimeter, no others.
   int clamped = 0, free = 0;
@@ -85,7 +85,7 @@ TEST_CASE("a shell mesh becomes nodes, shell elements and facets, with its suppo
   for (std::uint32_t v = bin.first_node; v < bin.first_node + bin.node_count; ++v) mass += s.model.nodes.mass[v];
   const double area = 0.4 * 0.4 + 4 * 0.4 * 0.3;
   CHECK(mass == Approx(7860.0 * 0.005 * area).epsilon(1e-12));
-  CHECK(s.time_step.shell_step > 0.0);
+  CHECK(s.time_step.element_step[gfem::kind_index<gfem::ShellKind>] > 0.0);
   REQUIRE(s.census.regions.size() == 1);
   CHECK(s.census.regions[0].contains(gfem::Vec3(0.0, 0.0, 0.1)));
 }
@@ -128,8 +128,8 @@ TEST_CASE("a wall material without an interaction with the spheres is refused", 
 TEST_CASE("dt above the smallest shell element's stable step is refused", "[input][shell]") {
   // 0.1 m steel elements: L/c = 0.1 / 5400 m/s, about 1.9e-5 s.
   const gfem::Scenario ok = accepted(kWalls);
-  const double step = ok.time_step.shell_step;
-  CHECK(step == Approx(gfem::shell_stable_time_step(ok.model.shells, ok.model.materials, ok.model.nodes)));
+  const double step = ok.time_step.element_step[gfem::kind_index<gfem::ShellKind>];
+  CHECK(step == Approx(gfem::shell_stable_time_step(gfem::shell_elements(ok.model), ok.model.materials, ok.model.nodes)));
   const std::string toml = with(with(kWalls, "dt = 1e-6", fmt::format("dt = {}", 1.2 * step)), "end_time = 1e-4",
                                 "end_time = 1e-3\nallow_unstable_dt = false");
   // The sphere's Rayleigh step (about 1e-5 s for ore of 10 mm) is the

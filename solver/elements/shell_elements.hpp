@@ -34,6 +34,7 @@ struct ShellElements {
   std::vector<double> thickness;                     // m
   std::vector<std::uint16_t> material;               // index into std::vector<Material>
   std::vector<ShellState> state;                     // one per element
+  std::vector<double> pressure;  // Pa, a follower load along each element's +e3 normal; empty: none
 
   std::size_t size() const { return nodes.size(); }
 

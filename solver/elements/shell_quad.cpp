@@ -76,7 +76,7 @@ Vec3 centre_of(const Vec3Of<Block> (&x)[4], int l) {
 // corner turns counter-clockwise) is smallest, NaN first. Only on failure.
 FailureRecord inverted_shape(const shell::Frame<Block>& g, const Vec3Of<Block> (&x)[4], std::size_t e, int l) {
   FailureRecord r;
-  r.kind = FailureKind::shell_inverted;
+  r.kind = FailureKind::element_inverted;
   r.order = e;
   r.index = static_cast<std::uint32_t>(e);
   r.position = centre_of(x, l);
@@ -95,7 +95,7 @@ FailureRecord inverted_shape(const shell::Frame<Block>& g, const Vec3Of<Block> (
 
 FailureRecord non_finite_loads(const Vec3Of<Block> (&x)[4], std::size_t e, int l) {
   FailureRecord r;
-  r.kind = FailureKind::shell_non_finite;
+  r.kind = FailureKind::element_non_finite;
   r.order = e;
   r.index = static_cast<std::uint32_t>(e);
   r.position = centre_of(x, l);

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "solver/elements/element_kind.hpp"
 #include "solver/failure_record.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
@@ -69,26 +70,9 @@ ShellResultantVector shell_material_times(const ShellGeometry& g, double thickne
 void add_shell_lumped_mass(const ShellElements& shells, const std::vector<Material>& materials, NodeStore& nodes);
 
 // Corner loads to ADD to the nodes, global frame, one record per element.
-struct ShellCornerLoads {
-  std::vector<std::array<Vec3, 4>> force;   // N
-  std::vector<std::array<Vec3, 4>> moment;  // N m
-  void resize(std::size_t n) {
-    force.resize(n);
-    moment.resize(n);
-  }
-};
-
-struct ShellTally {
-  std::uint32_t inverted = 0;    // elements skipped for an inverted or degenerate shape
-  std::uint32_t non_finite = 0;  // elements whose loads came out not finite (set to zero)
-  FailureRecord first_failure;   // the lowest element of those, when any
-  ShellTally& operator+=(const ShellTally& o) {
-    inverted += o.inverted;
-    non_finite += o.non_finite;
-    keep_first(first_failure, o.first_failure);
-    return *this;
-  }
-};
+// The shell kind's names for the generic records (solver/elements/element_kind.hpp).
+using ShellCornerLoads = CornerLoads<4>;
+using ShellTally = ElementTally;
 
 // Updates the resultants of elements [begin, end) from the velocities at
 // t(n-1/2) (strain rates on the mid-step geometry x(n) - dt/2 v(n-1/2)) and

@@ -4,29 +4,6 @@
 
 namespace gfem {
 
-void build_corner_incidence(CornerIncidence& incidence, const std::vector<std::array<std::uint32_t, 4>>& element_nodes,
-                            std::size_t node_count) {
-  incidence.start.assign(node_count + 1, 0);
-  for (const auto& corners : element_nodes)
-    for (const std::uint32_t v : corners) ++incidence.start[v + 1];
-  for (std::size_t v = 0; v < node_count; ++v) incidence.start[v + 1] += incidence.start[v];
-  incidence.entry.resize(incidence.start[node_count]);
-  std::vector<std::uint32_t> cursor(incidence.start.begin(), incidence.start.end() - 1);
-  for (std::uint32_t e = 0; e < element_nodes.size(); ++e)
-    for (std::uint32_t k = 0; k < 4; ++k) incidence.entry[cursor[element_nodes[e][k]]++] = 4 * e + k;
-}
-
-void add_corner_loads(NodeStore& nodes, const CornerIncidence& incidence, const ShellCornerLoads& loads,
-                      std::size_t begin, std::size_t end) {
-  for (std::size_t v = begin; v < end; ++v) {
-    for (std::uint32_t i = incidence.start[v]; i < incidence.start[v + 1]; ++i) {
-      const std::uint32_t e = incidence.entry[i] >> 2, k = incidence.entry[i] & 3u;
-      nodes.force[v] += loads.force[e][k];
-      nodes.torque[v] += loads.moment[e][k];
-    }
-  }
-}
-
 void add_point_loads(NodeStore& nodes, const std::vector<Model::PointLoad>& loads, std::size_t begin, std::size_t end) {
   auto it = std::lower_bound(loads.begin(), loads.end(), begin,
                              [](const Model::PointLoad& l, std::size_t v) { return l.node < v; });

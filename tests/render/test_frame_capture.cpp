@@ -128,10 +128,10 @@ fix = "pinned"
   const render::FrameData frame = capture.capture(sim, state, 99);
   const Model& m = sim.model();
   REQUIRE(frame.walls.size() == m.facets.size());
-  REQUIRE(m.shells.size() == m.facets.size());
+  REQUIRE(gfem::shell_elements(m).size() == m.facets.size());
   double largest = 0.0;
-  for (std::size_t e = 0; e < m.shells.size(); ++e) {
-    const ShellStress stress = shell_stress(m.shells, e, m.materials);
+  for (std::size_t e = 0; e < gfem::shell_elements(m).size(); ++e) {
+    const ShellStress stress = shell_stress(gfem::shell_elements(m), e, m.materials);
     const double expected = std::max({stress.von_mises[0], stress.von_mises[1], stress.von_mises[2]});
     CAPTURE(e);
     CHECK(frame.walls.von_mises[e] == expected);

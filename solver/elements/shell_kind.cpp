@@ -1,0 +1,39 @@
+#include "solver/elements/shell_kind.hpp"
+
+namespace gfem {
+
+static_assert(ElementKind<ShellKind>);
+
+ElementTally ShellKind::internal_forces(Elements& shells, const std::vector<Material>& materials,
+                                        const NodeStore& nodes, double dt_s, std::size_t begin, std::size_t end,
+                                        CornerLoads<corners>& out) {
+  const ElementTally tally = shell_internal_forces(shells, materials, nodes, dt_s, begin, end, out);
+  if (!shells.pressure.empty()) add_shell_pressure_loads(shells, nodes, shells.pressure, begin, end, out);
+  return tally;
+}
+
+LargestStress ShellKind::largest_stress(const Elements& shells, const std::vector<Material>& materials,
+                                        const NodeStore& nodes) {
+  LargestStress largest;
+  for (std::uint32_t e = 0; e < shells.size(); ++e) {
+    const ShellStress s = shell_stress(shells, e, materials);
+    for (std::uint32_t k = 0; k < 3; ++k)
+      if (s.von_mises[k] > largest.von_mises) {
+        largest.von_mises = s.von_mises[k];
+        largest.element = e;
+        largest.location = k;
+      }
+  }
+  if (shells.size() > 0)
+    for (const std::uint32_t v : shells.nodes[largest.element]) largest.centroid += 0.25 * nodes.position[v];
+  return largest;
+}
+
+std::array<double, ShellKind::csv_value_count> ShellKind::csv_values(const Elements& shells, std::size_t element,
+                                                                     const std::vector<Material>& materials) {
+  const ShellStress s = shell_stress(shells, element, materials);
+  return {s.membrane[0], s.membrane[1], s.membrane[2], s.bending[0],  s.bending[1],
+          s.bending[2],  s.von_mises[0], s.von_mises[1], s.von_mises[2]};
+}
+
+}  // namespace gfem
