@@ -6,20 +6,24 @@
 
 #include "solver/contact/contact_response.hpp"
 #include "solver/contact/facet_geometry.hpp"
+#include "solver/core/csr.hpp"
+#include "solver/core/merge_by_key.hpp"
 
 namespace gfem {
 
 void carry_facet_history(const FacetContactList& previous, FacetContactList& fresh) {
-  std::size_t old = 0;
-  const auto& pk = previous.pairs.key;
-  for (std::size_t i = 0; i < fresh.size(); ++i) {
-    while (old < pk.size() && pk[old] < fresh.pairs.key[i]) ++old;
-    const bool found = old < pk.size() && pk[old] == fresh.pairs.key[i];
-    fresh.pairs.history[i] = found ? previous.pairs.history[old] : TangentialHistory{};
-    fresh.feature[i] = found ? previous.feature[old] : FeatureId{};
-    fresh.point[i] = found ? previous.point[old] : Vec3::Zero();
-    fresh.weight[i] = {};
-  }
+  const auto carry = [&](std::size_t f, const TangentialHistory& history, const FeatureId& feature, const Vec3& point) {
+    fresh.pairs.history[f] = history;
+    fresh.feature[f] = feature;
+    fresh.point[f] = point;
+    fresh.weight[f] = {};
+  };
+  merge_by_key(
+      previous.pairs.key, fresh.pairs.key,
+      [&](std::size_t p, std::size_t f) {
+        carry(f, previous.pairs.history[p], previous.feature[p], previous.point[p]);
+      },
+      [&](std::size_t f) { carry(f, TangentialHistory{}, FeatureId{}, Vec3::Zero()); });
 }
 
 namespace {
@@ -166,22 +170,15 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
 }
 
 void build_facet_incidence(FacetIncidence& incidence, const FacetContactList& list, const Model& model) {
-  const std::size_t nodes = model.nodes.size();
-  incidence.start.assign(nodes + 1, 0);
   const auto& pairs = list.pairs;
-  auto for_each_entry = [&](auto&& visit) {
+  build_csr(incidence.start, incidence.entry, model.nodes.size(), [&](auto&& emit) {
     for (std::uint32_t p = 0; p < pairs.size(); ++p) {
-      visit(model.spheres.node[pairs.first[p]], p * 8u);
+      emit(model.spheres.node[pairs.first[p]], p * 8u);
       const auto& corners = model.facets.nodes[pairs.second[p]];
       for (std::uint32_t k = 0; k < 4; ++k)
-        if (corners[k] != kNoNode) visit(corners[k], p * 8u + 1u + k);
+        if (corners[k] != kNoNode) emit(corners[k], p * 8u + 1u + k);
     }
-  };
-  for_each_entry([&](std::uint32_t node, std::uint32_t) { ++incidence.start[node + 1]; });
-  for (std::size_t v = 0; v < nodes; ++v) incidence.start[v + 1] += incidence.start[v];
-  incidence.entry.resize(incidence.start[nodes]);
-  std::vector<std::uint32_t> cursor(incidence.start.begin(), incidence.start.end() - 1);
-  for_each_entry([&](std::uint32_t node, std::uint32_t entry) { incidence.entry[cursor[node]++] = entry; });
+  });
 }
 
 void add_facet_records(const FacetIncidence& incidence, const FacetContactList& list, std::size_t node,

@@ -1,19 +1,19 @@
 #include "solver/contact/pair_list.hpp"
 
+#include "solver/core/merge_by_key.hpp"
+
 namespace gfem {
 
 void carry_history(const PairList& previous, PairList& fresh) {
-  std::size_t old_index = 0;
-  for (std::size_t i = 0; i < fresh.size(); ++i) {
-    while (old_index < previous.size() && previous.key[old_index] < fresh.key[i]) ++old_index;
-    if (old_index < previous.size() && previous.key[old_index] == fresh.key[i]) {
-      fresh.history[i] = previous.history[old_index];
-    } else {
-      fresh.history[i] = TangentialHistory{};
-    }
-    fresh.record[i] = ForceRecord{};
-    fresh.engaged[i] = !fresh.history[i].normal.isZero();
-  }
+  // resize keeps stale records: every fresh pair gets a clear one.
+  const auto carry = [&](std::size_t f, const TangentialHistory& history) {
+    fresh.history[f] = history;
+    fresh.record[f] = ForceRecord{};
+    fresh.engaged[f] = !history.normal.isZero();
+  };
+  merge_by_key(
+      previous.key, fresh.key, [&](std::size_t p, std::size_t f) { carry(f, previous.history[p]); },
+      [&](std::size_t f) { carry(f, TangentialHistory{}); });
 }
 
 }  // namespace gfem

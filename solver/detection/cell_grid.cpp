@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/core/csr.hpp"
+
 namespace gfem {
 
 std::array<std::int64_t, 3> CellGrid::coordinates(const Vec3& x) const {
@@ -74,11 +76,9 @@ void assign_cells(CellGrid& grid, const std::vector<Vec3>& node_position,
 }
 
 void sort_into_cells(CellGrid& grid) {
-  std::fill(grid.cell_start.begin(), grid.cell_start.end(), 0u);
-  for (const std::uint32_t cell : grid.cell_of) ++grid.cell_start[cell + 1];
-  for (std::size_t c = 0; c + 1 < grid.cell_start.size(); ++c) grid.cell_start[c + 1] += grid.cell_start[c];
-  std::vector<std::uint32_t> cursor(grid.cell_start.begin(), grid.cell_start.end() - 1);
-  for (std::uint32_t i = 0; i < grid.cell_of.size(); ++i) grid.sphere_in_cell[cursor[grid.cell_of[i]]++] = i;
+  build_csr(grid.cell_start, grid.sphere_in_cell, grid.cell_count(), [&](auto&& emit) {
+    for (std::uint32_t i = 0; i < grid.cell_of.size(); ++i) emit(grid.cell_of[i], i);
+  });
 }
 
 }  // namespace gfem

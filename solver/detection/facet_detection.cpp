@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "solver/core/csr.hpp"
+
 namespace gfem {
 
 namespace {
@@ -50,8 +52,6 @@ void for_each_facet(const DetectionInput& in, const FacetBins& bins, std::uint32
 }  // namespace
 
 void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, double reach_m) {
-  const std::size_t cells = grid.cell_count();
-  bins.cell_start.assign(cells + 1, 0);
   const auto grown = [&](std::size_t f) {
     Bounds box = facet_bounds(model, f);
     const double reach = reach_m + model.facets.half_thickness[f];
@@ -59,13 +59,10 @@ void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, doubl
     box.upper += Vec3::Constant(reach);
     return box;
   };
-  for (std::size_t f = 0; f < model.facets.size(); ++f)
-    for_each_cell(grid, grown(f), [&](std::size_t c) { ++bins.cell_start[c + 1]; });
-  for (std::size_t c = 0; c < cells; ++c) bins.cell_start[c + 1] += bins.cell_start[c];
-  bins.facet_in_cell.resize(bins.cell_start[cells]);
-  bins.counts.assign(bins.cell_start.begin(), bins.cell_start.end() - 1);
-  for (std::uint32_t f = 0; f < model.facets.size(); ++f)
-    for_each_cell(grid, grown(f), [&](std::size_t c) { bins.facet_in_cell[bins.counts[c]++] = f; });
+  build_csr(bins.cell_start, bins.facet_in_cell, grid.cell_count(), [&](auto&& emit) {
+    for (std::uint32_t f = 0; f < model.facets.size(); ++f)
+      for_each_cell(grid, grown(f), [&](std::size_t c) { emit(c, f); });
+  });
 }
 
 std::uint32_t count_facet_candidates(const DetectionInput& in, const FacetBins& bins, std::uint32_t i) {

@@ -16,7 +16,6 @@ namespace gfem {
 struct FacetBins {
   std::vector<std::uint32_t> cell_start;     // per cell of the grid, + 1 sentinel
   std::vector<std::uint32_t> facet_in_cell;  // facet ids ordered by (cell, id)
-  std::vector<std::uint32_t> counts;         // scratch
 };
 
 // Bins every facet whose grown box meets the grid (reach_m: largest

@@ -2,18 +2,16 @@
 
 #include <algorithm>
 
+#include "solver/core/csr.hpp"
+
 namespace gfem {
 
 void build_corner_incidence(CornerIncidence& incidence, const std::vector<std::array<std::uint32_t, 4>>& element_nodes,
                             std::size_t node_count) {
-  incidence.start.assign(node_count + 1, 0);
-  for (const auto& corners : element_nodes)
-    for (const std::uint32_t v : corners) ++incidence.start[v + 1];
-  for (std::size_t v = 0; v < node_count; ++v) incidence.start[v + 1] += incidence.start[v];
-  incidence.entry.resize(incidence.start[node_count]);
-  std::vector<std::uint32_t> cursor(incidence.start.begin(), incidence.start.end() - 1);
-  for (std::uint32_t e = 0; e < element_nodes.size(); ++e)
-    for (std::uint32_t k = 0; k < 4; ++k) incidence.entry[cursor[element_nodes[e][k]]++] = 4 * e + k;
+  build_csr(incidence.start, incidence.entry, node_count, [&](auto&& emit) {
+    for (std::uint32_t e = 0; e < element_nodes.size(); ++e)
+      for (std::uint32_t k = 0; k < 4; ++k) emit(element_nodes[e][k], 4 * e + k);
+  });
 }
 
 void add_corner_loads(NodeStore& nodes, const CornerIncidence& incidence, const ShellCornerLoads& loads,

@@ -1,22 +1,18 @@
 #include "solver/gather/node_incidence.hpp"
 
+#include "solver/core/csr.hpp"
+
 namespace gfem {
 
 void build_incidence(NodeIncidence& incidence, const PairList& pairs, const SphereElements& spheres,
                      std::size_t node_count, bool second_is_sphere) {
-  incidence.start.assign(node_count + 1, 0);
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    ++incidence.start[spheres.node[pairs.first[p]] + 1];
-    if (second_is_sphere) ++incidence.start[spheres.node[pairs.second[p]] + 1];
-  }
-  for (std::size_t v = 0; v < node_count; ++v) incidence.start[v + 1] += incidence.start[v];
-  incidence.entry.resize(incidence.start[node_count]);
-  std::vector<std::uint32_t> cursor(incidence.start.begin(), incidence.start.end() - 1);
   // Pairs in key order, so each node's entries are in pair order.
-  for (std::uint32_t p = 0; p < pairs.size(); ++p) {
-    incidence.entry[cursor[spheres.node[pairs.first[p]]]++] = 2 * p;
-    if (second_is_sphere) incidence.entry[cursor[spheres.node[pairs.second[p]]]++] = 2 * p + 1;
-  }
+  build_csr(incidence.start, incidence.entry, node_count, [&](auto&& emit) {
+    for (std::uint32_t p = 0; p < pairs.size(); ++p) {
+      emit(spheres.node[pairs.first[p]], 2 * p);
+      if (second_is_sphere) emit(spheres.node[pairs.second[p]], 2 * p + 1);
+    }
+  });
 }
 
 namespace {
