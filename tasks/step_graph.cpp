@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <functional>
 
-#include "solver/detection/facet_detection.hpp"
+#include "solver/detection/rebuild.hpp"
 #include "solver/gather/node_incidence.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "tasks/parallel.hpp"
@@ -137,70 +137,13 @@ void StepGraph::bin_cells() {
   });
 }
 
-namespace {
-// Two-pass parallel fill of one pair list, sorted by key; then history carry
-// and the gather map.
-template <class Count, class Fill>
-void rebuild_list(PairList& pairs, PairList& previous, ContactState& c, const Model& model,
-                  std::size_t grain, bool second_is_sphere, Count&& count, Fill&& fill) {
-  const std::size_t n = model.spheres.size();
-  c.counts.resize(n);
-  parallel_over(n, grain, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) c.counts[i] = count(static_cast<std::uint32_t>(i));
-  });
-  counts_to_offsets(c.counts, c.offsets);
-  std::swap(previous, pairs);
-  // The history carry reads only the old list's keys and histories: its
-  // records go now, before the new list allocates its own, so that one set
-  // of records exists at a time (a third of the memory per particle).
-  std::vector<ForceRecord>().swap(previous.record);
-  std::vector<std::uint8_t>().swap(previous.engaged);
-  pairs.resize(c.offsets[n]);
-  parallel_over(n, grain, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) fill(static_cast<std::uint32_t>(i), c.offsets[i], pairs);
-  });
-  carry_history(previous, pairs);
-  build_incidence(second_is_sphere ? c.sphere_incidence : c.plane_incidence, pairs, model.spheres,
-                  model.nodes.size(), second_is_sphere);
-}
-}  // namespace
-
 void StepGraph::detect_pairs() {
   timed(Stage::detect_pairs, [&] {
     if (!report_.rebuilt) return;
-    const DetectionInput in{model_, contacts_.grid, contacts_.skin, contacts_.sizes};
-    rebuild_list(contacts_.sphere_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, true,
-                 [&](std::uint32_t i) { return count_sphere_candidates(in, i); },
-                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_sphere_candidates(in, i, o, p); });
-    rebuild_list(contacts_.plane_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, false,
-                 [&](std::uint32_t i) { return count_plane_candidates(in, i); },
-                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_plane_candidates(in, i, o, p); });
-    if (model_.facets.size() > 0) rebuild_facet_list(in);
-    contacts_.position_at_build = model_.nodes.position;
-    contacts_.rebuild_due = false;
-    ++contacts_.rebuild_count;
+    rebuild_contact_lists(contacts_, model_, [&](std::size_t n, const RangeBody& body) {
+      parallel_over(n, grains_.spheres, body);
+    });
   });
-}
-
-void StepGraph::rebuild_facet_list(const DetectionInput& in) {
-  ContactState& c = contacts_;
-  bin_facets(c.facet_bins, c.grid, model_, c.sizes.grid_radius + c.skin);
-  const std::size_t n = model_.spheres.size();
-  c.counts.resize(n);
-  parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) c.counts[i] = count_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i));
-  });
-  counts_to_offsets(c.counts, c.offsets);
-  std::swap(c.previous_facet_contacts, c.facet_contacts);
-  FacetContactList& list = c.facet_contacts;
-  list.resize(c.offsets[n]);
-  list.sphere_start = c.offsets;
-  parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
-      fill_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i), c.offsets[i], list.pairs);
-  });
-  carry_facet_history(c.previous_facet_contacts, list);
-  build_facet_incidence(c.facet_incidence, list, model_);
 }
 
 void StepGraph::compute_contact_forces() {

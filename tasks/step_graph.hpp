@@ -88,7 +88,6 @@ class StepGraph {
   struct Graph;  // the tbb graph and its nodes
   void bin_cells();
   void detect_pairs();
-  void rebuild_facet_list(const DetectionInput& in);
   void compute_contact_forces();
   void compute_element_forces();
   void gather();

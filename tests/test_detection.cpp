@@ -6,6 +6,7 @@
 #include <random>
 
 #include "solver/contact/pair_list.hpp"
+#include "solver/detection/rebuild.hpp"
 #include "support.hpp"
 
 namespace {
@@ -225,4 +226,48 @@ velocity = [-0.5, -0.3, 0.0]
   CHECK(pairs.engaged[0] == 0);
   CHECK(pairs.history[0].normal.isZero());
   CHECK(pairs.history[0].force.isZero());
+}
+
+TEST_CASE("a rebuild gives the same lists, history and gather maps however the spheres are split", "[detection]") {
+  // solver/detection/rebuild.hpp: each sphere fills its own slots, so the
+  // order in which ranges run, and their sizes, change nothing.
+  const std::size_t chunk = GENERATE(std::size_t{1}, std::size_t{7}, std::size_t{100});
+  CAPTURE(chunk);
+  const std::string plane = "[[plane]]\nmaterial = \"grain\"\npoint = [0.0, -0.0005, 0.0]\nnormal = [0.0, 1.0, 0.0]\n";
+  gfem::Simulation sim =
+      gfem::test::simulation_from(gfem::test::scenario_from(gfem::test::pile_in_shell_bin_toml(true) + plane));
+  for (int step = 0; step < 400; ++step) sim.step();  // until pairs carry history
+  gfem::ContactState serial = sim.contacts(), split = sim.contacts();
+  gfem::rebuild_contact_lists(serial, sim.model(), gfem::serial_loop);
+  gfem::rebuild_contact_lists(split, sim.model(), [&](std::size_t n, const gfem::RangeBody& body) {
+    for (std::size_t end = n; end > 0;) {  // last range first
+      const std::size_t begin = end > chunk ? end - chunk : 0;
+      body(begin, end);
+      end = begin;
+    }
+  });
+  const auto same_list = [](const gfem::PairList& a, const gfem::PairList& b) {
+    REQUIRE(a.key == b.key);
+    CHECK(a.first == b.first);
+    CHECK(a.second == b.second);
+    CHECK(a.engaged == b.engaged);
+    for (std::size_t p = 0; p < a.size(); ++p) {
+      CAPTURE(p);
+      CHECK(a.history[p].force == b.history[p].force);
+      CHECK(a.history[p].normal == b.history[p].normal);
+    }
+  };
+  REQUIRE(serial.sphere_pairs.size() > 0);
+  REQUIRE(serial.plane_pairs.size() > 0);
+  REQUIRE(serial.facet_contacts.size() > 0);
+  CHECK(std::count(serial.sphere_pairs.engaged.begin(), serial.sphere_pairs.engaged.end(), 1) > 0);
+  same_list(serial.sphere_pairs, split.sphere_pairs);
+  same_list(serial.plane_pairs, split.plane_pairs);
+  same_list(serial.facet_contacts.pairs, split.facet_contacts.pairs);
+  CHECK(serial.facet_contacts.sphere_start == split.facet_contacts.sphere_start);
+  CHECK(serial.sphere_incidence.entry == split.sphere_incidence.entry);
+  CHECK(serial.plane_incidence.entry == split.plane_incidence.entry);
+  CHECK(serial.facet_incidence.start == split.facet_incidence.start);
+  CHECK(serial.facet_incidence.entry == split.facet_incidence.entry);
+  CHECK(split.rebuild_count == sim.contacts().rebuild_count + 1);
 }

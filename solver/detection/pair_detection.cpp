@@ -87,12 +87,6 @@ void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_
   });
 }
 
-void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets) {
-  offsets.resize(counts.size() + 1);
-  offsets[0] = 0;
-  for (std::size_t i = 0; i < counts.size(); ++i) offsets[i + 1] = offsets[i] + counts[i];
-}
-
 double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
                                 std::size_t begin, std::size_t end) {
   double largest = 0.0;

@@ -46,9 +46,6 @@ std::uint32_t count_plane_candidates(const DetectionInput& in, std::uint32_t i);
 void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
                            PairList& pairs);
 
-// Exclusive prefix sum of per-sphere counts into offsets (size n + 1).
-void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets);
-
 // Largest squared distance any node has moved from `reference` (m2), over
 // nodes [begin, end): spheres and the walls' facets alike. Max is exact, so
 // splitting the range changes nothing.
