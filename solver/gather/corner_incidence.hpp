@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/core/csr.hpp"
 #include "solver/elements/element_kind.hpp"
 #include "solver/model.hpp"
 #include "solver/node_store.hpp"
@@ -23,14 +24,10 @@ template <std::size_t Corners>
 void build_corner_incidence(CornerIncidence& incidence,
                             const std::vector<std::array<std::uint32_t, Corners>>& element_nodes,
                             std::size_t node_count) {
-  incidence.start.assign(node_count + 1, 0);
-  for (const auto& corners : element_nodes)
-    for (const std::uint32_t v : corners) ++incidence.start[v + 1];
-  for (std::size_t v = 0; v < node_count; ++v) incidence.start[v + 1] += incidence.start[v];
-  incidence.entry.resize(incidence.start[node_count]);
-  std::vector<std::uint32_t> cursor(incidence.start.begin(), incidence.start.end() - 1);
-  for (std::uint32_t e = 0; e < element_nodes.size(); ++e)
-    for (std::uint32_t k = 0; k < Corners; ++k) incidence.entry[cursor[element_nodes[e][k]]++] = Corners * e + k;
+  build_csr(incidence.start, incidence.entry, node_count, [&](auto&& emit) {
+    for (std::uint32_t e = 0; e < element_nodes.size(); ++e)
+      for (std::uint32_t k = 0; k < Corners; ++k) emit(element_nodes[e][k], static_cast<std::uint32_t>(Corners * e + k));
+  });
 }
 
 // Adds the corner loads to nodes [begin, end): force, and torque where the
