@@ -16,6 +16,10 @@ set(GFEM_SANITIZE "" CACHE STRING
     "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# A switch over an enum without a case for every enumerator (and no default)
+# is an error: adding a contact law, say, stops the build at every place
+# that must handle it (solver/contact/contact_law_table.hpp).
+add_compile_options(-Werror=switch)
 if(GFEM_SANITIZE)
   add_compile_options(-fsanitize=${GFEM_SANITIZE} -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${GFEM_SANITIZE})
