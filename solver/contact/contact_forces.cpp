@@ -1,6 +1,7 @@
 #include "solver/contact/contact_forces.hpp"
 
 #include "solver/contact/contact_law_lanes.hpp"
+#include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/contact_response.hpp"
 #include "solver/lanes.hpp"
 
@@ -86,7 +87,7 @@ Vec3Of<PairLanes> lanes_of(const std::vector<Vec3>& field, const std::uint32_t (
 
 Vec3 lane(const Vec3Of<PairLanes>& v, int l) { return {v.x.v[l], v.y.v[l], v.z.v[l]}; }
 
-// Four touching pairs of one Hooke or Hertz law.
+// Four touching pairs of one law that has a lane form (has_lane_form).
 void respond_block(const Model& model, PairList& pairs, const std::size_t (&p)[kPairBlock],
                    const double (&distance)[kPairBlock], const ContactLaw& law, double dt) {
   const auto& s = model.spheres;
@@ -175,7 +176,7 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     if (overlap > 0.5 * std::min(ri, rj) && excessive++ == 0)
       first_failure = pair_failure(model, pairs, p, FailureKind::sphere_overlap, overlap);
     const ContactLaw& law = model.interactions.get(s.material[i], s.material[j]);
-    if (law.normal == NormalModel::winkler) {
+    if (!has_lane_form(law.normal)) {
       respond_alone(model, pairs, p, distance, dt);
       continue;
     }

@@ -2,9 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include "solver/contact/contact_law_lanes.hpp"
+#include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/contact_response.hpp"
 #include "solver/contact/overlap_volume.hpp"
 #include "solver/contact/restitution.hpp"
@@ -12,22 +18,33 @@
 namespace gfem {
 
 ContactLaw make_contact_law(ContactLaw law, const Material& a, const Material& b) {
+  const NormalLawDescriptor& d = describe(law.normal);
+  if (law.tangential_stiffness_ratio && d.tangential_stiffness_ratio == KeyUse::refused)
+    throw std::invalid_argument("make_contact_law: the " + std::string(d.name) +
+                                " law has no tangential_stiffness_ratio");
   law.effective_young = effective_young(a, b);
   law.effective_shear = effective_shear(a, b);
-  switch (law.normal) {
-    case NormalModel::hooke:
+  switch (d.damping) {
+    case DampingCalibration::linear_ratio:
       law.damping_coefficient = 2.0 * linear_damping_ratio(law.restitution);
       break;
-    case NormalModel::hertz:
+    case DampingCalibration::tsuji_alpha:
       law.damping_coefficient = tsuji_alpha(law.restitution);
       break;
-    case NormalModel::winkler:
-      // V ~ pi R* delta^2 for small overlaps: a power law of exponent 2. Its
-      // overdamped limit has no closed form, so e below 1e-3 is taken as 1e-3.
-      law.damping_coefficient = power_law_damping_for_restitution(2.0, std::max(law.restitution, 1e-3));
+    case DampingCalibration::bisection:
+      // The overdamped limit has no closed form, so e below 1e-3 is taken as 1e-3.
+      law.damping_coefficient =
+          power_law_damping_for_restitution(d.force_exponent, std::max(law.restitution, 1e-3));
       break;
   }
   return law;
+}
+
+void contact::no_lane_form(NormalModel model) {
+  const std::string_view name = describe(model).name;
+  std::fprintf(stderr, "gfem: internal error: the %.*s law reached a path it has no form for\n",
+               static_cast<int>(name.size()), name.data());
+  std::abort();
 }
 
 namespace {
@@ -64,8 +81,12 @@ contact::Normal<double> winkler_normal(const ContactLaw& law, const NormalGeomet
 }
 
 contact::Normal<double> any_normal(const ContactLaw& law, const NormalGeometry& g) {
-  if (law.normal == NormalModel::winkler) return winkler_normal(law, g);
-  return contact::normal_law(law, g.delta, g.delta_rate, g.r_eff, g.m_eff);
+  switch (law.normal) {
+    case NormalModel::hooke:
+    case NormalModel::hertz: return contact::normal_law(law, g.delta, g.delta_rate, g.r_eff, g.m_eff);
+    case NormalModel::winkler: return winkler_normal(law, g);
+  }
+  __builtin_unreachable();  // not an enumerator
 }
 
 using contact::eigen;

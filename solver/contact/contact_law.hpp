@@ -10,6 +10,7 @@
 
 namespace gfem {
 
+// Each law's name, keys, damping and estimates: contact_law_table.hpp.
 enum class NormalModel { hooke, hertz, winkler };
 
 struct ContactLaw {
@@ -33,7 +34,8 @@ struct ContactLaw {
 };
 
 // Fills the derived members for the two materials in contact (b may equal a;
-// for a rigid wall pass the wall's material).
+// for a rigid wall pass the wall's material). Throws std::invalid_argument
+// for a tangential_stiffness_ratio on a law that refuses it (winkler).
 ContactLaw make_contact_law(ContactLaw given, const Material& a, const Material& b);
 
 // Normal force and stored elastic energy for an overlap.

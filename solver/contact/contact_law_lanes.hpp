@@ -51,32 +51,56 @@ struct Normal {
   T root_delta;      // sqrt(m), the square root of the overlap (the tangential law reuses it)
 };
 
-// Hooke or Hertz (not Winkler) with restitution damping; delta_rate > 0 approaching.
+// A law on a path it has no form for: the callers route by the law's
+// descriptor (has_lane_form; make_contact_law refuses a ratio the law does
+// not take), so this is a bug, and it stops the program.
+[[noreturn, gnu::cold, gnu::noinline]] void no_lane_form(NormalModel model);
 
+// Hooke or Hertz (not Winkler) with restitution damping; delta_rate > 0 approaching.
 template <class T>
 GFEM_ALWAYS_INLINE Normal<T> normal_law(const ContactLaw& law, const T& delta, const T& delta_rate, const T& r_eff,
                                         const T& m_eff) {
   using std::sqrt;
   Normal<T> out;
   T damping;
-  if (law.normal == NormalModel::hooke) {
-    const T k(law.stiffness);
-    out.force = k * delta;
-    out.elastic_energy = T(0.5) * k * delta * delta;
-    out.stiffness = k;
-    out.root_delta = sqrt(delta);  // for Mindlin's k_t
-    damping = T(law.damping_coefficient) * sqrt(m_eff * k);
-  } else {  // hertz
-    const T k_hertz = T(4.0 / 3.0 * law.effective_young) * sqrt(r_eff);
-    out.root_delta = sqrt(delta);
-    out.force = k_hertz * delta * out.root_delta;
-    out.elastic_energy = T(0.4) * out.force * delta;
-    out.stiffness = T(1.5) * k_hertz * out.root_delta;
-    damping = T(law.damping_coefficient) * sqrt(m_eff * k_hertz * out.root_delta);
+  switch (law.normal) {
+    case NormalModel::hooke: {
+      const T k(law.stiffness);
+      out.force = k * delta;
+      out.elastic_energy = T(0.5) * k * delta * delta;
+      out.stiffness = k;
+      out.root_delta = sqrt(delta);  // for Mindlin's k_t
+      damping = T(law.damping_coefficient) * sqrt(m_eff * k);
+      break;
+    }
+    case NormalModel::hertz: {
+      const T k_hertz = T(4.0 / 3.0 * law.effective_young) * sqrt(r_eff);
+      out.root_delta = sqrt(delta);
+      out.force = k_hertz * delta * out.root_delta;
+      out.elastic_energy = T(0.4) * out.force * delta;
+      out.stiffness = T(1.5) * k_hertz * out.root_delta;
+      damping = T(law.damping_coefficient) * sqrt(m_eff * k_hertz * out.root_delta);
+      break;
+    }
+    case NormalModel::winkler: no_lane_form(law.normal);
   }
   out.force = out.force + damping * delta_rate;
   if (law.clip_attraction) out.force = select(out.force < T(0.0), T(0.0), out.force);
   return out;
+}
+
+// The normal law's elastic tangent dF_n/d delta in closed form, for
+// tangential_stiffness_ratio: k for Hooke, d/d delta of 4/3 E* sqrt(R)
+// delta^1.5 for Hertz.
+template <class T>
+GFEM_ALWAYS_INLINE T ratio_tangent(const ContactLaw& law, const T& r_eff, const T& root_delta) {
+  using std::sqrt;
+  switch (law.normal) {
+    case NormalModel::hooke: return T(law.stiffness);
+    case NormalModel::hertz: return T(2.0 * law.effective_young) * (sqrt(r_eff) * root_delta);
+    case NormalModel::winkler: no_lane_form(law.normal);  // refuses the ratio
+  }
+  no_lane_form(law.normal);  // not an enumerator
 }
 
 // k_t (N/m) at the overlap whose square root is root_delta.
@@ -84,13 +108,7 @@ template <class T>
 GFEM_ALWAYS_INLINE T tangential_law_stiffness(const ContactLaw& law, const T& r_eff, const T& root_delta) {
   using std::sqrt;
   if (law.tangential_stiffness) return T(*law.tangential_stiffness);
-  if (law.tangential_stiffness_ratio) {
-    // d/d delta of 4/3 E* sqrt(R) delta^1.5 for Hertz.
-    const T normal_tangent = law.normal == NormalModel::hooke
-                                 ? T(law.stiffness)
-                                 : T(2.0 * law.effective_young) * (sqrt(r_eff) * root_delta);
-    return T(*law.tangential_stiffness_ratio) * normal_tangent;
-  }
+  if (law.tangential_stiffness_ratio) return T(*law.tangential_stiffness_ratio) * ratio_tangent(law, r_eff, root_delta);
   return T(8.0 * law.effective_shear) * (sqrt(r_eff) * root_delta);
 }
 
