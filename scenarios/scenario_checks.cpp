@@ -9,6 +9,7 @@
 
 #include "solver/detection/cell_grid.hpp"
 #include "solver/detection/facet_detection.hpp"
+#include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/facet_geometry.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/contact/restitution.hpp"
@@ -177,28 +178,33 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   for (const std::uint16_t m : model.facets.material) on_a_wall[m] = true;
 
   // For each law and each kind of pair it acts on (two spheres, sphere and
-  // wall): the contact duration (hooke; hertz at twice the fastest initial
-  // speed) and, for hooke, the central difference's critical step
-  // 2/omega0 (sqrt(1 + zeta^2) - zeta) of the damped spring.
+  // wall): the contact duration and critical step its descriptor's
+  // ContactTimeEstimate names (solver/contact/contact_law_table.hpp).
   est.smallest_contact_time = 0.0;
   double critical_step = std::numeric_limits<double>::infinity();
   std::string critical_source;
   auto consider = [&](const ContactLaw& law, double m_eff, double r_eff, const std::string& pair) {
+    const NormalLawDescriptor& d = describe(law.normal);
     double t = 0.0;
-    const double zeta = linear_damping_ratio(law.restitution);
-    if (law.normal == NormalModel::hooke) {
-      t = linear_contact_time(m_eff, law.stiffness, zeta);
-      const double step = 2.0 * std::sqrt(m_eff / law.stiffness) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-      if (step < critical_step) {
-        critical_step = step;
-        critical_source = "hooke contact " + pair;
+    switch (d.contact_time) {
+      case ContactTimeEstimate::damped_spring: {
+        const double zeta = linear_damping_ratio(law.restitution);
+        t = linear_contact_time(m_eff, law.stiffness, zeta);
+        const double step = 2.0 * std::sqrt(m_eff / law.stiffness) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+        if (step < critical_step) {
+          critical_step = step;
+          critical_source = fmt::format("{} contact {}", d.name, pair);
+        }
+        break;
       }
-    } else if (law.normal == NormalModel::hertz && fastest > 0.0) {
-      t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
+      case ContactTimeEstimate::hertz_impact:
+        if (fastest > 0.0) t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
+        break;
+      case ContactTimeEstimate::none: break;
     }
     if (t > 0.0 && std::isfinite(t) && (est.smallest_contact_time == 0.0 || t < est.smallest_contact_time)) {
       est.smallest_contact_time = t;
-      est.contact_time_source = fmt::format("{} contact {}", law.normal == NormalModel::hooke ? "hooke" : "hertz", pair);
+      est.contact_time_source = fmt::format("{} contact {}", d.name, pair);
     }
   };
   for (std::size_t a = 0; a < nm; ++a)

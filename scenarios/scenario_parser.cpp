@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "scenarios/contact_law_input.hpp"
 #include "scenarios/model_checks.hpp"
 #include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
@@ -132,34 +133,8 @@ struct Parser {
       }
       if (out.model.interactions.has(ab[0], ab[1]))
         t.fail("materials", fmt::format("the pair ('{}', '{}') has an interaction already", names[0], names[1]));
-      ContactLaw law;
-      const std::string normal = t.string("normal");
-      if (normal == "hooke") law.normal = NormalModel::hooke;
-      else if (normal == "hertz") law.normal = NormalModel::hertz;
-      else if (normal == "winkler") law.normal = NormalModel::winkler;
-      else t.fail("normal", fmt::format("unknown law '{}'; expected \"hooke\", \"hertz\" or \"winkler\"", normal));
-      if (law.normal == NormalModel::hertz) {
-        if (t.has("stiffness")) {
-          out.warnings.push_back(located_message(t.where("stiffness"), "warning",
-                                                 fmt::format("{}.stiffness is not used: hertz takes its stiffness "
-                                                             "from the materials' young and poisson", t.name())));
-          (void)t.number("stiffness");  // still a number, and finite
-        }
-      } else {
-        law.stiffness = t.positive("stiffness");
-      }
-      law.restitution = t.number_in("restitution", 0.0, 1.0);
-      law.friction = t.optional_number("friction").value_or(0.0);
-      if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
-      if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
-      if (auto ratio = t.optional_positive("tangential_stiffness_ratio")) {
-        if (law.tangential_stiffness) t.fail("tangential_stiffness_ratio", "give tangential_stiffness or its ratio, not both");
-        if (law.normal == NormalModel::winkler)
-          t.fail("tangential_stiffness_ratio", "is defined for hooke and hertz only; give tangential_stiffness");
-        law.tangential_stiffness_ratio = *ratio;
-      }
-      law.clip_attraction = t.boolean("clip_attraction", false);
-      law = make_contact_law(law, out.model.materials[ab[0]], out.model.materials[ab[1]]);
+      const ContactLaw law =
+          make_contact_law(read_contact_law(t, out.warnings), out.model.materials[ab[0]], out.model.materials[ab[1]]);
       // Each material's moduli are finite, but E* and G* combine them.
       for (const auto& [value, what] : {std::pair{law.effective_young, "effective Young's modulus E*"},
                                         std::pair{law.effective_shear, "effective shear modulus G*"}})
