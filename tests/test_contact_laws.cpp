@@ -100,7 +100,7 @@ TEST_CASE("E* is the harmonic combination (1-nu1^2)/E1 + (1-nu2^2)/E2", "[contac
   CHECK(relative_error(gfem::effective_young(a, b), expected) < 1e-14);
   CHECK(relative_error(gfem::effective_young(b, a), expected) < 1e-14);
   // The law for the pair carries the same modulus.
-  gfem::ContactLaw given;
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
   CHECK(relative_error(gfem::make_contact_law(given, a, b).effective_young, expected) < 1e-14);
 }
 
@@ -120,7 +120,7 @@ TEST_CASE("G* is the harmonic combination (2-nu1)/G1 + (2-nu2)/G2", "[contact]")
   CAPTURE(e1, nu1, e2, nu2);
   const double expected = expected_effective_shear(a, b);
   CHECK(relative_error(gfem::effective_shear(a, b), expected) < 1e-14);
-  gfem::ContactLaw given;
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
   CHECK(relative_error(gfem::make_contact_law(given, a, b).effective_shear, expected) < 1e-14);
 }
 
@@ -128,8 +128,7 @@ TEST_CASE("The elastic Hertz force is (4/3) E* sqrt(R*) delta^1.5", "[contact]")
   const double r_eff = GENERATE(1e-3, 5e-3, 0.1);
   const double delta_over_r = GENERATE(1e-6, 1e-4, 1e-2);
   const gfem::Material glass = material(4.8e10, 0.20), steel = material(2.1e11, 0.30);
-  gfem::ContactLaw given;
-  given.normal = gfem::NormalModel::hertz;
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
   given.restitution = 1.0;  // no damping
   const gfem::ContactLaw law = gfem::make_contact_law(given, glass, steel);
 
@@ -152,8 +151,7 @@ TEST_CASE("The elastic Hertz force is (4/3) E* sqrt(R*) delta^1.5", "[contact]")
 TEST_CASE("The Hertz dashpot is alpha sqrt(m* k_H) delta^(1/4) delta_dot with Tsuji's alpha", "[contact]") {
   const double e = GENERATE(0.1, 0.5, 0.9);
   const gfem::Material glass = material(4.8e10, 0.20);
-  gfem::ContactLaw given;
-  given.normal = gfem::NormalModel::hertz;
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
   given.restitution = e;
   const gfem::ContactLaw law = gfem::make_contact_law(given, glass, glass);
 
@@ -349,7 +347,7 @@ TEST_CASE("A trial tangential force inside the Coulomb bound is kept as it is", 
 
 TEST_CASE("Mindlin's tangential stiffness is 8 G* sqrt(R* delta) unless a constant is given", "[contact]") {
   const gfem::Material a = material(3.8e11, 0.23), b = material(1.0e20, 0.25);
-  gfem::ContactLaw given;
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
   const gfem::ContactLaw mindlin = gfem::make_contact_law(given, a, b);
   const double r_eff = 2.5e-3, delta = 4e-6;
   CHECK(relative_error(gfem::tangential_stiffness(mindlin, r_eff, delta),

@@ -14,8 +14,11 @@ namespace gfem {
 enum class NormalModel { hooke, hertz, winkler };
 
 struct ContactLaw {
+  // No law is a default: whoever builds one names it.
+  explicit ContactLaw(NormalModel normal_model) : normal(normal_model) {}
+
   // As given in the scenario.
-  NormalModel normal = NormalModel::hertz;
+  NormalModel normal;
   double stiffness = 0.0;     // k_n: N/m for hooke, N/m3 for winkler, unused for hertz
   double restitution = 1.0;   // e in [0, 1]
   double friction = 0.0;      // mu >= 0
