@@ -10,11 +10,15 @@
 
 namespace gfem {
 
+// Each law's name, keys, damping and estimates: contact_law_table.hpp.
 enum class NormalModel { hooke, hertz, winkler };
 
 struct ContactLaw {
+  // No law is a default: whoever builds one names it.
+  explicit ContactLaw(NormalModel normal_model) : normal(normal_model) {}
+
   // As given in the scenario.
-  NormalModel normal = NormalModel::hertz;
+  NormalModel normal;
   double stiffness = 0.0;     // k_n: N/m for hooke, N/m3 for winkler, unused for hertz
   double restitution = 1.0;   // e in [0, 1]
   double friction = 0.0;      // mu >= 0
@@ -33,7 +37,8 @@ struct ContactLaw {
 };
 
 // Fills the derived members for the two materials in contact (b may equal a;
-// for a rigid wall pass the wall's material).
+// for a rigid wall pass the wall's material). Throws std::invalid_argument
+// for a tangential_stiffness_ratio on a law that refuses it (winkler).
 ContactLaw make_contact_law(ContactLaw given, const Material& a, const Material& b);
 
 // Normal force and stored elastic energy for an overlap.
