@@ -34,13 +34,16 @@ struct Model {
   std::vector<double> shell_pressure;
   double mass_damping = 0.0;    // alpha of C = alpha M, 1/s
 
-  // Adds a sphere element with its own node; returns the sphere id.
+  // Adds a sphere element with its own node, each with a new global id;
+  // returns the sphere's index (its position in the arrays).
   std::size_t add_sphere(const Vec3& position, double radius_m, std::uint16_t material_index) {
+    const GlobalId id = take_id(spheres.next_id);  // first: it may throw
     const double mass = sphere_mass(radius_m, materials.at(material_index).density);
     const std::size_t node = nodes.add(position, mass, sphere_rotary_inertia(mass, radius_m));
     spheres.node.push_back(static_cast<std::uint32_t>(node));
     spheres.radius.push_back(radius_m);
     spheres.material.push_back(material_index);
+    spheres.id.push_back(id);
     return spheres.size() - 1;
   }
 };

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/global_id.hpp"
 #include "solver/vec3.hpp"
 
 namespace gfem {
@@ -29,10 +30,16 @@ struct NodeStore {
   std::vector<double> rotary_inertia;  // kg m2, lumped, isotropic (0: no rotations)
   std::vector<DofMask> fixed;
 
+  // The node's stable global id (solver/global_id.hpp), moved with its data
+  // by any renumbering; next_id is the id the next node gets.
+  std::vector<GlobalId> id;
+  GlobalId next_id = 0;
+
   std::size_t size() const { return position.size(); }
 
   // Appends a free node at rest and returns its index.
   std::size_t add(const Vec3& x, double mass_kg, double inertia_kg_m2) {
+    const GlobalId new_id = take_id(next_id);  // first: it may throw
     position.push_back(x);
     velocity.push_back(Vec3::Zero());
     angular_velocity.push_back(Vec3::Zero());
@@ -42,6 +49,7 @@ struct NodeStore {
     mass.push_back(mass_kg);
     rotary_inertia.push_back(inertia_kg_m2);
     fixed.push_back(kAllDofsFree);
+    id.push_back(new_id);
     return position.size() - 1;
   }
 };

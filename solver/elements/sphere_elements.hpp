@@ -5,12 +5,23 @@
 #include <numbers>
 #include <vector>
 
+#include "solver/global_id.hpp"
+
 namespace gfem {
 
 struct SphereElements {
   std::vector<std::uint32_t> node;      // index into NodeStore
   std::vector<double> radius;           // m
   std::vector<std::uint16_t> material;  // index into Model::materials
+  // The sphere's stable global id, kept through renumberings; next_id is the
+  // id of the next sphere. Separate from its node's id: element ids and node
+  // ids are separate spaces in FE (a shell's four nodes have ids, so does
+  // the shell), sphere ids stay dense from 0 in creation order whatever
+  // walls were made before them, so they equal today's positions and the
+  // pair keys keep their values (a format 3 checkpoint's keys read as they
+  // are), and detection reads a sphere's id without going through its node.
+  std::vector<GlobalId> id;
+  GlobalId next_id = 0;
 
   std::size_t size() const { return node.size(); }
 };
