@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "solver/renumbering.hpp"
 #include "tasks/failure_report.hpp"
 
 namespace gfem {
@@ -31,6 +32,11 @@ void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& pos
   facet_contacts.pairs.record.assign(facet_contacts.size(), ForceRecord{});
   contacts_.facet_contacts = std::move(facet_contacts);
   contacts_.rebuild_due = true;
+}
+
+void Simulation::renumber_spheres(std::span<const std::uint32_t> order) {
+  permute_spheres(model_, order);
+  permute_spheres(contacts_, model_, order);
 }
 
 std::string Simulation::describe_failure() const {

@@ -2,6 +2,7 @@
 // A model in motion: owns the model, its contact state and the step graph,
 // and counts steps and time.
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "solver/integration/central_difference.hpp"
@@ -47,6 +48,12 @@ class Simulation {
   void restore_state(std::uint64_t steps, const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
                      const std::vector<Vec3>& angular_velocity, PairList sphere_pairs, PairList plane_pairs,
                      FacetContactList facet_contacts);
+
+  // Renumbers the sphere storage (solver/renumbering.hpp: the sphere at
+  // position order[k] goes to position k), ids kept, in the model and the
+  // contact state alike; the next step rebuilds the lists and finds every
+  // contact's history again by key.
+  void renumber_spheres(std::span<const std::uint32_t> order);
 
   // After a failed step: which step, and which elements went wrong.
   std::string describe_failure() const;

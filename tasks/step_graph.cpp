@@ -61,6 +61,7 @@ ContactState make_contact_state(const Model& model, double skin_m) {
   ContactState c;
   c.skin = skin_m;
   c.sizes = classify_sizes(model.spheres);
+  c.sphere_by_id = spheres_by_id(model.spheres);
   c.position_at_build.resize(model.nodes.size());
   c.rebuild_due = true;
   return c;
@@ -169,12 +170,14 @@ void StepGraph::detect_pairs() {
   timed(Stage::detect_pairs, [&] {
     if (!report_.rebuilt) return;
     const DetectionInput in{model_, contacts_.grid, contacts_.skin, contacts_.sizes};
+    // Slot ranges go by rank k in id order, so that the lists are sorted by key.
+    const auto& by_id = contacts_.sphere_by_id;
     rebuild_list(contacts_.sphere_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, true,
-                 [&](std::uint32_t i) { return count_sphere_candidates(in, i); },
-                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_sphere_candidates(in, i, o, p); });
+                 [&](std::uint32_t k) { return count_sphere_candidates(in, by_id[k]); },
+                 [&](std::uint32_t k, std::size_t o, PairList& p) { fill_sphere_candidates(in, by_id[k], o, p); });
     rebuild_list(contacts_.plane_pairs, contacts_.previous_pairs, contacts_, model_, grains_.spheres, false,
-                 [&](std::uint32_t i) { return count_plane_candidates(in, i); },
-                 [&](std::uint32_t i, std::size_t o, PairList& p) { fill_plane_candidates(in, i, o, p); });
+                 [&](std::uint32_t k) { return count_plane_candidates(in, by_id[k]); },
+                 [&](std::uint32_t k, std::size_t o, PairList& p) { fill_plane_candidates(in, by_id[k], o, p); });
     if (model_.facets.size() > 0) rebuild_facet_list(in);
     contacts_.position_at_build = model_.nodes.position;
     contacts_.rebuild_due = false;
@@ -188,7 +191,7 @@ void StepGraph::rebuild_facet_list(const DetectionInput& in) {
   const std::size_t n = model_.spheres.size();
   c.counts.resize(n);
   parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) c.counts[i] = count_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i));
+    for (std::size_t k = b; k < e; ++k) c.counts[k] = count_facet_candidates(in, c.facet_bins, c.sphere_by_id[k]);
   });
   counts_to_offsets(c.counts, c.offsets);
   std::swap(c.previous_facet_contacts, c.facet_contacts);
@@ -196,8 +199,7 @@ void StepGraph::rebuild_facet_list(const DetectionInput& in) {
   list.resize(c.offsets[n]);
   list.sphere_start = c.offsets;
   parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
-      fill_facet_candidates(in, c.facet_bins, static_cast<std::uint32_t>(i), c.offsets[i], list.pairs);
+    for (std::size_t k = b; k < e; ++k) fill_facet_candidates(in, c.facet_bins, c.sphere_by_id[k], c.offsets[k], list.pairs);
   });
   carry_facet_history(c.previous_facet_contacts, list);
   build_facet_incidence(c.facet_incidence, list, model_);

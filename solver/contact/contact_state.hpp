@@ -15,7 +15,10 @@ namespace gfem {
 
 struct ContactState {
   double skin = 0.0;  // m, extra range of the Verlet lists
-  SizeClasses sizes;  // set once: radii do not change
+  SizeClasses sizes;  // set once and at a renumbering (solver/renumbering.hpp): radii do not change
+  // Sphere positions by ascending id (spheres_by_id): detection lays the
+  // lists out in this order, so they are sorted by key. Set with `sizes`.
+  std::vector<std::uint32_t> sphere_by_id;
   CellGrid grid;
   PairList sphere_pairs;
   PairList plane_pairs;

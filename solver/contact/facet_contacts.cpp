@@ -91,9 +91,10 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
   auto& pairs = list.pairs;
   ContactTally tally;
   SphereScratch w;
-  for (std::size_t i = sphere_begin; i < sphere_end; ++i) {
-    const std::size_t a = list.sphere_start[i], b = list.sphere_start[i + 1];
+  for (std::size_t rank = sphere_begin; rank < sphere_end; ++rank) {
+    const std::size_t a = list.sphere_start[rank], b = list.sphere_start[rank + 1];
     if (a == b) continue;
+    const std::size_t i = pairs.first[a];
     const std::uint32_t node = s.node[i];
     const Vec3& centre = n.position[node];
     const double r = s.radius[i];

@@ -15,15 +15,18 @@
 namespace gfem {
 
 struct FacetContactList {
-  // first: sphere id, second: facet id. record.force acts on the sphere; the
-  // facet's corners take -weight[k] * record.force each.
+  // first: sphere index, second: facet index, key: (sphere id, facet index).
+  // record.force acts on the sphere; the facet's corners take
+  // -weight[k] * record.force each.
   PairList pairs;
   // Where a slot's contact was at the last step (valid where its history
   // normal is non-zero): the feature and point its successor is matched by.
   std::vector<FeatureId> feature;
   std::vector<Vec3> point;                    // m
   std::vector<std::array<double, 4>> weight;  // of this step's contact point on the facet's corners
-  std::vector<std::size_t> sphere_start;      // per sphere, + 1: its slots are [start[i], start[i + 1])
+  // Per sphere in id order (spheres_by_id), + 1: the k-th sphere by id has
+  // the slots [start[k], start[k + 1]), all with the same `first`.
+  std::vector<std::size_t> sphere_start;
 
   std::size_t size() const { return pairs.size(); }
   void resize(std::size_t n) {
@@ -37,8 +40,8 @@ struct FacetContactList {
 // The history, feature and point each slot's key had in `previous`, or none.
 void carry_facet_history(const FacetContactList& previous, FacetContactList& fresh);
 
-// Contacts of spheres [sphere_begin, sphere_end): each sphere reads and
-// writes only its own slots.
+// Contacts of the spheres of ranks [sphere_begin, sphere_end) in id order
+// (sphere_start): each sphere reads and writes only its own slots.
 ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, double dt_s,
                                     std::size_t sphere_begin, std::size_t sphere_end);
 

@@ -10,7 +10,12 @@
 
 namespace gfem {
 
-// (first id, second id) packed so that sorting keys sorts by first, then second.
+// (first id, second id) packed so that sorting keys sorts by first, then
+// second. The ids are global ids (solver/global_id.hpp), never array
+// positions: the sphere ids of a sphere pair (first < second), the sphere id
+// and the plane index of a plane pair, the sphere id and the facet index of
+// a facet contact (walls are never renumbered). A renumbering of the
+// spheres leaves every key, and so every list's order, as it was.
 inline std::uint64_t pair_key(std::uint32_t first, std::uint32_t second) {
   return (std::uint64_t{first} << 32) | second;
 }
@@ -25,9 +30,9 @@ struct ForceRecord {
 };
 
 struct PairList {
-  std::vector<std::uint64_t> key;
-  std::vector<std::uint32_t> first;   // sphere id
-  std::vector<std::uint32_t> second;  // sphere id (first < second) or plane index
+  std::vector<std::uint64_t> key;     // pair_key of the ids: the pair's name across renumberings
+  std::vector<std::uint32_t> first;   // sphere index (position): the one of smaller id in a sphere pair
+  std::vector<std::uint32_t> second;  // sphere index, or plane (facet) index
   std::vector<TangentialHistory> history;
   std::vector<ForceRecord> record;
   // Sphere and plane lists: 1 where the pair touched at its last contact

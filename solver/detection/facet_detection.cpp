@@ -80,7 +80,7 @@ void fill_facet_candidates(const DetectionInput& in, const FacetBins& bins, std:
   for_each_facet(in, bins, i, [&](std::uint32_t f) {
     pairs.first[offset] = i;
     pairs.second[offset] = f;
-    pairs.key[offset] = pair_key(i, f);
+    pairs.key[offset] = pair_key(in.model.spheres.id[i], f);
     ++offset;
   });
 }

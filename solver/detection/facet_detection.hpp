@@ -24,7 +24,7 @@ struct FacetBins {
 void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, double reach_m);
 
 // Number of facets within the skin of sphere i, and the same facets,
-// ascending, with their keys (sphere, facet), into pairs at [offset, ...).
+// ascending, with their keys (sphere id, facet index), into pairs at [offset, ...).
 std::uint32_t count_facet_candidates(const DetectionInput& in, const FacetBins& bins, std::uint32_t i);
 void fill_facet_candidates(const DetectionInput& in, const FacetBins& bins, std::uint32_t i, std::size_t offset,
                            PairList& pairs);

@@ -1,13 +1,15 @@
 #include "solver/detection/pair_detection.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace gfem {
 
 namespace {
 
-// Calls visit(j) for every sphere j > i in the 27 cells around sphere i
-// whose surface lies within the skin of sphere i's surface.
+// Calls visit(j) for every sphere j of a larger id than sphere i's in the 27
+// cells around sphere i whose surface lies within the skin of sphere i's
+// surface: a pair is listed once, under its sphere of smaller id.
 template <class Visit>
 void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit) {
   const auto& spheres = in.model.spheres;
@@ -15,13 +17,15 @@ void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit
   const Vec3& xi = x[spheres.node[i]];
   const double ri = spheres.radius[i];
   const auto& large = in.sizes.is_large;
+  const auto& id = spheres.id;
+  const GlobalId id_i = id[i];
   if (large[i]) {
-    for (std::uint32_t j = i + 1; j < spheres.size(); ++j)
-      if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+    for (std::uint32_t j = 0; j < spheres.size(); ++j)
+      if (id[j] > id_i && within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
     return;
   }
   for (const std::uint32_t j : in.sizes.large)
-    if (j > i && within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
+    if (id[j] > id_i && within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
   const auto c = in.grid.coordinates(xi);
   for (std::int64_t dz = -1; dz <= 1; ++dz) {
     const std::int64_t cz = c[2] + dz;
@@ -35,7 +39,7 @@ void for_each_neighbour(const DetectionInput& in, std::uint32_t i, Visit&& visit
         const std::size_t cell = in.grid.cell_index({cx, cy, cz});
         for (std::uint32_t s = in.grid.cell_start[cell]; s < in.grid.cell_start[cell + 1]; ++s) {
           const std::uint32_t j = in.grid.sphere_in_cell[s];
-          if (j <= i || large[j]) continue;
+          if (id[j] <= id_i || large[j]) continue;
           if (within_range(xi, ri, x[spheres.node[j]], spheres.radius[j], in.skin)) visit(j);
         }
       }
@@ -61,13 +65,16 @@ std::uint32_t count_sphere_candidates(const DetectionInput& in, std::uint32_t i)
 
 void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
                             PairList& pairs) {
+  // Sorted by the second sphere's id, the keys' order: while sorting, the
+  // key slots hold (id, index) of the second sphere.
+  const auto& id = in.model.spheres.id;
   const std::size_t begin = offset;
-  for_each_neighbour(in, i, [&](std::uint32_t j) { pairs.second[offset++] = j; });
-  std::sort(pairs.second.begin() + static_cast<std::ptrdiff_t>(begin),
-            pairs.second.begin() + static_cast<std::ptrdiff_t>(offset));
+  for_each_neighbour(in, i, [&](std::uint32_t j) { pairs.key[offset++] = pair_key(id[j], j); });
+  std::sort(pairs.key.begin() + static_cast<std::ptrdiff_t>(begin), pairs.key.begin() + static_cast<std::ptrdiff_t>(offset));
   for (std::size_t k = begin; k < offset; ++k) {
     pairs.first[k] = i;
-    pairs.key[k] = pair_key(i, pairs.second[k]);
+    pairs.second[k] = static_cast<std::uint32_t>(pairs.key[k]);
+    pairs.key[k] = pair_key(id[i], static_cast<std::uint32_t>(pairs.key[k] >> 32));
   }
 }
 
@@ -82,7 +89,7 @@ void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_
   for_each_plane(in, i, [&](std::uint32_t p) {
     pairs.first[offset] = i;
     pairs.second[offset] = p;
-    pairs.key[offset] = pair_key(i, p);
+    pairs.key[offset] = pair_key(in.model.spheres.id[i], p);
     ++offset;
   });
 }
@@ -98,6 +105,14 @@ double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>&
   double largest = 0.0;
   for (std::size_t v = begin; v < end; ++v) largest = std::max(largest, (nodes.position[v] - reference[v]).squaredNorm());
   return largest;
+}
+
+std::vector<std::uint32_t> spheres_by_id(const SphereElements& spheres) {
+  std::vector<std::uint32_t> by_id(spheres.size());
+  std::iota(by_id.begin(), by_id.end(), 0u);
+  if (!std::is_sorted(spheres.id.begin(), spheres.id.end()))
+    std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) { return spheres.id[a] < spheres.id[b]; });
+  return by_id;
 }
 
 SizeClasses classify_sizes(const SphereElements& spheres) {

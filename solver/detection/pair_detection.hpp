@@ -2,8 +2,9 @@
 // Candidate pairs for the Verlet list: every pair whose surfaces are closer
 // than the skin. Works per sphere so that the step graph can split the
 // spheres over threads; two passes (count, fill) give every sphere a fixed
-// slot range, so the list comes out sorted by (first, second) whatever the
-// split.
+// slot range, laid out in the order of the spheres' ids (spheres_by_id), so
+// the list comes out sorted by key, (first id, second id), whatever the
+// split and whatever the order the spheres are stored in.
 #include <cstdint>
 #include <vector>
 
@@ -34,10 +35,10 @@ struct DetectionInput {
   const SizeClasses& sizes;
 };
 
-// Number of spheres j > i within range of sphere i.
+// Number of spheres j of larger ids than sphere i's within range of it.
 std::uint32_t count_sphere_candidates(const DetectionInput& in, std::uint32_t i);
 
-// Writes those j, ascending, and their keys into pairs at [offset, offset + count).
+// Writes those j, by ascending id, and their keys into pairs at [offset, offset + count).
 void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
                             PairList& pairs);
 
@@ -45,6 +46,10 @@ void fill_sphere_candidates(const DetectionInput& in, std::uint32_t i, std::size
 std::uint32_t count_plane_candidates(const DetectionInput& in, std::uint32_t i);
 void fill_plane_candidates(const DetectionInput& in, std::uint32_t i, std::size_t offset,
                            PairList& pairs);
+
+// Sphere positions in ascending id order: the order the spheres' slot
+// ranges are laid out in, so that the lists are sorted by key.
+std::vector<std::uint32_t> spheres_by_id(const SphereElements& spheres);
 
 // Exclusive prefix sum of per-sphere counts into offsets (size n + 1).
 void counts_to_offsets(const std::vector<std::uint32_t>& counts, std::vector<std::size_t>& offsets);
