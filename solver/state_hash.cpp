@@ -1,6 +1,9 @@
 #include "solver/state_hash.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <numeric>
+#include <vector>
 
 namespace gfem {
 
@@ -16,8 +19,12 @@ void mix(std::uint64_t& h, double value) {
 }  // namespace
 
 std::uint64_t state_hash(const NodeStore& nodes) {
+  std::vector<std::size_t> by_id(nodes.size());
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  if (!std::is_sorted(nodes.id.begin(), nodes.id.end()))
+    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return nodes.id[a] < nodes.id[b]; });
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (std::size_t v = 0; v < nodes.size(); ++v)
+  for (const std::size_t v : by_id)
     for (const Vec3* field : {&nodes.position[v], &nodes.velocity[v], &nodes.angular_velocity[v]})
       for (int k = 0; k < 3; ++k) mix(h, (*field)[k]);
   return h;
