@@ -1,5 +1,6 @@
 #include "tasks/checkpoint.hpp"
 
+#include "solver/renumbering.hpp"
 #include "tasks/atomic_file.hpp"
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <numeric>
 
 namespace gfem {
 
@@ -88,14 +90,26 @@ void put_pair(Writer& w, const PairList& pairs, std::size_t p) {
   w.put(pairs.history[p].normal);
 }
 
-// Reads what put_pair wrote; true if its key is its ids' and sorted after p - 1.
+// Reads what put_pair wrote; true if its key is sorted after p - 1. Whether
+// the key is its spheres' ids is checked once the ids are read (check_keys).
 bool get_pair(Reader& r, PairList& pairs, std::size_t p) {
   pairs.key[p] = r.get<std::uint64_t>();
   pairs.first[p] = r.get<std::uint32_t>();
   pairs.second[p] = r.get<std::uint32_t>();
   pairs.history[p].force = r.vec();
   pairs.history[p].normal = r.vec();
-  return (p == 0 || pairs.key[p - 1] < pairs.key[p]) && pairs.key[p] == pair_key(pairs.first[p], pairs.second[p]);
+  return p == 0 || pairs.key[p - 1] < pairs.key[p];
+}
+
+// Whether every key is made of the ids of its pair's spheres (sphere_id, in
+// the checkpoint's storage order), and of the plane or facet index where
+// the second is not a sphere.
+bool keys_match_ids(const PairList& pairs, const std::vector<GlobalId>& sphere_id, bool second_is_sphere) {
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t second = second_is_sphere ? sphere_id[pairs.second[p]] : pairs.second[p];
+    if (pairs.key[p] != pair_key(sphere_id[pairs.first[p]], second)) return false;
+  }
+  return true;
 }
 
 void put_pairs(Writer& w, const PairList& pairs) {
@@ -152,6 +166,52 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
       throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
   }
   return list;
+}
+
+void put_ids(Writer& w, const std::vector<GlobalId>& ids, GlobalId next) {
+  w.put(static_cast<std::uint64_t>(ids.size()));
+  for (const GlobalId id : ids) w.put(id);
+  w.put(next);
+}
+
+// Ids of `expected_count` elements and their next id; refused unless that
+// many, each below the next id.
+std::vector<GlobalId> get_ids(Reader& r, std::size_t expected_count, GlobalId& next, const char* what,
+                              const std::string& file) {
+  const std::uint64_t count = r.count(sizeof(GlobalId));
+  if (count != expected_count)
+    throw CheckpointError(fmt::format("{}: {} {} ids in the checkpoint, {} {} in the scenario", file, count, what,
+                                      expected_count, what));
+  std::vector<GlobalId> ids(count);
+  for (GlobalId& id : ids) id = r.get<GlobalId>();
+  next = r.get<GlobalId>();
+  if (std::any_of(ids.begin(), ids.end(), [&](GlobalId id) { return id >= next; }))
+    throw CheckpointError(fmt::format("{}: inconsistent {} ids in the checkpoint", file, what));
+  return ids;
+}
+
+// Refuses ids that are not the scenario's: the sphere ids must be the model's
+// spheres' in some order, and the node ids those the nodes have once the
+// spheres are put into that order.
+void check_ids(const Checkpoint& c, const Model& model, const std::string& file) {
+  const std::vector<std::uint32_t> order = order_of_ids(model.spheres, c.sphere_id);
+  bool consistent = !order.empty() || model.spheres.size() == 0;
+  if (consistent) {
+    std::vector<GlobalId> node_id = model.nodes.id;
+    for (std::size_t k = 0; k < order.size(); ++k) node_id[model.spheres.node[k]] = model.nodes.id[model.spheres.node[order[k]]];
+    consistent = node_id == c.node_id;
+  }
+  if (!consistent) throw CheckpointError(fmt::format("{}: the checkpoint's ids are not those of this scenario's nodes and spheres", file));
+}
+
+// Format 3 came before ids: they were the positions.
+void assign_positions_as_ids(Checkpoint& c, const Model& model) {
+  c.node_id.resize(model.nodes.size());
+  std::iota(c.node_id.begin(), c.node_id.end(), GlobalId{0});
+  c.sphere_id.resize(model.spheres.size());
+  std::iota(c.sphere_id.begin(), c.sphere_id.end(), GlobalId{0});
+  c.next_node_id = static_cast<GlobalId>(model.nodes.size());
+  c.next_sphere_id = static_cast<GlobalId>(model.spheres.size());
 }
 
 constexpr std::size_t kInputFileBytes = 4 + 8;  // at least: an empty name and its CRC
@@ -231,7 +291,8 @@ std::uint64_t checkpoint_size_limit(const Model& model) {
                        8.0 + static_cast<double>(kPairBytes) * sphere_pairs +
                        8.0 + static_cast<double>(kPairBytes) * spheres * static_cast<double>(model.planes.size()) +
                        8.0 + static_cast<double>(kFacetContactBytes) * spheres * static_cast<double>(model.facets.size()) +
-                       8.0 + 8.0 * static_cast<double>(kShellResultantCount) * static_cast<double>(model.shells.size());
+                       8.0 + 8.0 * static_cast<double>(kShellResultantCount) * static_cast<double>(model.shells.size()) +
+                       2.0 * (8.0 + 4.0) + 4.0 * (static_cast<double>(model.nodes.size()) + spheres);  // the ids
   return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
 }
 
@@ -260,6 +321,8 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   payload.put(static_cast<std::uint64_t>(sim.model().shells.size()));
   for (const ShellState& s : sim.model().shells.state)
     for (const double value : s.resultant) payload.put(value);
+  put_ids(payload, nodes.id, nodes.next_id);
+  put_ids(payload, sim.model().spheres.id, sim.model().spheres.next_id);
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -284,9 +347,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
     throw CheckpointError(fmt::format("{}: not a gfem checkpoint", file));
   Reader header(bytes.data() + sizeof kMagic, kHeaderBytes - sizeof kMagic, file);
   const auto format = header.get<std::uint32_t>();
-  if (format != kCheckpointFormatVersion)
-    throw CheckpointError(fmt::format("{}: checkpoint format version {}, this gfem reads version {}", file, format,
-                                      kCheckpointFormatVersion));
+  if (format < kOldestReadableCheckpointFormat || format > kCheckpointFormatVersion)
+    throw CheckpointError(fmt::format("{}: checkpoint format version {}, this gfem reads versions {} to {}", file,
+                                      format, kOldestReadableCheckpointFormat, kCheckpointFormatVersion));
   if (header.get<std::uint32_t>() != kByteOrderMark)
     throw CheckpointError(fmt::format("{}: written on a machine of another byte order", file));
   for (std::size_t k = 0; k < sizeof kVersion; ++k) (void)header.get<char>();
@@ -325,11 +388,29 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   c.shell_state.resize(shells);
   for (ShellState& s : c.shell_state)
     for (double& value : s.resultant) value = r.get<double>();
+  if (format >= 4) {
+    c.node_id = get_ids(r, model.nodes.size(), c.next_node_id, "node", file);
+    c.sphere_id = get_ids(r, model.spheres.size(), c.next_sphere_id, "sphere", file);
+  } else {
+    assign_positions_as_ids(c, model);
+  }
+  check_ids(c, model, file);
+  if (!keys_match_ids(c.sphere_pairs, c.sphere_id, true) || !keys_match_ids(c.plane_pairs, c.sphere_id, false))
+    throw CheckpointError(fmt::format("{}: inconsistent contact history in the checkpoint", file));
+  if (!keys_match_ids(c.facet_contacts.pairs, c.sphere_id, false))
+    throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }
 
 void restore(Simulation& sim, const Checkpoint& c) {
+  const std::vector<std::uint32_t> order = order_of_ids(sim.model().spheres, c.sphere_id);
+  if (order.empty() && !c.sphere_id.empty())
+    throw CheckpointError("the checkpoint's sphere ids are not those of this simulation's spheres");
+  sim.renumber_spheres(order);
+  sim.model().nodes.id = c.node_id;
+  sim.model().nodes.next_id = c.next_node_id;
+  sim.model().spheres.next_id = c.next_sphere_id;
   sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs,
                     c.facet_contacts);
   sim.model().shells.state = c.shell_state;

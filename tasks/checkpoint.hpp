@@ -9,9 +9,15 @@
 //            name's length (u32), its name and the CRC-32 of its contents
 //            (u64)), step counter, per node x / v / omega, the length of each output
 //            file at the checkpoint, the sphere and plane pair lists (key,
-//            ids, tangential history) and the touching sphere-facet
+//            sphere indices, tangential history) and the touching sphere-facet
 //            contacts (the same, with the feature and point they lie on),
-//            and the resultants of every shell element.
+//            the resultants of every shell element, and (format 4) the
+//            global id of every node and sphere in storage order, each list
+//            followed by the id its next new element would get.
+// Pairs name their spheres by storage position and by key (ids); a restart
+// first puts the spheres back into the stored order (their ids say which
+// sphere is where), so that positions, keys and the order of every sum are
+// those of the run that wrote the checkpoint.
 // The Verlet lists themselves are not needed: the list is rebuilt on the
 // first step after a restart and the history is carried by pair key, which
 // gives the same forces (only touching pairs add, in key order).
@@ -27,7 +33,11 @@ namespace gfem {
 
 // 2: adds the sphere-facet contacts and the shell elements' state.
 // 3: adds the run id and the CRC of every file the scenario reads (meshes).
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+// 4: appends the global ids of nodes and spheres (solver/global_id.hpp).
+// Format 3 is still read: it was written by a gfem that never renumbered,
+// so its ids are the positions and its keys are the same numbers.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
+inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
 // truncated, or corrupted. The message says which.
@@ -59,6 +69,10 @@ struct Checkpoint {
   PairList sphere_pairs, plane_pairs;       // keys, ids and history only
   FacetContactList facet_contacts;          // keys, ids, history, feature and point
   std::vector<ShellState> shell_state;      // resultants of every shell element
+  // Global ids in storage order, and the next id of each kind (format 3:
+  // the positions, and the counts).
+  std::vector<GlobalId> node_id, sphere_id;
+  GlobalId next_node_id = 0, next_sphere_id = 0;
 };
 
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,
@@ -78,7 +92,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
 // radii), planes, facets and shell elements.
 std::uint64_t checkpoint_size_limit(const Model& model);
 
-// Puts the checkpoint's state into a simulation built from the same scenario.
+// Puts the checkpoint's state into a simulation built from the same scenario:
+// first the spheres into the checkpoint's storage order (by id), then the
+// state and the ids' counters.
 void restore(Simulation& sim, const Checkpoint& checkpoint);
 
 // CRC-32 (zlib) of a byte string.

@@ -6,8 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
 
 #include "solver/state_hash.hpp"
 #include "support.hpp"
@@ -63,6 +66,29 @@ gfem::CheckpointIdentity of_scenario(std::uint64_t scenario_crc) {
   gfem::CheckpointIdentity identity;
   identity.scenario_crc = scenario_crc;
   return identity;
+}
+
+// The checkpoint file `bytes` with another payload and format version: the
+// header's fields (tasks/checkpoint.hpp) at their offsets, the CRC remade.
+std::string with_payload(const std::string& bytes, const std::string& payload, std::uint32_t version) {
+  constexpr std::size_t kHeader = 60, kVersionAt = 8, kSizeAt = 48, kCrcAt = 56;
+  std::string out = bytes.substr(0, kHeader) + payload;
+  const std::uint64_t size = payload.size();
+  const auto crc = static_cast<std::uint32_t>(gfem::crc32_of(payload));
+  std::memcpy(out.data() + kVersionAt, &version, sizeof version);
+  std::memcpy(out.data() + kSizeAt, &size, sizeof size);
+  std::memcpy(out.data() + kCrcAt, &crc, sizeof crc);
+  return out;
+}
+
+// The bytes format 4 appends to the payload: per kind a count, the ids and the next id.
+std::size_t id_section_bytes(const gfem::Model& m) { return 2 * (8 + 4) + 4 * (m.nodes.size() + m.spheres.size()); }
+
+std::vector<std::uint32_t> shuffled(std::size_t n) {
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(7));
+  return order;
 }
 
 }  // namespace
@@ -283,4 +309,75 @@ TEST_CASE("a run with shell walls resumes from a checkpoint to the same bits on 
     gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
     CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
   }
+}
+
+// A spatial sort renumbers the sphere storage during a run: the checkpoint
+// keeps the ids in storage order, and the restart puts the spheres back in
+// that order, so the resumed run has the same ids where they were and, since
+// keys and sums go by id, the same bits as a run never renumbered.
+TEST_CASE("a run with renumbered spheres resumes with the same ids and bits", "[checkpoint][ids][determinism]") {
+  const int threads = GENERATE(1, 2);
+  CAPTURE(threads);
+  const gfem::ThreadLimit limit(threads);
+  const TempDir dir("restart_renumbered");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  gfem::Simulation never_renumbered = gfem::test::simulation_from(scenario);
+  const std::uint64_t expected = run_steps(never_renumbered, kLastStep);
+
+  gfem::Simulation first_part = gfem::test::simulation_from(scenario);
+  run_steps(first_part, 800);
+  first_part.renumber_spheres(shuffled(first_part.model().spheres.size()));
+  run_steps(first_part, 1500);
+  REQUIRE(with_history(first_part.contacts().sphere_pairs) > 50);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
+
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
+  CHECK(resumed.model().spheres.id == first_part.model().spheres.id);
+  CHECK(resumed.model().nodes.id == first_part.model().nodes.id);
+  CHECK(resumed.model().spheres.next_id == first_part.model().spheres.next_id);
+  CHECK(resumed.model().nodes.position == first_part.model().nodes.position);
+  CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
+}
+
+TEST_CASE("a format 3 checkpoint is read with ids equal to the positions", "[checkpoint][ids]") {
+  const TempDir dir("format_3");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  gfem::Simulation whole = gfem::test::simulation_from(scenario);
+  const std::uint64_t expected = run_steps(whole, kLastStep);
+  gfem::Simulation first_part = gfem::test::simulation_from(scenario);
+  run_steps(first_part, 1500);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
+  const std::string bytes = read_bytes(file);
+  // Format 3 is format 4 without the ids at the end.
+  const std::string payload = bytes.substr(60, bytes.size() - 60 - id_section_bytes(scenario.model));
+  write_bytes(file, with_payload(bytes, payload, 3));
+
+  const gfem::Checkpoint c = gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model);
+  CHECK(c.sphere_id == scenario.model.spheres.id);
+  CHECK(c.node_id == scenario.model.nodes.id);
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, c);
+  CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
+}
+
+TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoint][ids][input]") {
+  const TempDir dir("bad_ids");
+  const gfem::Scenario scenario = gfem::test::scenario_from(pile());
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  run_steps(sim, 10);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, sim, of_scenario(scenario.source_crc), {});
+  const std::string bytes = read_bytes(file);
+  std::string payload = bytes.substr(60);
+  const std::size_t last_sphere_id = payload.size() - 8;
+  payload.replace(last_sphere_id, 4, payload.substr(last_sphere_id - 4, 4));  // two spheres of one id
+  write_bytes(file, with_payload(bytes, payload, gfem::kCheckpointFormatVersion));
+  CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
+                    Contains("ids are not those of this scenario"));
+  write_bytes(file, with_payload(bytes, bytes.substr(60), 2));
+  CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
+                    Contains("format version 2, this gfem reads versions 3 to 4"));
 }
