@@ -52,8 +52,8 @@ void write_rows(std::FILE* f, const Simulation& sim, const SynchronisedState& st
       // the table keeps its symmetric part, the stress a continuum would see.
       const Mat3 lw = 0.5 * (p.love_weber + p.love_weber.transpose());
       const Mat3& c = p.cross_section;
-      fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s, x.x(), x.y(), x.z(),
-                 v.x(), v.y(), v.z(), spheres.radius[s], lw(0, 0), lw(1, 1), lw(2, 2), lw(0, 1), lw(1, 2), lw(2, 0),
+      fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", spheres.id[s], x.x(), x.y(),
+                 x.z(), v.x(), v.y(), v.z(), spheres.radius[s], lw(0, 0), lw(1, 1), lw(2, 2), lw(0, 1), lw(1, 2), lw(2, 0),
                  c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1), c(2, 2));
     }
   }
