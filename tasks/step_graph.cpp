@@ -61,6 +61,7 @@ ContactState make_contact_state(const Model& model, double skin_m) {
   ContactState c;
   c.skin = skin_m;
   c.sizes = classify_sizes(model.spheres);
+  c.sphere_by_id = spheres_by_id(model.spheres);
   c.position_at_build.resize(model.nodes.size());
   c.rebuild_due = true;
   return c;

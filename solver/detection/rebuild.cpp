@@ -13,8 +13,10 @@ namespace gfem {
 
 namespace {
 
-// The two passes: c.counts[i] = count(i) for every sphere, the offsets, then
-// fill(i, c.offsets[i]) writes sphere i's slots. `between` runs after the
+// The two passes: c.counts[k] = count(k) for every sphere, the offsets, then
+// fill(k, c.offsets[k]) writes the slots of the sphere of rank k in id order
+// (c.sphere_by_id[k]), so that the lists come out sorted by key however the
+// spheres are stored (docs/architecture.md, "Ids and keys"). `between` runs after the
 // offsets are known and before the fill (swap the lists, size the new one).
 template <class Count, class Between, class Fill>
 void count_and_fill(ContactState& c, std::size_t n, const RangeLoop& over_spheres, Count&& count,
@@ -60,13 +62,15 @@ void rebuild_facet_list(ContactState& c, const Model& model, const DetectionInpu
   const std::size_t n = model.spheres.size();
   FacetContactList& list = c.facet_contacts;
   count_and_fill(
-      c, n, over_spheres, [&](std::uint32_t i) { return count_facet_candidates(in, c.facet_bins, i); },
+      c, n, over_spheres, [&](std::uint32_t k) { return count_facet_candidates(in, c.facet_bins, c.sphere_by_id[k]); },
       [&] {
         std::swap(c.previous_facet_contacts, list);
         list.resize(c.offsets[n]);
         list.sphere_start = c.offsets;
       },
-      [&](std::uint32_t i, std::size_t offset) { fill_facet_candidates(in, c.facet_bins, i, offset, list.pairs); });
+      [&](std::uint32_t k, std::size_t offset) {
+        fill_facet_candidates(in, c.facet_bins, c.sphere_by_id[k], offset, list.pairs);
+      });
   carry_facet_history(c.previous_facet_contacts, list);
   build_facet_incidence(c.facet_incidence, list, model);
 }
@@ -75,12 +79,13 @@ void rebuild_facet_list(ContactState& c, const Model& model, const DetectionInpu
 
 void rebuild_contact_lists(ContactState& c, const Model& model, const RangeLoop& over_spheres) {
   const DetectionInput in{model, c.grid, c.skin, c.sizes};
+  const auto& by_id = c.sphere_by_id;
   rebuild_list(c.sphere_pairs, c.previous_pairs, c.sphere_incidence, c, model, over_spheres, true,
-               [&](std::uint32_t i) { return count_sphere_candidates(in, i); },
-               [&](std::uint32_t i, std::size_t o, PairList& p) { fill_sphere_candidates(in, i, o, p); });
+               [&](std::uint32_t k) { return count_sphere_candidates(in, by_id[k]); },
+               [&](std::uint32_t k, std::size_t o, PairList& p) { fill_sphere_candidates(in, by_id[k], o, p); });
   rebuild_list(c.plane_pairs, c.previous_pairs, c.plane_incidence, c, model, over_spheres, false,
-               [&](std::uint32_t i) { return count_plane_candidates(in, i); },
-               [&](std::uint32_t i, std::size_t o, PairList& p) { fill_plane_candidates(in, i, o, p); });
+               [&](std::uint32_t k) { return count_plane_candidates(in, by_id[k]); },
+               [&](std::uint32_t k, std::size_t o, PairList& p) { fill_plane_candidates(in, by_id[k], o, p); });
   if (model.facets.size() > 0) rebuild_facet_list(c, model, in, over_spheres);
   c.position_at_build = model.nodes.position;
   c.rebuild_due = false;
