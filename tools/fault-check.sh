@@ -144,15 +144,21 @@ dt=3e-6
 write_scenario "$work/s" "$dt" 0.2 ""
 scenario=$work/s/pour.toml
 
-# The reference: the uninterrupted run.
+# The reference: the uninterrupted run, timed so that the kills below fall
+# inside a run however fast this machine is.
+ref_start=$(date +%s.%N)
 "$gfem" run "$scenario" --out "$work/ref" --threads 2 > "$work/ref.out" 2> "$work/ref.err"
+ref_seconds=$(awk -v a="$ref_start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 reference=$(hash_of "$work/ref.out")
 [ -n "$reference" ] || { echo "fault-check: the reference run failed:"; cat "$work/ref.err"; exit 1; }
 
 # 1. SIGKILL mid-run (three times, at different moments: stdio would end a
 # file mid-row at a buffer boundary), then --restart from the last checkpoint.
+# The first checkpoint comes at a quarter of the run; the kills at 10, 25
+# and 40 % of the reference's wall time after it.
 rows_ok=whole
-for delay in 0.3 0.8 1.3; do
+for fraction in 0.10 0.25 0.40; do
+  delay=$(awk -v t="$ref_seconds" -v f="$fraction" 'BEGIN { printf "%.2f", t * f }')
   rm -rf "$work/k"
   "$gfem" run "$scenario" --out "$work/k" --threads 2 > "$work/k.out" 2>&1 &
   pid=$!
