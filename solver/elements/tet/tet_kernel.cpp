@@ -1,0 +1,132 @@
+#include "solver/elements/tet/tet_kernel.hpp"
+
+#include <cmath>
+
+#include "solver/elements/tet/tet_geometry.hpp"
+#include "solver/elements/tet/tet_stress.hpp"
+
+namespace gfem {
+
+namespace {
+
+std::array<Vec3, 4> corners(const NodeStore& nodes, const std::array<std::uint32_t, 4>& n) {
+  return {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]};
+}
+
+// sum_a p_a (x) g_a: the gradient of the linear field with nodal values p_a.
+Mat3 field_gradient(const std::array<Vec3, 4>& p, const std::array<Vec3, 4>& g) {
+  Mat3 h = Mat3::Zero();
+  for (int a = 0; a < 4; ++a) h += p[a] * g[a].transpose();
+  return h;
+}
+
+// Why element e was skipped: its signed volume, reported against the corner
+// farthest through its opposite face (the smallest signed altitude
+// 3 V / A_a, the first corner when the element is flat).
+FailureRecord inverted_shape(const TetShape& s, const std::array<Vec3, 4>& x, std::size_t e) {
+  FailureRecord r;
+  r.kind = FailureKind::element_inverted;
+  r.order = e;
+  r.index = static_cast<std::uint32_t>(e);
+  r.position = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  r.value = s.volume;
+  r.limit = s.volume;
+  r.other = 0;
+  double smallest = 0.0;
+  for (std::uint32_t a = 0; a < 4; ++a) {
+    const Vec3& p = x[(a + 1) % 4];
+    const double twice_area = (x[(a + 2) % 4] - p).cross(x[(a + 3) % 4] - p).norm();
+    const double altitude = twice_area > 0.0 ? 6.0 * s.volume / twice_area : 0.0;
+    if (a == 0 || altitude < smallest) {
+      smallest = altitude;
+      r.other = a;
+    }
+  }
+  return r;
+}
+
+FailureRecord non_finite_loads(const std::array<Vec3, 4>& x, std::size_t e) {
+  FailureRecord r;
+  r.kind = FailureKind::element_non_finite;
+  r.order = e;
+  r.index = static_cast<std::uint32_t>(e);
+  r.position = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  return r;
+}
+
+// The new stress of element e (not stored) and the shape its forces act on.
+struct StressAndShape {
+  Mat3 stress;
+  TetShape shape;
+};
+StressAndShape element_stress(const TetElements& tets, std::size_t e, const Lame& c, const NodeStore& nodes,
+                              const std::array<Vec3, 4>& x, const TetShape& now, double dt_s) {
+  const TetReference& ref = tets.reference[e];
+  switch (tets.formulation[e]) {
+    case TetFormulation::updated_lagrangian: {
+      std::array<Vec3, 4> v, mid;
+      for (int a = 0; a < 4; ++a) {
+        v[a] = nodes.velocity[tets.nodes[e][a]];
+        mid[a] = x[a] - 0.5 * dt_s * v[a];
+      }
+      const Mat3 l = field_gradient(v, tet_shape(mid).gradient);
+      return {hughes_winget_update(tensor_of(tets.state[e].stress), l, dt_s, c), now};
+    }
+    case TetFormulation::almansi:
+    case TetFormulation::linear: {
+      std::array<Vec3, 4> u;
+      for (int a = 0; a < 4; ++a) u[a] = x[a] - ref.position[a];
+      const Mat3 h = field_gradient(u, ref.gradient);
+      if (tets.formulation[e] == TetFormulation::almansi)
+        return {almansi_stress(Mat3::Identity() + h, c), now};
+      return {linear_stress(h, c), TetShape{ref.volume, ref.gradient}};
+    }
+  }
+  return {Mat3::Zero(), now};  // not reached: the switch is exhaustive
+}
+
+}  // namespace
+
+void add_tet_lumped_mass(const TetElements& tets, const std::vector<Material>& materials, NodeStore& nodes) {
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    const double corner_mass = materials[tets.material[e]].density * tets.reference[e].volume / 4.0;  // kg
+    for (const std::uint32_t n : tets.nodes[e]) nodes.mass[n] += corner_mass;
+  }
+}
+
+ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
+                                 double dt_s, std::size_t begin, std::size_t end, TetCornerLoads& out) {
+  ElementTally tally;
+  for (std::size_t e = begin; e < end; ++e) {
+    std::array<Vec3, 4>& loads = out.force[e];
+    for (Vec3& f : loads) f.setZero();
+    const std::array<Vec3, 4> x = corners(nodes, tets.nodes[e]);
+    const TetShape now = tet_shape(x);
+    if (!(now.volume > 0.0)) {  // NaN too
+      ++tally.inverted;
+      keep_first(tally.first_failure, inverted_shape(now, x, e));
+      continue;
+    }
+    const StressAndShape s = element_stress(tets, e, lame(materials[tets.material[e]]), nodes, x, now, dt_s);
+    bool finite = s.stress.allFinite();
+    for (int a = 0; a < 4; ++a) {
+      loads[a] = -s.shape.volume * (s.stress * s.shape.gradient[a]);  // minus the internal force
+      finite = finite && loads[a].allFinite();
+    }
+    if (!finite) {
+      for (Vec3& f : loads) f.setZero();
+      ++tally.non_finite;
+      keep_first(tally.first_failure, non_finite_loads(x, e));
+      continue;
+    }
+    tets.state[e].stress = voigt_of(s.stress);
+  }
+  return tally;
+}
+
+double tet_element_stable_step(const TetElements& tets, std::size_t element, const std::vector<Material>& materials,
+                               const NodeStore& nodes) {
+  return tet_stable_length(corners(nodes, tets.nodes[element])) / dilatational_wave_speed(materials[tets.material[element]]);
+}
+
+}  // namespace gfem

@@ -1,0 +1,37 @@
+#include "solver/elements/tet/tet_kind.hpp"
+
+#include "solver/elements/tet/tet_stress.hpp"
+
+namespace gfem {
+
+// TetKind is a complete kind, but it is not in ElementKinds
+// (solver/elements/element_kinds.hpp) yet: being there adds its states to
+// the checkpoint layout (a new checkpoint format) and needs the scenario
+// input that builds its meshes ([[solid_mesh]]), both later work.
+static_assert(ElementKind<TetKind>);
+
+LargestStress TetKind::largest_stress(const Elements& tets, const std::vector<Material>& materials,
+                                      const NodeStore& nodes) {
+  (void)materials;  // the state is the stress
+  LargestStress largest;
+  for (std::uint32_t e = 0; e < tets.size(); ++e) {
+    const double s = von_mises(tets.state[e].stress);
+    if (s > largest.von_mises) {
+      largest.von_mises = s;
+      largest.element = e;
+    }
+  }
+  if (tets.size() > 0)
+    for (const std::uint32_t v : tets.nodes[largest.element]) largest.centroid += 0.25 * nodes.position[v];
+  return largest;
+}
+
+std::array<double, TetKind::csv_value_count> TetKind::csv_values(const Elements& tets, std::size_t element,
+                                                                 const std::vector<Material>& materials) {
+  (void)materials;
+  const TetStress& s = tets.state[element].stress;
+  const std::array<double, 3> p = principal_stresses(s);
+  return {s[0], s[1], s[2], s[3], s[4], s[5], p[0], p[1], p[2], von_mises(s)};
+}
+
+}  // namespace gfem

@@ -1,0 +1,115 @@
+#pragma once
+// Tetrahedral meshes for the tests, an element stiffness formed
+// independently of the kernel, and the serial gather the tet tests share.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "solver/elements/tet/tet_kernel.hpp"
+#include "solver/elements/tet/tet_stress.hpp"
+#include "solver/material.hpp"
+#include "solver/node_store.hpp"
+
+namespace gfem::test {
+
+struct TetMesh {
+  NodeStore nodes;
+  TetElements tets;
+  std::vector<Material> materials;
+  std::size_t nx = 0, ny = 0, nz = 0;  // cubes; node (i, j, k) is i + (nx + 1) (j + (ny + 1) k)
+  std::uint32_t node(std::size_t i, std::size_t j, std::size_t k) const {
+    return static_cast<std::uint32_t>(i + (nx + 1) * (j + (ny + 1) * k));
+  }
+};
+
+inline const char* formulation_name(TetFormulation f) {
+  switch (f) {
+    case TetFormulation::updated_lagrangian: return "updated_lagrangian";
+    case TetFormulation::almansi: return "almansi";
+    case TetFormulation::linear: return "linear";
+  }
+  return "?";
+}
+
+// The box [0, nx h.x] x [0, ny h.y] x [0, nz h.z] in cubes of h, each split
+// into the six tetrahedra around its main diagonal (Freudenthal; conforming
+// across cubes), the nodes placed by place(grid point) before the elements
+// take their reference shape, and the mass lumped.
+inline TetMesh box_mesh(std::size_t nx, std::size_t ny, std::size_t nz, const Vec3& h, const Material& material,
+                        TetFormulation how, const std::function<Vec3(const Vec3&)>& place = {}) {
+  TetMesh m;
+  m.nx = nx;
+  m.ny = ny;
+  m.nz = nz;
+  m.materials = {material};
+  for (std::size_t k = 0; k <= nz; ++k)
+    for (std::size_t j = 0; j <= ny; ++j)
+      for (std::size_t i = 0; i <= nx; ++i) {
+        const Vec3 grid(h.x() * double(i), h.y() * double(j), h.z() * double(k));
+        m.nodes.add(place ? place(grid) : grid, 0.0, 0.0);
+      }
+  std::array<int, 3> axes{0, 1, 2};
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
+        std::sort(axes.begin(), axes.end());
+        do {  // one tetrahedron per order of the three axes along the diagonal
+          std::array<std::size_t, 3> at{i, j, k};
+          std::array<std::uint32_t, 4> corner;
+          corner[0] = m.node(at[0], at[1], at[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++at[axes[s]];
+            corner[s + 1] = m.node(at[0], at[1], at[2]);
+          }
+          std::array<Vec3, 4> x;
+          for (int a = 0; a < 4; ++a) x[a] = m.nodes.position[corner[a]];
+          if (tet_shape(x).volume < 0.0) std::swap(corner[2], corner[3]);
+          m.tets.add(corner, 0, how, m.nodes);
+        } while (std::next_permutation(axes.begin(), axes.end()));
+      }
+  add_tet_lumped_mass(m.tets, m.materials, m.nodes);
+  return m;
+}
+
+// Sums corner loads into nodes.force (serial gather; torques untouched).
+inline void gather(const TetElements& tets, const TetCornerLoads& loads, NodeStore& nodes) {
+  for (Vec3& f : nodes.force) f.setZero();
+  for (std::size_t e = 0; e < tets.size(); ++e)
+    for (int a = 0; a < 4; ++a) nodes.force[tets.nodes[e][a]] += loads.force[e][a];
+}
+
+// The 12 x 12 stiffness V B^T C B of one element (DOFs: corner a, axis d at
+// 3 a + d), formed here from the inverse Jacobian, not by the kernel.
+inline Eigen::Matrix<double, 12, 12> element_stiffness(const std::array<Vec3, 4>& x, const Material& material) {
+  Mat3 jacobian;  // columns x_b - x_0
+  for (int b = 1; b < 4; ++b) jacobian.col(b - 1) = x[b] - x[0];
+  const Mat3 inverse = jacobian.inverse();  // row b - 1: grad N_b
+  std::array<Vec3, 4> g;
+  g[0] = -(inverse.row(0) + inverse.row(1) + inverse.row(2)).transpose();
+  for (int b = 1; b < 4; ++b) g[b] = inverse.row(b - 1).transpose();
+  Eigen::Matrix<double, 6, 12> b = Eigen::Matrix<double, 6, 12>::Zero();  // xx yy zz, 2yz 2zx 2xy
+  for (int a = 0; a < 4; ++a) {
+    for (int d = 0; d < 3; ++d) b(d, 3 * a + d) = g[a][d];
+    b(3, 3 * a + 1) = g[a].z(), b(3, 3 * a + 2) = g[a].y();
+    b(4, 3 * a + 2) = g[a].x(), b(4, 3 * a + 0) = g[a].z();
+    b(5, 3 * a + 0) = g[a].y(), b(5, 3 * a + 1) = g[a].x();
+  }
+  const double nu = material.poisson, e = material.young;
+  const double lambda = e * nu / ((1 + nu) * (1 - 2 * nu)), mu = e / (2 * (1 + nu));
+  Eigen::Matrix<double, 6, 6> c = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int p = 0; p < 3; ++p) {
+    for (int q = 0; q < 3; ++q) c(p, q) = lambda;
+    c(p, p) += 2 * mu;
+    c(p + 3, p + 3) = mu;
+  }
+  const double volume = jacobian.determinant() / 6.0;
+  return volume * b.transpose() * c * b;
+}
+
+}  // namespace gfem::test
