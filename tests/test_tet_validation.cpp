@@ -185,3 +185,56 @@ TEST_CASE("tet rigid motion: a pre-stressed body turned rigidly carries Q sigma 
   INFO("max |sigma - Q sigma0 Q^T| / |sigma0| = " << error);
   CHECK(error < 1e-10);
 }
+
+TEST_CASE("tet fixed-free bar: the first axial frequency is c / (4 L)", "[tet]") {
+  const gfem::TetFormulation how = GENERATE(gfem::TetFormulation::updated_lagrangian, gfem::TetFormulation::almansi,
+                                            gfem::TetFormulation::linear);
+  CAPTURE(gfem::test::formulation_name(how));
+  // 1 x 1 x 20 cubes of 0.05 m (120 elements), nu = 0: axial waves only.
+  const gfem::Material material{"bar", 2.0e11, 0.0, 7800.0};
+  const double length = 1.0, h = 0.05;
+  gfem::test::TetMesh m = gfem::test::box_mesh(1, 1, 20, gfem::Vec3::Constant(h), material, how);
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    const double z = m.nodes.position[v].z();
+    if (z < 1e-12) m.nodes.fixed[v] = gfem::kAllDofsFixed;
+    // Released from the reference in the first mode's shape, at 1e-5 strain rates.
+    m.nodes.velocity[v] = gfem::Vec3(0.0, 0.0, 0.05 * std::sin(std::numbers::pi * z / (2.0 * length)));
+  }
+  double smallest_step = 1.0;
+  for (std::size_t e = 0; e < m.tets.size(); ++e)
+    smallest_step = std::min(smallest_step, gfem::tet_element_stable_step(m.tets, e, m.materials, m.nodes));
+  gfem::UpdateParameters p;
+  p.dt = 0.9 * smallest_step;
+  p.half_kick = true;
+  const double c = std::sqrt(material.young / material.density);
+  const double expected = c / (4.0 * length);  // Hz
+
+  // Central differences to 1.6 periods; the tip's u_z crosses zero at T/2,
+  // T, 3T/2: the period is the time between the first and the third.
+  const auto tip = [&] {
+    double u = 0.0;
+    for (std::uint32_t v : {m.node(0, 0, 20), m.node(1, 0, 20), m.node(0, 1, 20), m.node(1, 1, 20)})
+      u += 0.25 * (m.nodes.position[v].z() - length);
+    return u;
+  };
+  gfem::TetCornerLoads loads;
+  loads.resize(m.tets.size(), false);
+  std::vector<double> crossings;
+  double previous = tip();
+  const std::size_t steps = static_cast<std::size_t>(1.6 / expected / p.dt);
+  for (std::size_t n = 0; n < steps && crossings.size() < 3; ++n) {
+    REQUIRE(gfem::tet_internal_forces(m.tets, m.materials, m.nodes, p.dt, 0, m.tets.size(), loads).failed() == 0);
+    gfem::test::gather(m.tets, loads, m.nodes);
+    REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
+    p.half_kick = false;
+    const double now = tip();
+    if (n > 0 && (previous > 0.0) != (now > 0.0))  // linear between steps n and n + 1
+      crossings.push_back(p.dt * (double(n) + previous / (previous - now)));
+    previous = now;
+  }
+  REQUIRE(crossings.size() == 3);
+  const double frequency = 1.0 / (crossings[2] - crossings[0]);
+  INFO("f = " << frequency << " Hz, c / (4 L) = " << expected << " Hz, error " << frequency / expected - 1.0
+              << ", " << steps << " steps of " << p.dt << " s");
+  CHECK(std::abs(frequency / expected - 1.0) < 0.005);
+}
