@@ -17,7 +17,15 @@ cmake --build "$build" -j "$jobs"
 # runs under `ulimit -v`) measure the program's own memory: under ASan its
 # shadow and quarantine dwarf that, and an address-space limit stops it
 # before main. They run in the Release suite.
+# Three long validation runs are left to the Release suite too (about 9 of
+# the 13 CPU minutes the suite takes under ASan): the damped frictional pile
+# (5 min), the pressurised plate relaxing to Timoshenko's deflection in the
+# running step (2.3 min) and the square plate's static deflection (1.4 min).
+# Their kernels (sphere-plane Coulomb contact, the shell kernel with
+# pressure in the step graph, the shell stiffness) run here in the smaller
+# [contact], [shell] and [checkpoint] cases.
 # Leaks inside Mesa's OSMesa (render/) are suppressed: tools/lsan.supp says why.
 LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0" \
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "a short hopper run|memory estimate|running out of memory"
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" \
+  -E "a short hopper run|memory estimate|running out of memory|a damped frictional pile comes to rest|relaxes to Timoshenko's deflection in the running step|square plate under uniform pressure"
