@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 
 namespace gfem {
 
@@ -178,10 +179,27 @@ void put_element_states(Writer& w, const Model& model) {
   });
 }
 
-void get_element_states(Reader& r, const Model& model, ElementStates& states, const std::string& file) {
+// The first checkpoint format that holds a kind's states: the shells' came
+// with format 2, the tetrahedra's with 5 (after the shells').
+template <class Kind>
+constexpr std::uint32_t first_format_with() {
+  return std::is_same_v<Kind, TetKind> ? 5 : 2;
+}
+
+// An older format without a kind's section can only have been written for a
+// model without elements of that kind: read one only for such a model.
+void get_element_states(Reader& r, std::uint32_t format, const Model& model, ElementStates& states,
+                        const std::string& file) {
   for_each_element_kind([&]<class Kind>() {
-    const std::uint64_t n = r.count(sizeof(typename Kind::State));
     const std::size_t expected = model.elements.of<Kind>().size();
+    if (format < first_format_with<Kind>()) {
+      if (expected > 0)
+        throw CheckpointError(fmt::format("{}: checkpoint format {} holds no {}, and this scenario has {}: it was "
+                                          "written for another model", file, format, Kind::plural, expected));
+      states.of<Kind>().clear();
+      return;
+    }
+    const std::uint64_t n = r.count(sizeof(typename Kind::State));
     if (n != expected)
       throw CheckpointError(fmt::format("{}: {} {} in the checkpoint, {} in the scenario", file, n, Kind::plural, expected));
     auto& into = states.of<Kind>();
@@ -409,7 +427,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   c.sphere_pairs = get_pairs(r, model.spheres.size(), model.spheres.size(), file);
   c.plane_pairs = get_pairs(r, model.spheres.size(), model.planes.size(), file);
   c.facet_contacts = get_facet_contacts(r, model, file);
-  get_element_states(r, model, c.element_states, file);
+  get_element_states(r, format, model, c.element_states, file);
   if (format >= 4) {
     c.node_id = get_ids(r, model.nodes.size(), c.next_node_id, "node", file);
     c.sphere_id = get_ids(r, model.spheres.size(), c.next_sphere_id, "sphere", file);

@@ -13,7 +13,8 @@
 //            contacts (the same, with the feature and point they lie on),
 //            per element kind, in the order of ElementKinds
 //            (solver/elements/element_kinds.hpp), the element count and each
-//            element's state (for shells, the 14 resultants), and (format 4)
+//            element's state (for shells, the 14 resultants; for
+//            tetrahedra, format 5, the 6 stresses), and (format 4)
 //            the global id of every node and sphere in storage order, each
 //            list followed by the id its next new element would get.
 // Pairs name their spheres by storage position and by key (ids); a restart
@@ -36,9 +37,11 @@ namespace gfem {
 // 2: adds the sphere-facet contacts and the shell elements' state.
 // 3: adds the run id and the CRC of every file the scenario reads (meshes).
 // 4: appends the global ids of nodes and spheres (solver/global_id.hpp).
-// Format 3 is still read: it was written by a gfem that never renumbered,
-// so its ids are the positions and its keys are the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
+// 5: adds the tetrahedra's states after the shells'.
+// Formats 3 and 4 are still read for models without tetrahedra (a model
+// with them cannot have written those). Format 3 was written by a gfem that
+// never renumbered, so its ids are the positions and its keys the same numbers.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,

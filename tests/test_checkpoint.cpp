@@ -84,6 +84,17 @@ std::string with_payload(const std::string& bytes, const std::string& payload, s
 // The bytes format 4 appends to the payload: per kind a count, the ids and the next id.
 std::size_t id_section_bytes(const gfem::Model& m) { return 2 * (8 + 4) + 4 * (m.nodes.size() + m.spheres.size()); }
 
+// The payload of `bytes` (a format 5 checkpoint of a model without
+// tetrahedra) as format 4 wrote it: without the tetrahedra's count (0), the
+// 8 bytes before the ids; and as format 3: without the ids either.
+std::string older_payload(const std::string& bytes, const gfem::Model& m, std::uint32_t version) {
+  const std::size_t ids_at = bytes.size() - id_section_bytes(m), tet_count_at = ids_at - 8;
+  std::uint64_t tets = 1;
+  std::memcpy(&tets, bytes.data() + tet_count_at, sizeof tets);
+  REQUIRE(tets == 0);
+  return bytes.substr(60, tet_count_at - 60) + (version >= 4 ? bytes.substr(ids_at) : std::string());
+}
+
 std::vector<std::uint32_t> shuffled(std::size_t n) {
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -351,9 +362,7 @@ TEST_CASE("a format 3 checkpoint is read with ids equal to the positions", "[che
   const fs::path file = dir.path / "checkpoint.gfem";
   gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
   const std::string bytes = read_bytes(file);
-  // Format 3 is format 4 without the ids at the end.
-  const std::string payload = bytes.substr(60, bytes.size() - 60 - id_section_bytes(scenario.model));
-  write_bytes(file, with_payload(bytes, payload, 3));
+  write_bytes(file, with_payload(bytes, older_payload(bytes, scenario.model, 3), 3));
 
   const gfem::Checkpoint c = gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model);
   CHECK(c.sphere_id == scenario.model.spheres.id);
@@ -361,6 +370,25 @@ TEST_CASE("a format 3 checkpoint is read with ids equal to the positions", "[che
   gfem::Simulation resumed = gfem::test::simulation_from(scenario);
   gfem::restore(resumed, c);
   CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
+}
+
+// Format 4 came before the tetrahedra: the same payload without their count.
+TEST_CASE("a format 4 checkpoint of a shell model is read and resumes to the same bits", "[checkpoint][shell]") {
+  const TempDir dir("format_4");
+  const gfem::Scenario scenario = gfem::test::scenario_from(gfem::test::pile_in_shell_bin_toml());
+  REQUIRE(gfem::shell_elements(scenario.model).size() > 0);
+  gfem::Simulation whole = gfem::test::simulation_from(scenario);
+  const std::uint64_t expected = run_steps(whole, 1200);
+  gfem::Simulation first_part = gfem::test::simulation_from(scenario);
+  run_steps(first_part, 900);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
+  const std::string bytes = read_bytes(file);
+  write_bytes(file, with_payload(bytes, older_payload(bytes, scenario.model, 4), 4));
+
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
+  CHECK(fmt::format("{:016x}", run_steps(resumed, 1200)) == fmt::format("{:016x}", expected));
 }
 
 TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoint][ids][input]") {
@@ -379,5 +407,5 @@ TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoi
                     Contains("ids are not those of this scenario"));
   write_bytes(file, with_payload(bytes, bytes.substr(60), 2));
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
-                    Contains("format version 2, this gfem reads versions 3 to 4"));
+                    Contains("format version 2, this gfem reads versions 3 to 5"));
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver/elements/shell_kind.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 
 namespace gfem {
 
@@ -19,7 +20,8 @@ struct KindList {
   static constexpr std::size_t size = sizeof...(Kinds);
 };
 
-using ElementKinds = KindList<ShellKind>;
+// The order is the checkpoint's (tasks/checkpoint.hpp): a kind is appended.
+using ElementKinds = KindList<ShellKind, TetKind>;
 
 inline constexpr std::size_t kElementKindCount = ElementKinds::size;
 

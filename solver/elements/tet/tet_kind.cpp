@@ -4,10 +4,6 @@
 
 namespace gfem {
 
-// TetKind is a complete kind, but it is not in ElementKinds
-// (solver/elements/element_kinds.hpp) yet: being there adds its states to
-// the checkpoint layout (a new checkpoint format) and needs the scenario
-// input that builds its meshes ([[solid_mesh]]), both later work.
 static_assert(ElementKind<TetKind>);
 
 LargestStress TetKind::largest_stress(const Elements& tets, const std::vector<Material>& materials,

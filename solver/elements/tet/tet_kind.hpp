@@ -1,7 +1,7 @@
 #pragma once
 // The four-node tetrahedron as an element kind (solver/elements/element_kind.hpp):
-// the kernels of tet_kernel.hpp behind the kind's interface. Not on the list
-// ElementKinds yet (tet_kind.cpp says why).
+// the kernels of tet_kernel.hpp behind the kind's interface, second on the
+// list ElementKinds.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -68,5 +68,15 @@ struct TetKind {
   static std::array<double, csv_value_count> csv_values(const Elements& tets, std::size_t element,
                                                         const std::vector<Material>& materials);
 };
+
+}  // namespace gfem
+
+namespace gfem {
+
+// The tetrahedra of a model (const or not): solid_elements(model).
+template <class ModelT>
+auto& solid_elements(ModelT& model) {
+  return model.elements.template of<TetKind>();
+}
 
 }  // namespace gfem
