@@ -61,8 +61,9 @@ std::string surface_defect(const Model& model, const WallSource& wall) {
                                                     : 0.5 * (x[c[2]] - x[c[0]]).cross(x[c[3]] - x[c[1]]).norm();
     if (!finite_positive(area))
       return fmt::format("facet {} has an area of {} m2 ({})", f - wall.first_facet, area, out_of_range_word(area));
+    // A solid's facets are its faces (half thickness 0); a wall's lie half its thickness off them.
     const double h = model.facets.half_thickness[f];
-    if (!finite_positive(h)) return fmt::format("facet {} has a half thickness of {} m ({})", f - wall.first_facet, h,
+    if (!(wall.element_kind == kind_index<TetKind> && h == 0.0) && !finite_positive(h)) return fmt::format("facet {} has a half thickness of {} m ({})", f - wall.first_facet, h,
                                                 out_of_range_word(h));
   }
   std::string defect;

@@ -23,11 +23,11 @@ struct SphereSource {
   SourceLocation radius_where;     // its radius key, for quantities the radius sets
 };
 
-// A wall made by one [[shell_mesh]]: its slice of the node store, of the
-// shell elements and of the facets.
+// A wall made by one [[shell_mesh]], or a solid by one [[solid_mesh]]: its
+// slice of the node store, of its kind's elements and of the facets.
 struct WallSource {
   std::string name;
-  std::string entry;  // "[[shell_mesh]] #1"
+  std::string entry;  // "[[shell_mesh]] #1", "[[solid_mesh]] #1"
   SourceLocation where;
   // The key that sets the mesh's size ("scale" of an imported mesh, else
   // "element_size" or "file"), for masses, areas and steps that come out of range.

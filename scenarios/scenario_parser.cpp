@@ -16,6 +16,7 @@
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
 #include "scenarios/scenario_file.hpp"
+#include "scenarios/solid_input.hpp"
 #include "scenarios/sphere_lattice.hpp"
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -41,7 +42,7 @@ struct Parser {
   std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "region"});
+    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region"});
     if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
@@ -297,12 +298,16 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
   out.input_files = input_files_of(root, file_name);
+  read_solid_meshes(root, file_name, p.material_index, out);
   finish_shell_loads(out.model);
-  add_shell_lumped_mass(shell_elements(out.model), out.model.materials, out.model.nodes);
+  for_each_element_kind([&]<class Kind>() {
+    Kind::add_lumped_mass(out.model.elements.of<Kind>(), out.model.materials, out.model.nodes);
+  });
   check_model_quantities(out);
   read_regions(root, file_name, out);
-  if (out.model.spheres.size() == 0 && shell_elements(out.model).size() == 0)
-    throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no shell elements");
+  const ElementCounts elements = element_counts(out.model);
+  if (out.model.spheres.size() == 0 && std::all_of(elements.begin(), elements.end(), [](std::size_t n) { return n == 0; }))
+    throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no elements");
   const double smallest_radius =
       out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
   if (out.run.skin < 0.0) out.run.skin = 0.2 * smallest_radius;

@@ -97,8 +97,10 @@ TriangleMesh generate_triangles(const TableReader& t, const std::string& shape) 
   });
 }
 
+}  // namespace
+
 void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
-                   const ShellMesh& mesh, std::uint32_t first_node, Model& model) {
+                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only) {
   const toml::array* supports = array_of_tables(table, "support", file);
   if (!supports) return;
   int number = 0;
@@ -106,6 +108,9 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
     TableReader t(*node.as_table(), fmt::format("{}.support #{}", mesh_reader.name(), ++number), file,
                   {"node_set", "min", "max", "fix"});
     const DofMask mask = parse_fixity(t, "fix");
+    if (translations_only && (mask & ~DofMask{0x07}) != 0)
+      t.fail("fix", "names a rotation, and a solid's nodes have none: fix translations only (\"pinned\" or "
+                    "names among x y z)");
     std::vector<std::uint32_t> chosen;
     if (t.has("node_set")) {
       if (t.has("min") || t.has("max")) t.fail("node_set", "give either node_set or min and max, not both");
@@ -127,6 +132,8 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
     for (const std::uint32_t p : chosen) model.nodes.fixed[first_node + p] |= mask;
   }
 }
+
+namespace {
 
 // [[shell_mesh.load]]: a follower pressure on every element of the mesh, or
 // a point force (and moment) at the node nearest a point.
@@ -289,7 +296,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (imported.triangles) {  // STL or triangulated faces: rigid triangles, a path of their own
       if (t.has("load")) t.fail("load", "a wall of rigid triangles takes no loads: its nodes are fixed");
       const ShellMesh points = add_rigid_triangle_wall(*imported.triangles, thickness, material, model, wall);
-      read_supports(table, t, file, points, wall.first_node, model);
+      read_supports(table, t, file, points, wall.first_node, model, false);
       out.walls.push_back(std::move(wall));
       continue;
     }
@@ -299,7 +306,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (mesh.points.size() > kMaxMeshNodes)
       t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));
     add_quad_wall(mesh, thickness, material, model, wall);
-    read_supports(table, t, file, mesh, wall.first_node, model);
+    read_supports(table, t, file, mesh, wall.first_node, model, false);
     read_loads(table, t, file, mesh, wall, out);
     out.walls.push_back(std::move(wall));
   }

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "scenarios/scenario.hpp"
+#include "scenarios/shell_mesh.hpp"
+#include "scenarios/toml_reader.hpp"
 
 namespace gfem {
 
@@ -15,6 +17,12 @@ namespace gfem {
 // fixities) and out.walls. Masses of shell nodes come from their elements.
 void read_shell_meshes(const toml::table& root, const std::string& file,
                        const std::map<std::string, std::uint16_t>& material_index, Scenario& out);
+
+// [[<mesh>.support]] of one mesh: fixities on node sets by name, or on the
+// nodes in a box, of a mesh whose nodes start at first_node. A solid's
+// supports (translations_only) refuse rotations: its nodes have none.
+void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
+                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only);
 
 // Sizes the per-element pressure to every shell element once all meshes are read.
 void finish_shell_loads(Model& model);

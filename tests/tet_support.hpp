@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "scenarios/solid_mesh.hpp"
 #include "solver/elements/tet/tet_kernel.hpp"
 #include "solver/elements/tet/tet_stress.hpp"
 #include "solver/material.hpp"
@@ -38,9 +39,10 @@ inline const char* formulation_name(TetFormulation f) {
 }
 
 // The box [0, nx h.x] x [0, ny h.y] x [0, nz h.z] in cubes of h, each split
-// into the six tetrahedra around its main diagonal (Freudenthal; conforming
-// across cubes), the nodes placed by place(grid point) before the elements
-// take their reference shape, and the mass lumped.
+// into the six tetrahedra around its main diagonal (freudenthal_tetrahedra
+// of scenarios/solid_mesh.hpp: conforming across cubes), the nodes placed
+// by place(grid point) before the elements take their reference shape, and
+// the mass lumped.
 inline TetMesh box_mesh(std::size_t nx, std::size_t ny, std::size_t nz, const Vec3& h, const Material& material,
                         TetFormulation how, const std::function<Vec3(const Vec3&)>& place = {}) {
   TetMesh m;
@@ -54,25 +56,12 @@ inline TetMesh box_mesh(std::size_t nx, std::size_t ny, std::size_t nz, const Ve
         const Vec3 grid(h.x() * double(i), h.y() * double(j), h.z() * double(k));
         m.nodes.add(place ? place(grid) : grid, 0.0, 0.0);
       }
-  std::array<int, 3> axes{0, 1, 2};
-  for (std::size_t k = 0; k < nz; ++k)
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        std::sort(axes.begin(), axes.end());
-        do {  // one tetrahedron per order of the three axes along the diagonal
-          std::array<std::size_t, 3> at{i, j, k};
-          std::array<std::uint32_t, 4> corner;
-          corner[0] = m.node(at[0], at[1], at[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++at[axes[s]];
-            corner[s + 1] = m.node(at[0], at[1], at[2]);
-          }
-          std::array<Vec3, 4> x;
-          for (int a = 0; a < 4; ++a) x[a] = m.nodes.position[corner[a]];
-          if (tet_shape(x).volume < 0.0) std::swap(corner[2], corner[3]);
-          m.tets.add(corner, 0, how, m.nodes);
-        } while (std::next_permutation(axes.begin(), axes.end()));
-      }
+  for (std::array<std::uint32_t, 4> corner : freudenthal_tetrahedra(nx, ny, nz)) {
+    std::array<Vec3, 4> x;
+    for (int a = 0; a < 4; ++a) x[a] = m.nodes.position[corner[a]];
+    if (tet_shape(x).volume < 0.0) std::swap(corner[2], corner[3]);
+    m.tets.add(corner, 0, how, m.nodes);
+  }
   add_tet_lumped_mass(m.tets, m.materials, m.nodes);
   return m;
 }
