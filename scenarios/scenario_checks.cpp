@@ -237,7 +237,7 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
       step = std::min(step, Kind::stable_step(arrays, e, model.materials, model.nodes));
     est.element_step[kind_index<Kind>] = step;
     const double allowed = Kind::stable_step_fraction * step;
-    check(allowed, fmt::format("the {}' stable step {:.4g} s ({:.2g} {})", Kind::plural, allowed,
+    check(allowed, fmt::format("the stable step {:.4g} s of the {} ({:.2g} {})", allowed, Kind::plural,
                                Kind::stable_step_fraction, Kind::stable_step_basis));
   });
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
