@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <map>
 
@@ -227,4 +229,31 @@ TEST_CASE("a run with a solid block resumes from a checkpoint to the same bits o
     while (resumed.steps() < kLast) resumed.step();
     CHECK(fmt::format("{:016x}", gfem::state_hash(resumed.model().nodes)) == fmt::format("{:016x}", expected));
   }
+}
+
+// Format 4 came before the tetrahedra: a file of it cannot belong to a model
+// with them, and is refused by name.
+TEST_CASE("a format 4 checkpoint is refused for a model with tetrahedra", "[solid][checkpoint][input]") {
+  const TempDir dir("format_4_solid");
+  const gfem::Scenario s = gfem::test::scenario_from(kSphereOnBlock);
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  while (sim.steps() < 10) sim.step();
+  gfem::CheckpointIdentity identity;
+  identity.scenario_crc = s.source_crc;
+  const auto file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, sim, identity, {});
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  constexpr std::size_t kVersionAt = 8;  // after the magic (tasks/checkpoint.hpp)
+  const std::uint32_t four = 4;
+  std::memcpy(bytes.data() + kVersionAt, &four, sizeof four);
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << bytes;
+  }
+  CHECK_THROWS_WITH(gfem::read_checkpoint(file, identity, s.model),
+                    Catch::Matchers::Contains("checkpoint format 4 holds no tetrahedra, and this scenario has 192"));
 }
