@@ -163,3 +163,16 @@ TEST_CASE("a solid whose material has no interaction with the spheres' is refuse
   require_refused(toml, spot_of(toml, "material = \"rubber\"\nformulation", "\"rubber\""),
                   {"no [[interaction]]", "'ore', 'rubber'"});
 }
+
+TEST_CASE("dt above the smallest tetrahedron's stable step is refused", "[solid][input]") {
+  // No sphere, so that only the rubber's step limits dt: c_d = sqrt(E (1 - nu)
+  // / ((1 + nu) (1 - 2 nu) rho)) = 110 m/s, and 0.1 m cells have altitudes of
+  // 0.058 m and less: the step is a few 1e-4 s.
+  const std::string no_sphere = with(kBlock, "[[sphere]]\nmaterial = \"ore\"\nradius = 0.01\nposition = [0.1, 0.05, 0.4]\n", "");
+  const gfem::Scenario ok = accepted(no_sphere);
+  const double step = ok.time_step.element_step[gfem::kind_index<gfem::TetKind>];
+  CHECK(step > 1e-4);
+  CHECK(step < 1e-3);
+  const std::string toml = with(no_sphere, "dt = 1e-5", "dt = 1e-3");
+  require_refused(toml, spot_of(toml, "dt = 1e-3", "1e-3"), {"stable step", "tetrahedra", "allow_unstable_dt"});
+}
