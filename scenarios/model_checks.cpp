@@ -63,8 +63,9 @@ std::string surface_defect(const Model& model, const WallSource& wall) {
       return fmt::format("facet {} has an area of {} m2 ({})", f - wall.first_facet, area, out_of_range_word(area));
     // A solid's facets are its faces (half thickness 0); a wall's lie half its thickness off them.
     const double h = model.facets.half_thickness[f];
-    if (!(wall.element_kind == kind_index<TetKind> && h == 0.0) && !finite_positive(h)) return fmt::format("facet {} has a half thickness of {} m ({})", f - wall.first_facet, h,
-                                                out_of_range_word(h));
+    const bool solid_face = wall.element_kind == kind_index<TetKind> && h == 0.0;
+    if (!solid_face && !finite_positive(h))
+      return fmt::format("facet {} has a half thickness of {} m ({})", f - wall.first_facet, h, out_of_range_word(h));
   }
   std::string defect;
   for_each_element_kind([&]<class Kind>() {

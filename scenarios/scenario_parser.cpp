@@ -297,8 +297,8 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.check_sphere_interactions();
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
-  out.input_files = input_files_of(root, file_name);
   read_solid_meshes(root, file_name, p.material_index, out);
+  out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
   for_each_element_kind([&]<class Kind>() {
     Kind::add_lumped_mass(out.model.elements.of<Kind>(), out.model.materials, out.model.nodes);
