@@ -176,3 +176,9 @@ TEST_CASE("dt above the smallest tetrahedron's stable step is refused", "[solid]
   const std::string toml = with(no_sphere, "dt = 1e-5", "dt = 1e-3");
   require_refused(toml, spot_of(toml, "dt = 1e-3", "1e-3"), {"stable step", "tetrahedra", "allow_unstable_dt"});
 }
+
+TEST_CASE("a sphere overlapping a solid's face at the start is refused naming the solid", "[solid][input]") {
+  // The block's top face is at z = 0.3 m: a 1 cm sphere at 0.305 m reaches 5 mm into it.
+  const std::string toml = with(kBlock, "position = [0.1, 0.05, 0.4]", "position = [0.1, 0.05, 0.305]");
+  require_refused(toml, spot_of(toml, "[[sphere]]"), {"overlaps wall 'block'", "[[solid_mesh]] #1"});
+}
