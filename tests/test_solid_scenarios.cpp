@@ -54,10 +54,11 @@ fix = "z"
 )";
 
 // A soft sphere (radius 2 cm, 0.0793 kg) dropped 2 mm onto a 0.2 x 0.2 x
-// 0.1 m block of 4 x 4 x 2 cells pinned at its base, off its nodes and edges.
+// 0.1 m block of 4 x 4 x 2 cells pinned at its base, off its nodes and edges;
+// mass damping settles it within end_time.
 const std::string kSphereOnBlock = R"([run]
 dt = 5e-5
-end_time = 0.3
+end_time = 0.15
 gravity = [0.0, 0.0, -9.81]
 mass_damping = 100.0
 
