@@ -39,4 +39,27 @@ position = [0.0101, 0.0, 0.0]
 velocity = [-5.0, 0.0, 0.0]
 )";
 
+// A 0.1 x 0.1 x 0.4 m rubber column of 1 x 1 x 4 cells (E = 1e7 Pa, nu = 0,
+// 1000 kg/m3) on its base (z0 fixed in z): the materials and the mesh, after
+// a test's own [run] table.
+inline const std::string kRubberColumn = R"(
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.0
+density = 1000.0
+
+[[solid_mesh]]
+name = "column"
+shape = "box"
+material = "rubber"
+corner = [0.0, 0.0, 0.0]
+size = [0.1, 0.1, 0.4]
+element_size = 0.1
+
+[[solid_mesh.support]]
+node_set = "z0"
+fix = "z"
+)";
+
 }  // namespace test_scenarios

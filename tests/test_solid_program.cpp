@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "scenario_texts.hpp"
 #include "program_support.hpp"
 
 namespace {
@@ -17,24 +18,7 @@ std::string column(const std::string& dt_lines) {
 end_time = 0.02
 gravity = [0.0, 0.0, -9.81]
 
-[[material]]
-name = "rubber"
-young = 1e7
-poisson = 0.0
-density = 1000.0
-
-[[solid_mesh]]
-name = "column"
-shape = "box"
-material = "rubber"
-corner = [0.0, 0.0, 0.0]
-size = [0.1, 0.1, 0.4]
-element_size = 0.1
-
-[[solid_mesh.support]]
-node_set = "z0"
-fix = "z"
-)";
+)" + test_scenarios::kRubberColumn;
 }
 
 bool has_line(const std::string& text, const std::string& line) {

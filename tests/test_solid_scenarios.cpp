@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 
+#include "scenario_texts.hpp"
 #include "input_support.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/state_hash.hpp"
@@ -34,24 +35,7 @@ end_time = 0.15
 gravity = [0.0, 0.0, -9.81]
 mass_damping = 400.0
 
-[[material]]
-name = "rubber"
-young = 1e7
-poisson = 0.0
-density = 1000.0
-
-[[solid_mesh]]
-name = "column"
-shape = "box"
-material = "rubber"
-corner = [0.0, 0.0, 0.0]
-size = [0.1, 0.1, 0.4]
-element_size = 0.1
-
-[[solid_mesh.support]]
-node_set = "z0"
-fix = "z"
-)";
+)" + test_scenarios::kRubberColumn;
 
 // A soft sphere (radius 2 cm, 0.0793 kg) dropped 2 mm onto a 0.2 x 0.2 x
 // 0.1 m block of 4 x 4 x 2 cells pinned at its base, off its nodes and edges;
