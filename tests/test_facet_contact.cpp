@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "solver/contact/facet_contacts.hpp"
 #include "support.hpp"
 
 namespace {
@@ -189,4 +190,71 @@ TEST_CASE("spheres touch a shell from either side", "[facet]") {
   CAPTURE(largest, worst);
   CHECK(largest > 1.0);  // it did bounce
   CHECK(worst < 1e-10);
+}
+
+TEST_CASE("a facet contact's moments balance about any point: the wall takes the friction's moment about its "
+          "mid-surface", "[facet][shell]") {
+  // One sphere pressed into a thick shell plate while it slides across it:
+  // the friction force acts on the contact surface, half a thickness off the
+  // mid-surface the shell's nodes carry, so their rotations must take its
+  // moment. Summed over the sphere's node and the facet's corners,
+  // x cross f + torque must vanish for any thickness and either face.
+  const double thickness = GENERATE(0.002, 0.01, 0.03);  // m
+  const double side = GENERATE(1.0, -1.0);                // above or below the plate
+  CAPTURE(thickness, side);
+  const double radius = 0.01, overlap = 2e-4;             // m
+  const double centre_z = side * (0.5 * thickness + radius - overlap);
+  const double start_z = side * (0.5 * thickness + radius + 1e-3);  // the input refuses initial overlaps
+  const std::string toml = "[run]\ndt = 1e-6\nend_time = 1e-6\n" + gfem::test::kOreAndSteelToml + fmt::format(R"(
+[[sphere]]
+material = "ore"
+radius = {}
+position = [0.0113, -0.0071, {}]
+velocity = [0.8, 0.3, 0.0]
+spin = [5.0, -3.0, 2.0]
+
+[[shell_mesh]]
+name = "plate"
+shape = "plate"
+material = "steel"
+thickness = {}
+element_size = 0.05
+corner = [-0.05, -0.05, 0.0]
+edge_a = [0.1, 0.0, 0.0]
+edge_b = [0.0, 0.1, 0.0]
+)",
+                                                                                                         radius, start_z,
+                                                                                                         thickness);
+  gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  gfem::Model& model = scenario.model;
+  REQUIRE(model.spheres.size() == 1);
+  model.nodes.position[model.spheres.node[0]].z() = centre_z;
+  const gfem::Vec3 centre = model.nodes.position[model.spheres.node[0]];
+  gfem::FacetContactList list;
+  for (std::uint32_t f = 0; f < model.facets.size(); ++f) {
+    list.resize(list.size() + 1);
+    list.pairs.first.back() = 0;
+    list.pairs.second.back() = f;
+    list.pairs.key.back() = gfem::pair_key(model.spheres.id[0], f);
+  }
+  list.sphere_start = {0, list.size()};
+  const gfem::ContactTally tally = gfem::compute_facet_contacts(model, list, 1e-6, 0, 1);
+  REQUIRE(tally.touching == 1);
+  gfem::FacetIncidence incidence;
+  gfem::build_facet_incidence(incidence, list, model);
+  gfem::Vec3 total_force = gfem::Vec3::Zero(), total_moment = gfem::Vec3::Zero();
+  gfem::Vec3 friction_on_sphere = gfem::Vec3::Zero();
+  for (std::size_t v = 0; v < model.nodes.size(); ++v) {
+    gfem::Vec3 force = gfem::Vec3::Zero(), torque = gfem::Vec3::Zero();
+    gfem::add_facet_records(incidence, list, v, force, torque);
+    total_force += force;
+    total_moment += model.nodes.position[v].cross(force) + torque;
+    if (v == model.spheres.node[0]) friction_on_sphere = gfem::Vec3(force.x(), force.y(), 0.0);
+  }
+  // The scale of the moments: the friction force times the lever arms.
+  const double scale = friction_on_sphere.norm() * (radius + thickness + centre.norm());
+  CAPTURE(friction_on_sphere.norm(), total_force.norm(), total_moment.norm(), scale);
+  REQUIRE(friction_on_sphere.norm() > 0.0);
+  CHECK(total_force.norm() < 1e-12 * scale / radius);
+  CHECK(total_moment.norm() < 1e-12 * scale);
 }

@@ -12,7 +12,7 @@ struct ContactKinematics {
   Vec3 normal;              // unit, from the first body towards the second
   double overlap;           // m
   double lever_first;       // m, centre of the first body to the contact point
-  double lever_second;      // m; 0 for a wall
+  double lever_second;      // m, centre of the second body (a facet: its mid-surface) to the contact point; 0 for a plane
   Vec3 relative_velocity;   // m/s, contact point of the first relative to the second
   double twist_rate;        // rad/s, mean spin of the pair about the normal
   double r_eff, m_eff;      // R*, m*

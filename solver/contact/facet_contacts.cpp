@@ -146,15 +146,26 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
       list.point[p] = cand.closest.point;
       list.weight[p] = cand.closest.weight;
 
-      Vec3 wall_velocity = Vec3::Zero();
+      // The wall's mid-surface point moves with its corners' velocities and
+      // spins with their rotations (shell nodes; a solid's and a rigid
+      // wall's are fixed at zero), both interpolated by the weights.
+      Vec3 wall_velocity = Vec3::Zero(), wall_spin = Vec3::Zero();
       for (std::size_t k = 0; k < 4; ++k)
-        if (cand.nodes[k] != kNoNode) wall_velocity += cand.closest.weight[k] * n.velocity[cand.nodes[k]];
+        if (cand.nodes[k] != kNoNode) {
+          wall_velocity += cand.closest.weight[k] * n.velocity[cand.nodes[k]];
+          wall_spin += cand.closest.weight[k] * n.angular_velocity[cand.nodes[k]];
+        }
       ContactKinematics k;
       k.normal = to_wall / centre_distance;
       k.overlap = r - cand.distance;
       k.lever_first = r - 0.5 * k.overlap;
-      k.lever_second = 0.0;
-      k.relative_velocity = n.velocity[node] + n.angular_velocity[node].cross(k.lever_first * k.normal) - wall_velocity;
+      // The contact point (mid-overlap) lies off the wall's mid-surface by
+      // the rest of the centre distance, half a thickness less half the
+      // overlap: the lever of the wall's moment about its mid-surface, so
+      // that the pair's moments balance exactly about any point.
+      k.lever_second = centre_distance - k.lever_first;
+      k.relative_velocity = n.velocity[node] + n.angular_velocity[node].cross(k.lever_first * k.normal) -
+                            wall_velocity - wall_spin.cross(-k.lever_second * k.normal);
       k.twist_rate = 0.5 * n.angular_velocity[node].dot(k.normal);  // shell nodes' spin is not the surface's
       k.r_eff = r;
       k.m_eff = effective_mass(model, cand, n.mass[node]);
@@ -192,7 +203,10 @@ void add_facet_records(const FacetIncidence& incidence, const FacetContactList& 
       force += r.force;
       torque += r.torque_first;
     } else {
+      // The corner's share of the force and of its moment about the
+      // mid-surface (the shell's rotations; solids' and rigid walls' are fixed).
       force -= list.weight[slot][role - 1] * r.force;
+      torque += list.weight[slot][role - 1] * r.torque_second;
     }
   }
 }
