@@ -17,12 +17,13 @@
 
 namespace gfem {
 
-namespace {
-const SphereSource& source_of(const Scenario& s, std::uint32_t sphere) {
+const SphereSource& sphere_source_of(const Scenario& s, std::uint32_t sphere) {
   const auto it = std::upper_bound(s.sphere_sources.begin(), s.sphere_sources.end(), sphere,
                                    [](std::uint32_t id, const SphereSource& src) { return id < src.first_sphere; });
   return *(it - 1);
 }
+
+namespace {
 
 // The run's cell grid over the spheres' start positions, without skin: the
 // start checks find their neighbours as the first list build will.
@@ -67,8 +68,8 @@ void check_initial_overlaps(const Scenario& scenario) {
           (model.nodes.position[model.spheres.node[j]] - model.nodes.position[model.spheres.node[i]]).norm();
       const double overlap = ri + rj - distance;
       if (overlap > tolerance * std::min(ri, rj)) {
-        const SphereSource& a = source_of(scenario, i);
-        const SphereSource& b = source_of(scenario, j);
+        const SphereSource& a = sphere_source_of(scenario, i);
+        const SphereSource& b = sphere_source_of(scenario, j);
         throw ScenarioError(b.where, fmt::format("spheres {} ({}, line {}) and {} ({}) overlap by {:.3g} m at the "
                                                  "start, more than initial_overlap_tolerance = {} of the radius",
                                                  i, a.entry, a.where.line, j, b.entry, overlap, tolerance));
@@ -79,12 +80,13 @@ void check_initial_overlaps(const Scenario& scenario) {
     for (std::size_t p = 0; p < model.planes.size(); ++p) {
       const double overlap = model.spheres.radius[i] - model.planes[p].signed_distance(model.nodes.position[model.spheres.node[i]]);
       if (overlap > tolerance * model.spheres.radius[i]) {
-        const SphereSource& a = source_of(scenario, i);
+        const SphereSource& a = sphere_source_of(scenario, i);
         throw ScenarioError(a.where, fmt::format("sphere {} ({}) overlaps [[plane]] #{} by {:.3g} m at the start",
                                                  i, a.entry, p + 1, overlap));
       }
     }
   check_initial_wall_overlaps(scenario);
+  check_spheres_outside_solids(scenario);
 }
 
 namespace {
@@ -133,7 +135,7 @@ void check_initial_wall_overlaps(const Scenario& scenario) {
       Vec3 closest;
       const double depth = depth_into_facet(model, i, f, closest);
       if (depth <= tolerance * model.spheres.radius[i]) continue;
-      const SphereSource& a = source_of(scenario, i);
+      const SphereSource& a = sphere_source_of(scenario, i);
       const WallSource* w = wall_of(scenario, f);
       const Vec3& x = model.nodes.position[model.spheres.node[i]];
       throw ScenarioError(

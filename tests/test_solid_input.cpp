@@ -182,3 +182,15 @@ TEST_CASE("a sphere overlapping a solid's face at the start is refused naming th
   const std::string toml = with(kBlock, "position = [0.1, 0.05, 0.4]", "position = [0.1, 0.05, 0.305]");
   require_refused(toml, spot_of(toml, "[[sphere]]"), {"overlaps wall 'block'", "[[solid_mesh]] #1"});
 }
+
+TEST_CASE("a sphere starting inside a solid, out of reach of its faces, is refused naming the tetrahedron",
+          "[solid][input]") {
+  // The block is 0.2 x 0.1 x 0.3 m: a 1 cm sphere at its centre lies 4 cm
+  // inside every face, where no face check can see it. Just above the block
+  // it is accepted.
+  const std::string inside = with(kBlock, "position = [0.1, 0.05, 0.4]", "position = [0.1, 0.05, 0.15]");
+  require_refused(inside, spot_of(inside, "[[sphere]]"),
+                  {"starts inside solid 'block'", "[[solid_mesh]] #1", "its tetrahedron", "outside the solids"});
+  const std::string above = with(kBlock, "position = [0.1, 0.05, 0.4]", "position = [0.1, 0.05, 0.311]");
+  CHECK_NOTHROW(gfem::test::scenario_from(above));
+}
