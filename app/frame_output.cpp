@@ -10,6 +10,7 @@
 #include "render/frame_renderer.hpp"
 #include "render/output_pipeline.hpp"
 #include "render/series_plot.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 #endif
 #include "tasks/output_schedule.hpp"
 
@@ -77,7 +78,9 @@ FrameOutput::FrameOutput(const Scenario& s, const RunPlan& plan) {
   impl_->plot = o.wants_frames();
   impl_->frames_due = p.frame_steps.size();
   impl_->vtk_due = p.vtk_steps.size();
-  impl_->files = render::pipeline_files(p, s.model.facets.size() > 0);
+  const std::vector<bool> of_solid = render::solid_facets(s.model);
+  const bool with_walls = std::find(of_solid.begin(), of_solid.end(), false) != of_solid.end();
+  impl_->files = render::pipeline_files(p, with_walls, solid_elements(s.model).size() > 0);
   impl_->pipeline = std::make_unique<render::OutputPipeline>(std::move(p));
 }
 

@@ -371,7 +371,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--height", render.height, "frame height in pixels (default 1080)")->check(CLI::Range(16, 8192));
   render_cmd->add_option("--colour-by", render.colour_by, "speed (default), layer or uniform")
       ->check(CLI::IsMember({"speed", "layer", "uniform"}));
-  render_cmd->add_option("--wall-colour-by", render.wall_colour_by, "plain (default) or von_mises")
+  render_cmd->add_option("--wall-colour-by", render.wall_colour_by,
+                          "plain (default) or von_mises (shell walls and solids by their elements' stress)")
       ->check(CLI::IsMember({"plain", "von_mises"}));
   render_cmd->add_option("--wall-opacity", render.wall_opacity, "0 < opacity <= 1 (default 0.3)")
       ->check(CLI::Range(1e-3, 1.0));

@@ -91,6 +91,8 @@ int render_run(const RenderOptions& o) {
   const std::vector<render::PvdEntry> particles = render::read_pvd(particles_pvd);
   std::vector<render::PvdEntry> walls;
   if (fs::exists(run_dir / "walls.pvd")) walls = render::read_pvd(run_dir / "walls.pvd");
+  std::vector<render::PvdEntry> solids;
+  if (fs::exists(run_dir / "solids.pvd")) solids = render::read_pvd(run_dir / "solids.pvd");
   if (particles.empty()) {
     fmt::print(stderr, "gfem render: error: {} lists no files\n", particles_pvd.string());
     return 2;
@@ -100,10 +102,12 @@ int render_run(const RenderOptions& o) {
     render::FrameData frame;
     frame.time = particles[k].time_s;
     frame.particles = render::read_particles_file(particles[k].file);
-    // The walls of the same instant: same time in walls.pvd.
-    const auto w = std::find_if(walls.begin(), walls.end(),
-                                [&](const render::PvdEntry& e) { return e.time_s == particles[k].time_s; });
+    // The walls and solids of the same instant: same time in walls.pvd and solids.pvd.
+    auto same_time = [&](const render::PvdEntry& e) { return e.time_s == particles[k].time_s; };
+    const auto w = std::find_if(walls.begin(), walls.end(), same_time);
     if (w != walls.end()) frame.walls = render::read_walls_file(w->file);
+    const auto solid = std::find_if(solids.begin(), solids.end(), same_time);
+    if (solid != solids.end()) frame.solids = render::read_solids_file(solid->file);
     return frame;
   };
 

@@ -5,13 +5,39 @@
 #include <numeric>
 
 #include "solver/elements/shell_quad.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
+#include "solver/elements/tet/tet_stress.hpp"
 #include "tasks/particle_output.hpp"
 
 namespace gfem::render {
 
 namespace {
 Point3 point(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+using Triple = std::array<std::uint32_t, 3>;
+Triple sorted_triple(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  Triple t{a, b, c};
+  std::sort(t.begin(), t.end());
+  return t;
+}
 }  // namespace
+
+std::vector<bool> solid_facets(const Model& model) {
+  const TetElements& tets = solid_elements(model);
+  std::vector<Triple> faces;
+  faces.reserve(4 * tets.size());
+  for (const auto& n : tets.nodes)
+    for (int skip = 0; skip < 4; ++skip)
+      faces.push_back(sorted_triple(n[(skip + 1) % 4], n[(skip + 2) % 4], n[(skip + 3) % 4]));
+  std::sort(faces.begin(), faces.end());
+  const Facets& facets = model.facets;
+  std::vector<bool> solid(facets.size(), false);
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    if (facets.is_triangle(f))
+      solid[f] = std::binary_search(faces.begin(), faces.end(),
+                                    sorted_triple(facets.nodes[f][0], facets.nodes[f][1], facets.nodes[f][2]));
+  return solid;
+}
 
 std::vector<std::uint32_t> initial_layers(const Model& model, const Vec3& gravity) {
   const SphereElements& spheres = model.spheres;
@@ -35,9 +61,11 @@ FrameCapture::FrameCapture(const Model& initial_model, const Vec3& gravity, bool
     : with_contacts_(with_contacts), layer_(initial_layers(initial_model, gravity)) {
   for (const std::uint32_t l : layer_) layer_count_ = std::max(layer_count_, l + 1);
   const Facets& facets = initial_model.facets;
+  const std::vector<bool> of_solid = solid_facets(initial_model);
   std::map<std::uint32_t, std::uint32_t> point_of_node;  // node -> wall point, in node order
   for (std::size_t f = 0; f < facets.size(); ++f)
-    for (std::size_t c = 0; c < facets.corner_count(f); ++c) point_of_node.emplace(facets.nodes[f][c], 0);
+    if (!of_solid[f])
+      for (std::size_t c = 0; c < facets.corner_count(f); ++c) point_of_node.emplace(facets.nodes[f][c], 0);
   for (auto& [node, index] : point_of_node) {
     index = static_cast<std::uint32_t>(wall_node_.size());
     wall_node_.push_back(node);
@@ -48,12 +76,25 @@ FrameCapture::FrameCapture(const Model& initial_model, const Vec3& gravity, bool
   for (std::size_t e = 0; e < shell_elements(initial_model).size(); ++e)
     element_of_corners.emplace(shell_elements(initial_model).nodes[e], static_cast<std::uint32_t>(e));
   for (std::size_t f = 0; f < facets.size(); ++f) {
+    if (of_solid[f]) continue;
     std::array<std::uint32_t, 4> cell{kNoCorner, kNoCorner, kNoCorner, kNoCorner};
     for (std::size_t c = 0; c < facets.corner_count(f); ++c) cell[c] = point_of_node.at(facets.nodes[f][c]);
     wall_cell_.push_back(cell);
     const auto e = element_of_corners.find(facets.nodes[f]);
     cell_element_.push_back(e == element_of_corners.end() ? kNoCorner : e->second);
   }
+  const TetElements& tets = solid_elements(initial_model);
+  std::map<std::uint32_t, std::uint32_t> solid_point_of_node;  // node -> solid point, in node order
+  for (const auto& corners : tets.nodes)
+    for (const std::uint32_t node : corners) solid_point_of_node.emplace(node, 0);
+  for (auto& [node, index] : solid_point_of_node) {
+    index = static_cast<std::uint32_t>(solid_node_.size());
+    solid_node_.push_back(node);
+    solid_start_.push_back(point(initial_model.nodes.position[node]));
+  }
+  for (const auto& corners : tets.nodes)
+    solid_cell_.push_back({solid_point_of_node.at(corners[0]), solid_point_of_node.at(corners[1]),
+                           solid_point_of_node.at(corners[2]), solid_point_of_node.at(corners[3])});
 }
 
 FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& state, std::uint64_t step) const {
@@ -113,7 +154,30 @@ FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& 
     const ShellStress s = shell_stress(shell_elements(model), cell_element_[c], model.materials);
     w.von_mises[c] = *std::max_element(s.von_mises.begin(), s.von_mises.end());
   }
+  capture_solids(sim.model(), state, frame.solids);
   return frame;
+}
+
+void FrameCapture::capture_solids(const Model& model, const SynchronisedState& state, SolidFrame& out) const {
+  out.position.resize(solid_node_.size());
+  out.displacement.resize(solid_node_.size());
+  out.velocity.resize(solid_node_.size());
+  for (std::size_t i = 0; i < solid_node_.size(); ++i) {
+    out.position[i] = point(state.position[solid_node_[i]]);
+    out.velocity[i] = point(state.velocity[solid_node_[i]]);
+    for (int d = 0; d < 3; ++d) out.displacement[i][d] = out.position[i][d] - solid_start_[i][d];
+  }
+  out.cells = solid_cell_;
+  const TetElements& tets = solid_elements(model);
+  out.stress.resize(tets.size());
+  out.principal.resize(tets.size());
+  out.von_mises.resize(tets.size());
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    const TetStress& s = tets.state[e].stress;  // Voigt xx yy zz yz zx xy; the frame's order is ParaView's
+    out.stress[e] = {s[kTetXX], s[kTetYY], s[kTetZZ], s[kTetXY], s[kTetYZ], s[kTetZX]};
+    out.principal[e] = principal_stresses(s);
+    out.von_mises[e] = von_mises(s);
+  }
 }
 
 }  // namespace gfem::render

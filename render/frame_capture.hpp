@@ -29,13 +29,23 @@ class FrameCapture {
   std::uint32_t layer_count() const { return layer_count_; }
 
  private:
+  void capture_solids(const Model& model, const SynchronisedState& state, SolidFrame& out) const;
+
   bool with_contacts_;
   std::vector<std::uint32_t> layer_;
   std::uint32_t layer_count_ = 0;
   std::vector<std::uint32_t> wall_node_;  // wall point -> node
   std::vector<Point3> wall_start_;        // wall point -> initial position, m
   std::vector<std::array<std::uint32_t, 4>> wall_cell_;
-  std::vector<std::uint32_t> cell_element_;  // facet -> shell element, or kNoCorner for a rigid facet
+  std::vector<std::uint32_t> cell_element_;  // wall cell -> shell element, or kNoCorner for a rigid facet
+  std::vector<std::uint32_t> solid_node_;    // solid point -> node
+  std::vector<Point3> solid_start_;          // solid point -> initial position X, m
+  std::vector<std::array<std::uint32_t, 4>> solid_cell_;  // tetrahedron -> its corners' solid points
 };
+
+// Whether each facet of the model is a face of one of its tetrahedra (a
+// solid's boundary triangle): those are drawn and written with the solid,
+// not as walls.
+std::vector<bool> solid_facets(const Model& model);
 
 }  // namespace gfem::render

@@ -26,11 +26,24 @@ struct ParticleFrame {  // one entry per sphere, in sphere-id order
 
 inline constexpr std::uint32_t kNoCorner = std::numeric_limits<std::uint32_t>::max();
 
-struct WallFrame {  // the walls' facets: shell quads and rigid triangles
+struct WallFrame {  // the walls' facets: shell quads and rigid triangles (a solid's boundary is in SolidFrame)
   std::vector<Point3> position;      // m, per wall point
   std::vector<Point3> displacement;  // m, per wall point, from t = 0
   std::vector<std::array<std::uint32_t, 4>> cells;  // point indices; a triangle's [3] is kNoCorner
   std::vector<double> von_mises;     // Pa, per cell: the largest of its three surfaces; 0 on rigid facets
+  std::size_t size() const { return cells.size(); }
+};
+
+// The tetrahedra of the model's solids (docs/solids.md): every tetrahedron
+// corner is a solid point, in node order.
+struct SolidFrame {
+  std::vector<Point3> position;      // m, per solid point
+  std::vector<Point3> displacement;  // m, per solid point: x - X, X its place at t = 0
+  std::vector<Point3> velocity;      // m/s, per solid point
+  std::vector<std::array<std::uint32_t, 4>> cells;  // point indices, right-handed as the elements'
+  std::vector<std::array<double, 6>> stress;        // Pa, per cell, Cauchy: xx, yy, zz, xy, yz, zx (ParaView's order)
+  std::vector<std::array<double, 3>> principal;     // Pa, per cell: s1 >= s2 >= s3
+  std::vector<double> von_mises;                    // Pa, per cell
   std::size_t size() const { return cells.size(); }
 };
 
@@ -45,6 +58,7 @@ struct FrameData {
   double time = 0.0;       // s
   ParticleFrame particles;
   WallFrame walls;
+  SolidFrame solids;
   ContactNetwork contacts;  // empty unless asked for
 };
 

@@ -34,6 +34,7 @@
 #include <stdexcept>
 
 #include "render/osmesa_context.hpp"
+#include "render/solid_surface.hpp"
 #include "scenarios/vtk_serial.hpp"
 #include "tasks/atomic_file.hpp"
 
@@ -89,7 +90,16 @@ struct FrameRenderer::Scene {
   vtkNew<vtkLookupTable> wall_lut;
   vtkNew<vtkPolyDataMapper> wall_mapper;
   vtkNew<vtkActor> wall_actor;
-  vtkNew<vtkScalarBarActor> wall_bar;
+  vtkNew<vtkScalarBarActor> wall_bar;  // the von Mises scale of walls and solids alike
+
+  vtkNew<vtkPolyData> solids;  // the solids' boundary triangles
+  vtkNew<vtkPoints> solid_points;
+  vtkNew<vtkCellArray> solid_polys;
+  vtkNew<vtkDoubleArray> solid_von_mises_mpa;
+  vtkNew<vtkPolyDataMapper> solid_mapper;
+  vtkNew<vtkActor> solid_actor;
+  std::vector<std::array<std::uint32_t, 4>> surface_of_cells;  // the cells `surface` was made from
+  SolidSurface surface;
 
   vtkNew<vtkTextActor> time_text;
   vtkNew<vtkWindowToImageFilter> grab;
@@ -176,6 +186,21 @@ struct FrameRenderer::Scene {
     }
     renderer->AddActor(wall_actor);
 
+    // Solids are bodies, not sheets: opaque, so that what is behind them stays hidden.
+    solid_von_mises_mpa->SetName("von_mises_mpa");
+    solids->SetPoints(solid_points);
+    solids->SetPolys(solid_polys);
+    solids->GetCellData()->SetScalars(solid_von_mises_mpa);
+    solid_mapper->SetInputData(solids);
+    solid_mapper->SetScalarModeToUseCellData();
+    solid_mapper->SetLookupTable(wall_lut);
+    solid_actor->SetMapper(solid_mapper);
+    if (s.wall_colour != WallColouring::von_mises) {
+      solid_mapper->ScalarVisibilityOff();
+      solid_actor->GetProperty()->SetColor(kSolidColour[0], kSolidColour[1], kSolidColour[2]);
+    }
+    renderer->AddActor(solid_actor);
+
     if (s.annotate) {
       if (s.particle_colour != ParticleColouring::uniform) renderer->AddActor2D(particle_bar);
       time_text->GetTextProperty()->SetFontSize(std::max(12, s.height / 24));
@@ -248,14 +273,51 @@ void FrameRenderer::update(const FrameData& frame) {
   s.von_mises_mpa->Modified();
   s.walls->Modified();
   s.wall_actor->SetVisibility(w.size() > 0);
+  largest_mpa = std::max(largest_mpa, update_solids(frame.solids));
   if (s.style.wall_colour == WallColouring::von_mises) {
-    // The wall scale follows each frame's largest stress (the legend says it).
+    // One scale for walls and solids, following each frame's largest stress (the legend says it).
     const double top = largest_mpa > 0.0 ? largest_mpa : 1.0;
     s.wall_lut->SetTableRange(0.0, top);
     s.wall_mapper->SetScalarRange(0.0, top);
-    if (s.style.annotate && w.size() > 0 && !s.renderer->HasViewProp(s.wall_bar)) s.renderer->AddActor2D(s.wall_bar);
+    s.solid_mapper->SetScalarRange(0.0, top);
+    const bool walls = w.size() > 0, solids = frame.solids.size() > 0;
+    s.wall_bar->SetTitle(walls && solids ? "walls, solids: von Mises (MPa)"
+                         : solids        ? "solids: von Mises (MPa)"
+                                         : "walls: von Mises (MPa)");
+    if (s.style.annotate && (walls || solids) && !s.renderer->HasViewProp(s.wall_bar)) s.renderer->AddActor2D(s.wall_bar);
   }
   s.time_text->SetInput(fmt::format("t = {:.3f} s", frame.time).c_str());
+}
+
+double FrameRenderer::update_solids(const SolidFrame& solids) {
+  Scene& s = *scene_;
+  // The surface changes only with the cells: found once for a run's frames.
+  if (solids.cells != s.surface_of_cells) {
+    s.surface = solid_surface(solids.cells);
+    s.surface_of_cells = solids.cells;
+    s.solid_polys->Reset();
+    for (const auto& t : s.surface.triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      s.solid_polys->InsertNextCell(3, ids);
+    }
+    s.solid_polys->Modified();
+  }
+  s.solid_points->SetNumberOfPoints(static_cast<vtkIdType>(solids.position.size()));
+  for (std::size_t i = 0; i < solids.position.size(); ++i)
+    s.solid_points->SetPoint(static_cast<vtkIdType>(i), solids.position[i].data());
+  s.solid_von_mises_mpa->SetNumberOfTuples(static_cast<vtkIdType>(s.surface.size()));
+  double largest_mpa = 0.0;
+  for (std::size_t k = 0; k < s.surface.size(); ++k) {  // each face shows its tetrahedron's stress
+    const std::uint32_t cell = s.surface.cell[k];
+    const double mpa = cell < solids.von_mises.size() ? solids.von_mises[cell] * 1e-6 : 0.0;
+    s.solid_von_mises_mpa->SetValue(static_cast<vtkIdType>(k), mpa);
+    largest_mpa = std::max(largest_mpa, mpa);
+  }
+  s.solid_points->Modified();
+  s.solid_von_mises_mpa->Modified();
+  s.solids->Modified();
+  s.solid_actor->SetVisibility(solids.size() > 0);
+  return largest_mpa;
 }
 
 void FrameRenderer::clip_to(const FrameData& frame) {
@@ -340,6 +402,7 @@ std::pair<Point3, Point3> scene_bounds(const FrameData& frame) {
   for (std::size_t i = 0; i < frame.particles.size(); ++i)
     grow(frame.particles.position[i], frame.particles.radius[i]);
   for (const Point3& x : frame.walls.position) grow(x, 0.0);
+  for (const Point3& x : frame.solids.position) grow(x, 0.0);
   if (lo[0] > hi[0]) return {{-1, -1, -1}, {1, 1, 1}};  // an empty scene: a unit box
   return {lo, hi};
 }

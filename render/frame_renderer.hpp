@@ -7,7 +7,9 @@
 // spheres costs a few hundred thousand pixels, not 10^6 triangles. The VTK
 // pipeline is built once and its arrays are refilled in place per frame.
 // Walls are drawn semi-transparent so that the particles inside stay
-// visible. A FrameRenderer owns an OpenGL context: create and use it on one
+// visible; solids (their boundary triangles, render/solid_surface.hpp) are
+// opaque bodies. With WallColouring::von_mises walls and solids share one
+// scale, each solid face showing its tetrahedron's von Mises stress. A FrameRenderer owns an OpenGL context: create and use it on one
 // thread only.
 #include <array>
 #include <cstdint>
@@ -72,10 +74,12 @@ class FrameRenderer {
   void draw_png(const FrameData& frame, const std::filesystem::path& png);
 
   static constexpr std::array<double, 3> kBackground{1.0, 1.0, 1.0};
+  static constexpr std::array<double, 3> kSolidColour{0.80, 0.70, 0.52};  // RGB 0..1, solids not coloured by stress
 
  private:
   struct Scene;
   void update(const FrameData& frame);
+  double update_solids(const SolidFrame& solids);  // returns the largest von Mises stress, MPa
   void clip_to(const FrameData& frame);
   std::unique_ptr<Scene> scene_;
 };

@@ -25,18 +25,20 @@ std::optional<std::size_t> index_of(const std::vector<std::uint64_t>& steps, std
 }
 }  // namespace
 
-std::vector<std::string> pipeline_files(const PipelineSettings& settings, bool with_walls) {
+std::vector<std::string> pipeline_files(const PipelineSettings& settings, bool with_walls, bool with_solids) {
   std::vector<std::string> files;
   for (std::size_t k = 0; k < settings.frame_steps.size(); ++k)
     files.push_back(frame_file("frames", k).generic_string());
   for (std::size_t k = 0; k < settings.vtk_steps.size(); ++k) {
     files.push_back(particles_vtk_path(k).generic_string());
     if (with_walls) files.push_back(walls_vtk_path(k).generic_string());
+    if (with_solids) files.push_back(solids_vtk_path(k).generic_string());
     if (settings.vtk_contacts) files.push_back(contacts_vtk_path(k).generic_string());
   }
   if (!settings.vtk_steps.empty()) {
     files.push_back("particles.pvd");
     if (with_walls) files.push_back("walls.pvd");
+    if (with_solids) files.push_back("solids.pvd");
     if (settings.vtk_contacts) files.push_back("contacts.pvd");
   }
   return files;

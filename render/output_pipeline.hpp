@@ -43,8 +43,9 @@ std::filesystem::path frame_file(const std::filesystem::path& frames_dir, std::s
 
 // Every file the pipeline may write for these settings, relative to
 // settings.dir (for the folder's manifest, tasks/output_manifest.hpp); walls
-// files only when the scene has walls.
-std::vector<std::string> pipeline_files(const PipelineSettings& settings, bool with_walls);
+// files only when the scene has walls (shells, rigid triangles), solids files
+// only when it has tetrahedra.
+std::vector<std::string> pipeline_files(const PipelineSettings& settings, bool with_walls, bool with_solids = false);
 
 class OutputPipeline {
  public:

@@ -250,6 +250,36 @@ vtkSmartPointer<vtkUnstructuredGrid> walls_to_vtk(const WallFrame& walls) {
   return data;
 }
 
+vtkSmartPointer<vtkUnstructuredGrid> solids_to_vtk(const SolidFrame& solids) {
+  const std::size_t points = solids.position.size();
+  require_length(solids.displacement, points, "SolidFrame", "displacement", "point");
+  require_length(solids.velocity, points, "SolidFrame", "velocity", "point");
+  require_length(solids.stress, solids.size(), "SolidFrame", "stress", "cell");
+  require_length(solids.principal, solids.size(), "SolidFrame", "principal", "cell");
+  require_length(solids.von_mises, solids.size(), "SolidFrame", "von_mises", "cell");
+  auto connectivity = new_array<vtkIdTypeArray>("connectivity", 1, 4 * solids.size());
+  for (std::size_t k = 0; k < solids.size(); ++k)
+    for (std::size_t c = 0; c < 4; ++c) {
+      const std::uint32_t corner = solids.cells[k][c];
+      if (corner >= points)
+        throw std::invalid_argument(
+            fmt::format("SolidFrame: cell {} corner {} is point {}, but there are {} points", k, c, corner, points));
+      connectivity->SetValue(as_id(4 * k + c), corner);
+    }
+  auto data = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  data->SetPoints(points_of(solids.position));
+  data->SetCells(VTK_TETRA, uniform_cells(solids.size(), 4, connectivity));
+  data->GetPointData()->AddArray(doubles("displacement", solids.displacement));
+  data->GetPointData()->AddArray(doubles("velocity", solids.velocity));
+  auto stress = doubles("stress", solids.stress);
+  const char* components[] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+  for (int c = 0; c < 6; ++c) stress->SetComponentName(c, components[c]);
+  data->GetCellData()->AddArray(stress);
+  data->GetCellData()->AddArray(doubles("principal_stress", solids.principal));
+  data->GetCellData()->AddArray(doubles("von_mises", solids.von_mises));
+  return data;
+}
+
 vtkSmartPointer<vtkPolyData> contacts_to_vtk(const ParticleFrame& particles, const ContactNetwork& contacts) {
   const std::size_t n = contacts.size();
   require_length(contacts.normal_force, n, "ContactNetwork", "normal_force", "contact");
@@ -326,6 +356,38 @@ WallFrame walls_from_vtk(vtkUnstructuredGrid* data, const std::string& source) {
   walls.von_mises =
       read_doubles(require_array<double>(data->GetCellData(), "cell data", "von_mises", 1, cells, source));
   return walls;
+}
+
+SolidFrame solids_from_vtk(vtkUnstructuredGrid* data, const std::string& source) {
+  require_data(data, source);
+  SolidFrame solids;
+  solids.position = read_points(*data, source);
+  const vtkIdType points = data->GetNumberOfPoints();
+  const vtkIdType cells = data->GetNumberOfCells();
+  solids.cells.resize(static_cast<std::size_t>(cells));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType k = 0; k < cells; ++k) {
+    const int type = data->GetCellType(k);
+    if (type != VTK_TETRA) {
+      const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
+      bad(source, fmt::format("cell {} is a {} (VTK type {}); gfem writes solids as tetrahedra only", k,
+                              name ? name : "cell of unknown type", type));
+    }
+    data->GetCellPoints(k, ids);
+    for (vtkIdType c = 0; c < 4; ++c) {
+      const vtkIdType id = ids->GetId(c);
+      if (id < 0 || id >= points) bad(source, fmt::format("cell {} names point {} of {}", k, id, points));
+      solids.cells[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(id);
+    }
+  }
+  vtkPointData* pd = data->GetPointData();
+  vtkCellData* cd = data->GetCellData();
+  solids.displacement = read_doubles<3>(require_array<double>(pd, "point data", "displacement", 3, points, source));
+  solids.velocity = read_doubles<3>(require_array<double>(pd, "point data", "velocity", 3, points, source));
+  solids.stress = read_doubles<6>(require_array<double>(cd, "cell data", "stress", 6, cells, source));
+  solids.principal = read_doubles<3>(require_array<double>(cd, "cell data", "principal_stress", 3, cells, source));
+  solids.von_mises = read_doubles(require_array<double>(cd, "cell data", "von_mises", 1, cells, source));
+  return solids;
 }
 
 ContactNetwork contacts_from_vtk(vtkPolyData* data, const std::string& source) {

@@ -12,6 +12,11 @@
 // walls (vtkUnstructuredGrid): points (m), VTK_QUAD cells, VTK_TRIANGLE
 //   where cells[k][3] == kNoCorner; point data "displacement" (m, 3), cell
 //   data "von_mises" (Pa).
+// solids (vtkUnstructuredGrid): points (m), VTK_TETRA cells; point data
+//   "displacement" (m, 3: x - X), "velocity" (m/s, 3); cell data
+//   "stress" (Pa, 6: the Cauchy stress, xx yy zz xy yz zx, ParaView's
+//   symmetric tensor), "principal_stress" (Pa, 3: s1 >= s2 >= s3),
+//   "von_mises" (Pa).
 // contacts (vtkPolyData): points = all particle centres (m), so that a line's
 //   two point ids are the pair's ParticleFrame indices; one VTK_LINE per
 //   contact, cell data "normal_force" (N).
@@ -38,12 +43,14 @@ namespace gfem::render {
 
 vtkSmartPointer<vtkPolyData> particles_to_vtk(const ParticleFrame& particles);
 vtkSmartPointer<vtkUnstructuredGrid> walls_to_vtk(const WallFrame& walls);
+vtkSmartPointer<vtkUnstructuredGrid> solids_to_vtk(const SolidFrame& solids);
 vtkSmartPointer<vtkPolyData> contacts_to_vtk(const ParticleFrame& particles, const ContactNetwork& contacts);
 
 void stamp_time(vtkDataObject& data, std::uint64_t step, double time_s);
 
 ParticleFrame particles_from_vtk(vtkPolyData* data, const std::string& source = "particle data set");
 WallFrame walls_from_vtk(vtkUnstructuredGrid* data, const std::string& source = "wall data set");
+SolidFrame solids_from_vtk(vtkUnstructuredGrid* data, const std::string& source = "solid data set");
 ContactNetwork contacts_from_vtk(vtkPolyData* data, const std::string& source = "contact data set");
 
 }  // namespace gfem::render

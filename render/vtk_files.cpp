@@ -120,6 +120,11 @@ WallFrame read_walls_file(const std::filesystem::path& file) {
   return walls_from_vtk(read_dataset<vtkXMLUnstructuredGridReader, vtkUnstructuredGrid>(file), file.string());
 }
 
+SolidFrame read_solids_file(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
+  return solids_from_vtk(read_dataset<vtkXMLUnstructuredGridReader, vtkUnstructuredGrid>(file), file.string());
+}
+
 ContactNetwork read_contacts_file(const std::filesystem::path& file) {
   keep_vtk_on_calling_thread();
   return contacts_from_vtk(read_dataset<vtkXMLPolyDataReader, vtkPolyData>(file), file.string());
@@ -127,17 +132,21 @@ ContactNetwork read_contacts_file(const std::filesystem::path& file) {
 
 std::filesystem::path particles_vtk_path(std::size_t index) { return numbered("particles", index, "vtp"); }
 std::filesystem::path walls_vtk_path(std::size_t index) { return numbered("walls", index, "vtu"); }
+std::filesystem::path solids_vtk_path(std::size_t index) { return numbered("solids", index, "vtu"); }
 std::filesystem::path contacts_vtk_path(std::size_t index) { return numbered("contacts", index, "vtp"); }
 
 VtkSeries::VtkSeries(const std::filesystem::path& dir)
-    : particles(dir / "particles.pvd"), walls(dir / "walls.pvd"), contacts(dir / "contacts.pvd") {}
+    : particles(dir / "particles.pvd"),
+      walls(dir / "walls.pvd"),
+      solids(dir / "solids.pvd"),
+      contacts(dir / "contacts.pvd") {}
 
-VtkSeries::VtkSeries(PvdCollection p, PvdCollection w, PvdCollection c)
-    : particles(std::move(p)), walls(std::move(w)), contacts(std::move(c)) {}
+VtkSeries::VtkSeries(PvdCollection p, PvdCollection w, PvdCollection s, PvdCollection c)
+    : particles(std::move(p)), walls(std::move(w)), solids(std::move(s)), contacts(std::move(c)) {}
 
 VtkSeries VtkSeries::resume(const std::filesystem::path& dir, double time_s) {
   return VtkSeries(PvdCollection::resume(dir / "particles.pvd", time_s), PvdCollection::resume(dir / "walls.pvd", time_s),
-                   PvdCollection::resume(dir / "contacts.pvd", time_s));
+                   PvdCollection::resume(dir / "solids.pvd", time_s), PvdCollection::resume(dir / "contacts.pvd", time_s));
 }
 
 void write_vtk_snapshot(const std::filesystem::path& dir, std::size_t index, const FrameData& frame,
@@ -147,6 +156,7 @@ void write_vtk_snapshot(const std::filesystem::path& dir, std::size_t index, con
   if (ec) throw std::runtime_error(fmt::format("cannot make the folder {}: {}", (dir / "vtk").string(), ec.message()));
 
   const bool with_walls = frame.walls.size() > 0;
+  const bool with_solids = frame.solids.size() > 0;
   {
     const auto data = particles_to_vtk(frame.particles);
     stamp_time(*data, frame.step, frame.time);
@@ -157,6 +167,11 @@ void write_vtk_snapshot(const std::filesystem::path& dir, std::size_t index, con
     stamp_time(*data, frame.step, frame.time);
     write_vtk_file(*data, dir / walls_vtk_path(index));
   }
+  if (with_solids) {
+    const auto data = solids_to_vtk(frame.solids);
+    stamp_time(*data, frame.step, frame.time);
+    write_vtk_file(*data, dir / solids_vtk_path(index));
+  }
   if (with_contacts) {
     const auto data = contacts_to_vtk(frame.particles, frame.contacts);
     stamp_time(*data, frame.step, frame.time);
@@ -164,6 +179,7 @@ void write_vtk_snapshot(const std::filesystem::path& dir, std::size_t index, con
   }
   series.particles.add(frame.time, particles_vtk_path(index));
   if (with_walls) series.walls.add(frame.time, walls_vtk_path(index));
+  if (with_solids) series.solids.add(frame.time, solids_vtk_path(index));
   if (with_contacts) series.contacts.add(frame.time, contacts_vtk_path(index));
 }
 

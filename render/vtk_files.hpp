@@ -3,11 +3,15 @@
 // `gfem render`.
 //
 // Layout under a run's output folder DIR:
-//   DIR/particles.pvd, DIR/walls.pvd, DIR/contacts.pvd   the time series,
+//   DIR/particles.pvd, DIR/walls.pvd, DIR/solids.pvd, DIR/contacts.pvd
+//       the time series,
 //       listing their files relative to DIR ("vtk/particles_00042.vtp")
 //   DIR/vtk/particles_NNNNN.vtp   vtkPolyData, one vertex per sphere
 //   DIR/vtk/walls_NNNNN.vtu       vtkUnstructuredGrid, quads and triangles
-//                                 (only when the run has walls)
+//                                 (only when the run has walls: shells,
+//                                 rigid triangles)
+//   DIR/vtk/solids_NNNNN.vtu      vtkUnstructuredGrid, tetrahedra (only when
+//                                 the run has solids)
 //   DIR/vtk/contacts_NNNNN.vtp    vtkPolyData, one line per contact (only
 //                                 when asked for)
 // NNNNN is the output index, zero-padded to 5 digits so that names sort in
@@ -39,14 +43,16 @@ void write_vtk_file(vtkUnstructuredGrid& data, const std::filesystem::path& file
 // array gfem writes (the message names the array).
 ParticleFrame read_particles_file(const std::filesystem::path& file);
 WallFrame read_walls_file(const std::filesystem::path& file);
+SolidFrame read_solids_file(const std::filesystem::path& file);
 ContactNetwork read_contacts_file(const std::filesystem::path& file);
 
 // File names of the layout, relative to DIR.
 std::filesystem::path particles_vtk_path(std::size_t index);  // vtk/particles_NNNNN.vtp
 std::filesystem::path walls_vtk_path(std::size_t index);      // vtk/walls_NNNNN.vtu
+std::filesystem::path solids_vtk_path(std::size_t index);     // vtk/solids_NNNNN.vtu
 std::filesystem::path contacts_vtk_path(std::size_t index);   // vtk/contacts_NNNNN.vtp
 
-// The three time series of a run's output folder.
+// The four time series of a run's output folder.
 struct VtkSeries {
   explicit VtkSeries(const std::filesystem::path& dir);  // new, empty series
   // A run restarted from a checkpoint at time_s keeps the entries before it.
@@ -54,15 +60,17 @@ struct VtkSeries {
 
   PvdCollection particles;  // DIR/particles.pvd
   PvdCollection walls;      // DIR/walls.pvd
+  PvdCollection solids;     // DIR/solids.pvd
   PvdCollection contacts;   // DIR/contacts.pvd
 
  private:
-  VtkSeries(PvdCollection p, PvdCollection w, PvdCollection c);
+  VtkSeries(PvdCollection p, PvdCollection w, PvdCollection s, PvdCollection c);
 };
 
 // Writes the files of one instant (creating DIR/vtk), stamped with
 // frame.step and frame.time, then adds them to the series: particles always,
-// walls when frame.walls has cells, contacts when with_contacts. All files
+// walls when frame.walls has cells, solids when frame.solids has cells,
+// contacts when with_contacts. All files
 // are published before any series is rewritten, so that every .pvd lists an
 // instant or none of it. Throws std::runtime_error naming the file or folder
 // that could not be written; the series then do not list this instant.
