@@ -178,7 +178,8 @@ struct FrameRenderer::Scene {
     if (s.wall_colour == WallColouring::von_mises) {
       wall_lut->SetHueRange(0.667, 0.0);
       wall_lut->Build();
-      configure_scalar_bar(wall_bar, wall_lut, "walls: von Mises (MPa)", 0.05, font_px);  // left: the particles' bar is on the right
+      // On the left (the particles' bar is on the right), far enough in for the longest title.
+      configure_scalar_bar(wall_bar, wall_lut, "walls: von Mises (MPa)", 0.10, font_px);
       wall_bar->SetLabelFormat("%.3g");
     } else {
       wall_mapper->ScalarVisibilityOff();

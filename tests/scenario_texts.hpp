@@ -3,6 +3,8 @@
 // (kept out of namespace gfem: test_cli.cpp has a function of that name).
 #include <string>
 
+#include "program_support.hpp"  // no gfem headers: see above
+
 namespace test_scenarios {
 
 // Two hooke spheres with a stiffness far too small for their speed: they
@@ -61,5 +63,31 @@ element_size = 0.1
 node_set = "z0"
 fix = "z"
 )";
+
+// scenarios/ore_on_rubber_liner.toml shortened for a test: its ore placed
+// as two layers resting on the middle of the liner (0.1 mm above it, well
+// inside the bin's sides, about 200 spheres 0.01 mm apart), the liner in
+// 4 x 4 x 1 cells (96 tetrahedra), mass damping (0.1 of critical for the
+// liner's first mode, c_d / 4 H = 790 Hz, about half for a sphere on it;
+// the spheres' terminal speed is 1 cm/s) to settle within 0.06 s, and
+// `output_table` in place of its [output].
+inline std::string shortened_liner_demo(const std::string& output_table) {
+  auto with = [](std::string text, const std::string& from, const std::string& to) {
+    INFO("replacing: " << from);
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    REQUIRE(text.find(from, at + 1) == std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  std::string toml =
+      gfem_test::read_file(gfem_test::fs::path(GFEM_SOURCE_DIR) / "scenarios" / "ore_on_rubber_liner.toml");
+  toml = with(toml, "min = [-0.12, -0.12, 0.14]", "min = [-0.1, -0.1, 0.0601]");
+  toml = with(toml, "max = [0.12, 0.12, 0.20]", "max = [0.1, 0.1, 0.1]");
+  toml = with(toml, "gap = 1e-4", "gap = 1e-5");
+  toml = with(toml, "element_size = 0.04", "element_size = 0.1");
+  toml = with(toml, "end_time = 0.6 ", "end_time = 0.06 ");
+  toml = with(toml, "gravity = [0.0, 0.0, -9.81]\n", "gravity = [0.0, 0.0, -9.81]\nmass_damping = 1000.0\n");
+  return toml.substr(0, toml.find("[output]")) + output_table;
+}
 
 }  // namespace test_scenarios

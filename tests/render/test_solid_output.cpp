@@ -281,3 +281,38 @@ TEST_CASE("a solid coloured by von Mises shows its faces in their elements' colo
   // The solid colour, lit face on by the camera's light.
   for (int c = 0; c < 3; ++c) CHECK(std::abs(rgb[c] - 255.0 * FrameRenderer::kSolidColour[c]) <= 8.0);
 }
+
+TEST_CASE("the rubber liner demo writes its stress field as solids.pvd, and gfem render redraws it",
+          "[solid][render][cli][scenario]") {
+  const gfem_test::TempDir dir("solid_demo_files");
+  gfem_test::write_file(dir / "liner.toml", test_scenarios::shortened_liner_demo(R"([output]
+frame_times = [0.0, 0.06]
+frame_size = [320, 240]
+wall_colour_by = "von_mises"
+vtk_every = 0.006
+)"));
+  const gfem_test::Result run = gfem_test::gfem(dir, "run liner.toml --out out --threads 1 --until 0.015");
+  INFO("stdout: " << run.out << "\nstderr: " << run.err);
+  REQUIRE(run.status == 0);
+  const fs::path out = dir / "out";
+  CHECK(fs::exists(out / "frames" / "frame_00000.png"));
+  CHECK(fs::exists(out / "frames" / "frame_00001.png"));  // 0.06 s, drawn at the last step of --until
+  CHECK_FALSE(fs::exists(out / "walls.pvd"));             // the liner is a solid, the bin's sides planes
+  const std::vector<PvdEntry> series = read_pvd(out / "solids.pvd");
+  REQUIRE(series.size() == 4);  // steps 0, 2000, 4000 and the frame at the last step, 4999
+  // The last instant is the state of solids.csv: the same stresses, bit for bit.
+  const SolidFrame last = read_solids_file(series.back().file);
+  const auto rows = gfem_test::lines_of(gfem_test::read_file(out / "solids.csv"));
+  REQUIRE(rows.size() == last.size() + 1);
+  for (std::size_t e = 0; e < last.size(); ++e) {
+    const std::vector<double> v = gfem_test::fields_of(rows[e + 1]);  // element,cx,cy,cz, sxx syy szz syz szx sxy, s1 s2 s3, vm
+    CAPTURE(e);
+    CHECK((std::array<double, 6>{v[4], v[5], v[6], v[9], v[7], v[8]} == last.stress[e]));  // xx yy zz xy yz zx
+    CHECK((std::array<double, 3>{v[10], v[11], v[12]} == last.principal[e]));
+    CHECK(v[13] == last.von_mises[e]);
+  }
+  const gfem_test::Result redraw = gfem_test::gfem(dir, "render out --wall-colour-by von_mises --width 160 --height 120");
+  INFO("render stderr: " << redraw.err);
+  CHECK(redraw.status == 0);
+  for (int k = 0; k < 4; ++k) CHECK(fs::exists(out / "redrawn" / fmt::format("frame_{:05d}.png", k)));
+}
