@@ -196,6 +196,9 @@ struct FrameRenderer::Scene {
     solid_mapper->SetScalarModeToUseCellData();
     solid_mapper->SetLookupTable(wall_lut);
     solid_actor->SetMapper(solid_mapper);
+    // Some ambient light, so that a face seen at a grazing angle still shows its stress colour.
+    solid_actor->GetProperty()->SetAmbient(0.35);
+    solid_actor->GetProperty()->SetDiffuse(0.65);
     if (s.wall_colour != WallColouring::von_mises) {
       solid_mapper->ScalarVisibilityOff();
       solid_actor->GetProperty()->SetColor(kSolidColour[0], kSolidColour[1], kSolidColour[2]);

@@ -19,11 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Two hcp layers of soft balls (radius 1 cm) thrown at 0.5 m/s onto a
+// Two hcp layers of soft balls (radius 1 cm) released 1 micrometre above a
 // 0.2 x 0.2 x 0.05 m rubber block of 8 x 8 x 2 cells (768 tetrahedra: more
 // than one chunk of the element loop, GrainSizes::elements) pinned at its
-// base. They land from about step 100; by step 800 the block is stressed
-// and the balls are in contact with it and with each other.
+// base. The lower layer presses into the block at once, the upper lands on
+// it within 250 steps; by step 800 the block is stressed and the balls are
+// in contact with it and with each other.
 const std::string kBallsOnBlock = R"([run]
 dt = 2e-5
 end_time = 0.03
@@ -57,10 +58,9 @@ friction = 0.6
 material = "ball"
 radius = 0.01
 lattice = "hcp"
-min = [0.03, 0.03, 0.0505]
-max = [0.17, 0.17, 0.085]
-gap = 1e-4
-velocity = [0.0, 0.0, -0.5]
+min = [0.03, 0.03, 0.050001]
+max = [0.17, 0.17, 0.09]
+gap = 1e-5
 
 [[solid_mesh]]
 name = "block"

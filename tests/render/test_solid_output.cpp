@@ -298,6 +298,11 @@ vtk_every = 0.006
   CHECK(fs::exists(out / "frames" / "frame_00000.png"));
   CHECK(fs::exists(out / "frames" / "frame_00001.png"));  // 0.06 s, drawn at the last step of --until
   CHECK_FALSE(fs::exists(out / "walls.pvd"));             // the liner is a solid, the bin's sides planes
+  // The folder's manifest names them, so that a fresh run removes them first.
+  const std::string manifest = gfem_test::read_file(out / "gfem-outputs.txt");
+  CHECK_THAT(manifest, Catch::Matchers::Contains("solids.pvd"));
+  CHECK_THAT(manifest, Catch::Matchers::Contains("vtk/solids_00003.vtu"));
+  CHECK(manifest.find("walls") == std::string::npos);
   const std::vector<PvdEntry> series = read_pvd(out / "solids.pvd");
   REQUIRE(series.size() == 4);  // steps 0, 2000, 4000 and the frame at the last step, 4999
   // The last instant is the state of solids.csv: the same stresses, bit for bit.
