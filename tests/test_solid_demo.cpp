@@ -19,7 +19,7 @@ constexpr double kLinerHeight = 0.06, kLinerArea = 0.4 * 0.4;  // m, m2; its bas
 }  // namespace
 
 TEST_CASE("ore resting on the rubber liner: the liner's mean sigma_zz is minus the ore's weight per area and half its own",
-          "[solid][cli][scenario]") {
+          "[solid][scenario]") {  // not [cli]: one thread, nothing for TSan to see
   // For a body at rest, integral of sigma dV = sum of x (x) f over its
   // surface and body forces. Its zz part, with the base at z = 0 taking the
   // supports' reactions, free sides, and the ore's weight W on the top at

@@ -288,6 +288,7 @@ TEST_CASE("the rubber liner demo writes its stress field as solids.pvd, and gfem
   gfem_test::write_file(dir / "liner.toml", test_scenarios::shortened_liner_demo(R"([output]
 frame_times = [0.0, 0.06]
 frame_size = [320, 240]
+colour_by = "uniform"
 wall_colour_by = "von_mises"
 vtk_every = 0.006
 )"));
@@ -316,8 +317,15 @@ vtk_every = 0.006
     CHECK((std::array<double, 3>{v[10], v[11], v[12]} == last.principal[e]));
     CHECK(v[13] == last.von_mises[e]);
   }
-  const gfem_test::Result redraw = gfem_test::gfem(dir, "render out --wall-colour-by von_mises --width 160 --height 120");
+  // Redrawn with the run's look from the files alone, the first instant is
+  // the run's own first frame, pixel for pixel: the liner and its colours
+  // came back from solids.pvd.
+  const gfem_test::Result redraw =
+      gfem_test::gfem(dir, "render out --colour-by uniform --wall-colour-by von_mises --width 320 --height 240");
   INFO("render stderr: " << redraw.err);
   CHECK(redraw.status == 0);
   for (int k = 0; k < 4; ++k) CHECK(fs::exists(out / "redrawn" / fmt::format("frame_{:05d}.png", k)));
+  const bool same_png =
+      gfem_test::read_file(out / "redrawn" / "frame_00000.png") == gfem_test::read_file(out / "frames" / "frame_00000.png");
+  CHECK(same_png);
 }
