@@ -329,3 +329,37 @@ vtk_every = 0.006
       gfem_test::read_file(out / "redrawn" / "frame_00000.png") == gfem_test::read_file(out / "frames" / "frame_00000.png");
   CHECK(same_png);
 }
+
+TEST_CASE("a run with a solid resumed from a checkpoint continues solids.pvd from the same start, to the same stresses",
+          "[solid][render][checkpoint][cli]") {
+  const gfem_test::TempDir dir("solid_demo_restart");
+  gfem_test::write_file(dir / "liner.toml", test_scenarios::shortened_liner_demo("[output]\nvtk_every = 0.003\n"));
+  // 4000 steps in one go, and as 2000 + 2000 through a checkpoint.
+  REQUIRE(gfem_test::gfem(dir, "run liner.toml --out whole --threads 1 --until 0.012").status == 0);
+  REQUIRE(gfem_test::gfem(dir, "run liner.toml --out split --threads 1 --until 0.006 --checkpoint-every 0.006").status == 0);
+  const gfem_test::Result resumed =
+      gfem_test::gfem(dir, "run liner.toml --out split --threads 1 --until 0.012 --restart split/checkpoint.gfem");
+  INFO("stderr: " << resumed.err);
+  REQUIRE(resumed.status == 0);
+  const std::vector<PvdEntry> whole = read_pvd(dir / "whole" / "solids.pvd");
+  const std::vector<PvdEntry> split = read_pvd(dir / "split" / "solids.pvd");
+  REQUIRE(whole.size() >= 4);
+  // The split run has one instant more, the first part's last step.
+  REQUIRE(split.size() == whole.size() + 1);
+  for (std::size_t k = 1; k < split.size(); ++k) CHECK(split[k].time_s > split[k - 1].time_s);
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    CAPTURE(k, whole[k].time_s);
+    const auto same_time = std::find_if(split.begin(), split.end(), [&](const PvdEntry& e) { return e.time_s == whole[k].time_s; });
+    REQUIRE(same_time != split.end());
+    const SolidFrame a = read_solids_file(whole[k].file), b = read_solids_file(same_time->file);
+    // The resumed run measures x - X from the scenario's start, and its
+    // tetrahedra carry on from the stresses the checkpoint kept.
+    CHECK(b.position == a.position);
+    CHECK(b.displacement == a.displacement);
+    CHECK(b.stress == a.stress);
+    CHECK(b.von_mises == a.von_mises);
+  }
+  CHECK(gfem_test::read_file(dir / "split" / "solids.csv") == gfem_test::read_file(dir / "whole" / "solids.csv"));
+  const SolidFrame last = read_solids_file(whole.back().file);
+  CHECK(*std::max_element(last.von_mises.begin(), last.von_mises.end()) > 0.0);
+}
