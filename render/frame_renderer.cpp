@@ -187,23 +187,7 @@ struct FrameRenderer::Scene {
     }
     renderer->AddActor(wall_actor);
 
-    // Solids are bodies, not sheets: opaque, so that what is behind them stays hidden.
-    solid_von_mises_mpa->SetName("von_mises_mpa");
-    solids->SetPoints(solid_points);
-    solids->SetPolys(solid_polys);
-    solids->GetCellData()->SetScalars(solid_von_mises_mpa);
-    solid_mapper->SetInputData(solids);
-    solid_mapper->SetScalarModeToUseCellData();
-    solid_mapper->SetLookupTable(wall_lut);
-    solid_actor->SetMapper(solid_mapper);
-    // Some ambient light, so that a face seen at a grazing angle still shows its stress colour.
-    solid_actor->GetProperty()->SetAmbient(0.35);
-    solid_actor->GetProperty()->SetDiffuse(0.65);
-    if (s.wall_colour != WallColouring::von_mises) {
-      solid_mapper->ScalarVisibilityOff();
-      solid_actor->GetProperty()->SetColor(kSolidColour[0], kSolidColour[1], kSolidColour[2]);
-    }
-    renderer->AddActor(solid_actor);
+    add_solids();
 
     if (s.annotate) {
       if (s.particle_colour != ParticleColouring::uniform) renderer->AddActor2D(particle_bar);
@@ -220,6 +204,27 @@ struct FrameRenderer::Scene {
     png->SetInputConnection(grab->GetOutputPort());
     png->WriteToMemoryOn();
     png->SetCompressionLevel(3);  // level 5 costs twice the time for 5 % smaller files
+  }
+
+  // Solids are bodies, not sheets: opaque, so that what is behind them stays
+  // hidden; coloured on the walls' von Mises scale.
+  void add_solids() {
+    solid_von_mises_mpa->SetName("von_mises_mpa");
+    solids->SetPoints(solid_points);
+    solids->SetPolys(solid_polys);
+    solids->GetCellData()->SetScalars(solid_von_mises_mpa);
+    solid_mapper->SetInputData(solids);
+    solid_mapper->SetScalarModeToUseCellData();
+    solid_mapper->SetLookupTable(wall_lut);
+    solid_actor->SetMapper(solid_mapper);
+    // Some ambient light, so that a face seen at a grazing angle still shows its stress colour.
+    solid_actor->GetProperty()->SetAmbient(0.35);
+    solid_actor->GetProperty()->SetDiffuse(0.65);
+    if (style.wall_colour != WallColouring::von_mises) {
+      solid_mapper->ScalarVisibilityOff();
+      solid_actor->GetProperty()->SetColor(kSolidColour[0], kSolidColour[1], kSolidColour[2]);
+    }
+    renderer->AddActor(solid_actor);
   }
 };
 
