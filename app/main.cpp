@@ -19,6 +19,8 @@
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/solid_quality.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/output_folder.hpp"
 #include "tasks/output_lock.hpp"
@@ -88,6 +90,14 @@ int check(const std::string& file) {
       fmt::print("{}_elements: {}\n{}_step_s: {:.6g} (dt is {:.3g} of it)\n", Kind::step_name,
                  s.model.elements.of<Kind>().size(), Kind::step_name, step, s.run.dt / step);
   });
+  // The worst-shaped tetrahedron of each solid: it sets the solid step.
+  for (const auto& w : s.walls)
+    if (w.element_kind == gfem::kind_index<gfem::TetKind> && w.element_count > 0) {
+      const gfem::WorstTet worst = gfem::worst_tetrahedron(s.model, w);
+      fmt::print("solid_aspect_ratio: {:.3g} (solid '{}', tetrahedron {}; its stable step {:.6g} s{})\n",
+                 worst.aspect_ratio, w.name, worst.element, worst.stable_step_s,
+                 worst.aspect_ratio > gfem::kTetAspectWarning ? "; above 10: see the warning" : "");
+    }
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);

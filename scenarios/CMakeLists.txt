@@ -17,3 +17,10 @@ target_link_libraries(gfem_scenarios PRIVATE VTK::CommonCore VTK::CommonDataMode
 # VTK 9.1's vtkSMPTools.h declares constructors with template-ids, which
 # C++20 no longer accepts; the one file that includes it is C++17.
 set_source_files_properties(vtk_serial.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+# Gmsh's C++ SDK (Debian libgmsh-dev) meshes cylinders and spheres and reads
+# .msh files; only gmsh_session.cpp, solid_shapes.cpp and solid_mesh_file.cpp
+# include it, hence PRIVATE.
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+target_include_directories(gfem_scenarios PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(gfem_scenarios PRIVATE ${GMSH_LIBRARY})

@@ -252,6 +252,43 @@ ShellMesh read_quad_mesh(const std::filesystem::path& file) {
   return mesh;
 }
 
+TetrahedronCells read_tetrahedron_cells(const std::filesystem::path& file) {
+  keep_vtk_on_calling_thread();
+  require_readable(file);
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".vtu" && ext != ".vtk")
+    throw MeshImportError(fmt::format("{}: expected a .vtu or .vtk file for a tetrahedral mesh", shown(file)));
+  if (ext == ".vtk") check_legacy_vtk_file(file);
+  const vtkSmartPointer<vtkDataSet> data = read_vtk_data_set(file, ext == ".vtu");
+  TetrahedronCells out;
+  out.points = finite_points(*data, file);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c) {
+    const int type = data->GetCellType(c);
+    if (carries_no_surface(type) || type == VTK_TRIANGLE) continue;
+    if (type != VTK_TETRA)
+      throw MeshImportError(fmt::format("{}: cell {} is a {}; a solid mesh takes 4-node tetrahedra (VTK_TETRA, type {}) "
+                                        "only",
+                                        shown(file), c, cell_type_name(type), static_cast<int>(VTK_TETRA)));
+    data->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() != 4)
+      throw MeshImportError(
+          fmt::format("{}: cell {} is a tetrahedron with {} points", shown(file), c, ids->GetNumberOfIds()));
+    std::array<std::uint32_t, 4> t{};
+    for (int k = 0; k < 4; ++k) {
+      const vtkIdType p = ids->GetId(k);
+      if (p < 0 || p >= static_cast<vtkIdType>(out.points.size()))
+        throw MeshImportError(fmt::format("{}: cell {} names point {}, but the file has {} points", shown(file), c, p,
+                                          out.points.size()));
+      t[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(p);
+    }
+    out.tets.push_back(t);
+    out.cell.push_back(static_cast<std::size_t>(c));
+  }
+  return out;
+}
+
 TriangleMesh read_triangle_mesh(const std::filesystem::path& file) {
   keep_vtk_on_calling_thread();
   require_readable(file);

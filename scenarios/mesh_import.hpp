@@ -44,6 +44,20 @@ MeshFileFormat mesh_file_format(const std::filesystem::path& file);
 // (next to) no area or is not convex. Node sets: none.
 ShellMesh read_quad_mesh(const std::filesystem::path& file);
 
+// The tetrahedra of a VTK XML unstructured grid (.vtu) or a legacy VTK
+// file (.vtk) as the file has them: every point (checked finite), and per
+// VTK_TETRA cell its four point ids in the file's order with the cell's
+// number. Vertex, line and triangle cells are skipped (meshers write
+// boundary faces along with the volume); any other cell type is refused, and
+// so is a cell naming a point the file does not have. Volumes, orientation
+// and unused points are the caller's to check (solid_mesh_file.hpp).
+struct TetrahedronCells {
+  std::vector<Vec3> points;
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  std::vector<std::size_t> cell;  // the file's cell number (0-based) of each tetrahedron
+};
+TetrahedronCells read_tetrahedron_cells(const std::filesystem::path& file);
+
 // A triangulated surface from an STL file, ASCII or binary. Coincident
 // corners are merged into one point (STL lists every triangle's corners on
 // their own; facet contact needs neighbours to share nodes), and triangles

@@ -17,6 +17,7 @@
 #include "scenarios/scenario_checks.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "scenarios/solid_input.hpp"
+#include "scenarios/solid_loads.hpp"
 #include "scenarios/sphere_lattice.hpp"
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -251,23 +252,26 @@ std::uint64_t crc_of_file(const std::filesystem::path& path, const std::string& 
   return crc;
 }
 
-// Every mesh file the [[shell_mesh]] tables read (shape = "file", resolved as
-// scenarios/imported_wall.cpp resolves them), once each, with its CRC. Called
-// after the meshes were read, so every one of them is a readable file.
+// Every mesh file the [[shell_mesh]] and [[solid_mesh]] tables read (shape =
+// "file", resolved as scenarios/imported_wall.cpp resolves them), once each,
+// with its CRC. Called after the meshes were read, so every one of them is a
+// readable file.
 std::vector<ScenarioInput> input_files_of(const toml::table& root, const std::string& scenario_file) {
   std::vector<ScenarioInput> inputs;
-  const toml::array* meshes = root["shell_mesh"].as_array();
-  if (!meshes) return inputs;
-  for (const toml::node& node : *meshes) {
-    const toml::table* table = node.as_table();
-    if (!table || table->get_as<std::string>("shape") == nullptr || **table->get_as<std::string>("shape") != "file")
-      continue;
-    const toml::value<std::string>* name = table->get_as<std::string>("file");
-    if (!name) continue;
-    const std::string& shown = **name;
-    if (std::any_of(inputs.begin(), inputs.end(), [&](const ScenarioInput& i) { return i.name == shown; })) continue;
-    const std::filesystem::path path = std::filesystem::path(scenario_file).parent_path() / shown;
-    inputs.push_back({shown, crc_of_file(path, scenario_file)});
+  for (const char* kind : {"shell_mesh", "solid_mesh"}) {
+    const toml::array* meshes = root[kind].as_array();
+    if (!meshes) continue;
+    for (const toml::node& node : *meshes) {
+      const toml::table* table = node.as_table();
+      if (!table || table->get_as<std::string>("shape") == nullptr || **table->get_as<std::string>("shape") != "file")
+        continue;
+      const toml::value<std::string>* name = table->get_as<std::string>("file");
+      if (!name) continue;
+      const std::string& shown = **name;
+      if (std::any_of(inputs.begin(), inputs.end(), [&](const ScenarioInput& i) { return i.name == shown; })) continue;
+      const std::filesystem::path path = std::filesystem::path(scenario_file).parent_path() / shown;
+      inputs.push_back({shown, crc_of_file(path, scenario_file)});
+    }
   }
   return inputs;
 }
@@ -300,6 +304,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   read_solid_meshes(root, file_name, p.material_index, out);
   out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
+  finish_solid_loads(out.model);
   for_each_element_kind([&]<class Kind>() {
     Kind::add_lumped_mass(out.model.elements.of<Kind>(), out.model.materials, out.model.nodes);
   });

@@ -3,11 +3,18 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <string_view>
 
+#include "scenarios/gmsh_session.hpp"
+#include "scenarios/mesh_import.hpp"
 #include "scenarios/parse_helpers.hpp"
+#include "scenarios/solid_loads.hpp"
 #include "scenarios/solid_mesh.hpp"
+#include "scenarios/solid_mesh_file.hpp"
+#include "scenarios/solid_quality.hpp"
+#include "scenarios/solid_shapes.hpp"
 #include "scenarios/toml_reader.hpp"
 #include "scenarios/wall_input.hpp"
 
@@ -28,6 +35,22 @@ TetFormulation parse_formulation(const TableReader& t) {
                                     "\"linear\"", text));
 }
 
+// A generator's std::invalid_argument (a size out of range, too many
+// elements) is bad input, refused at the element size; Gmsh's own failures
+// at the shape.
+template <class Make>
+SolidMesh generated(const TableReader& t, Make&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    t.fail("element_size", e.what());
+  } catch (const GmshError& e) {
+    t.fail("shape", fmt::format("Gmsh could not mesh it: {}", e.what()));
+  } catch (const std::string& gmsh_message) {
+    t.fail("shape", fmt::format("Gmsh could not mesh it: {}", gmsh_message));
+  }
+}
+
 SolidMesh generate_box(const TableReader& t) {
   const Vec3 corner = t.vector("corner");
   const Vec3 size = t.vector("size");
@@ -35,17 +58,91 @@ SolidMesh generate_box(const TableReader& t) {
     if (!(size[d] > 0.0) || !std::isfinite(size[d]))
       t.fail_at("size", static_cast<std::size_t>(d), fmt::format("must be a finite length > 0 m, not {}", size[d]));
   const double element_size = t.positive("element_size");
+  return generated(t, [&] { return tetrahedral_box(corner, size, element_size, kMaxSolidMeshTets); });
+}
+
+SolidMesh generate_cylinder(const TableReader& t) {
+  const Vec3 base = t.vector("base"), axis = t.vector("axis");
+  if (!(axis.norm() > 0.0) || !std::isfinite(axis.norm())) t.fail("axis", "must have a finite length > 0 m");
+  const double radius = t.positive("radius"), element_size = t.positive("element_size");
+  return generated(t, [&] { return tetrahedral_cylinder(base, axis, radius, element_size, kMaxSolidMeshTets); });
+}
+
+SolidMesh generate_sphere(const TableReader& t) {
+  const Vec3 centre = t.vector("centre");
+  const double radius = t.positive("radius"), element_size = t.positive("element_size");
+  return generated(t, [&] { return tetrahedral_sphere(centre, radius, element_size, kMaxSolidMeshTets); });
+}
+
+// shape = "file": relative to the scenario, as shell meshes are, so that a
+// scenario and its meshes move together; scaled, then translated.
+SolidMesh import_solid(const TableReader& t, const std::string& scenario_file) {
+  const std::string name = t.string("file");
+  if (name.empty()) t.fail("file", "names no file");
+  const std::filesystem::path path = std::filesystem::path(scenario_file).parent_path() / name;
+  const double scale = t.optional_positive("scale").value_or(1.0);
+  const Vec3 shift = t.optional_vector("translate").value_or(Vec3::Zero());
+  SolidMesh mesh;
   try {
-    return tetrahedral_box(corner, size, element_size, kMaxSolidMeshTets);
-  } catch (const std::invalid_argument& e) {
-    t.fail("element_size", e.what());
+    mesh = read_solid_mesh_file(path);
+  } catch (const MeshImportError& e) {
+    t.fail("file", e.what());
   }
+  for (Vec3& x : mesh.points) {
+    x = scale * x + shift;
+    if (!x.allFinite()) t.fail("scale", fmt::format("{}: scale and translate take a point out of range", path.string()));
+  }
+  if (mesh.tets.size() > kMaxSolidMeshTets)
+    t.fail("file", fmt::format("{}: {} tetrahedra, more than {}", path.string(), mesh.tets.size(), kMaxSolidMeshTets));
+  return mesh;
+}
+
+SolidMesh solid_of_shape(const TableReader& t, const std::string& shape, const std::string& scenario_file) {
+  if (shape == "box") return generate_box(t);
+  if (shape == "cylinder") return generate_cylinder(t);
+  if (shape == "sphere") return generate_sphere(t);
+  return import_solid(t, scenario_file);
+}
+
+// The keys a [[solid_mesh]] of this shape may have (another shape's are
+// refused as unknown).
+std::vector<std::string_view> solid_mesh_keys(const std::string& shape) {
+  std::vector<std::string_view> keys = {"name",     "shape",   "material", "formulation", "velocity",
+                                        "angular_velocity", "support", "load"};
+  if (shape == "box") keys.insert(keys.end(), {"corner", "size", "element_size"});
+  if (shape == "cylinder") keys.insert(keys.end(), {"base", "axis", "radius", "element_size"});
+  if (shape == "sphere") keys.insert(keys.end(), {"centre", "radius", "element_size"});
+  if (shape == "file") keys.insert(keys.end(), {"file", "scale", "translate"});
+  return keys;
+}
+
+std::string solid_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
+  const TableReader probe(table, entry, file,
+                          {"name", "shape", "material", "formulation", "velocity", "angular_velocity", "support",
+                           "load", "corner", "size", "element_size", "base", "axis", "radius", "centre", "file",
+                           "scale", "translate"});
+  std::string shape = probe.string("shape");
+  if (shape != "box" && shape != "cylinder" && shape != "sphere" && shape != "file")
+    probe.fail("shape",
+               fmt::format("unknown shape '{}': expected \"box\", \"cylinder\", \"sphere\" or \"file\"", shape));
+  return shape;
+}
+
+// velocity + omega x (x - c) at every point, c the mean of the mesh's points.
+std::vector<Vec3> initial_velocities(const SolidMesh& mesh, const Vec3& velocity, const Vec3& omega) {
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& x : mesh.points) centroid += x;
+  centroid /= double(mesh.points.size());
+  std::vector<Vec3> v;
+  v.reserve(mesh.points.size());
+  for (const Vec3& x : mesh.points) v.push_back(velocity + omega.cross(x - centroid));
+  return v;
 }
 
 // The mesh's nodes, elements and boundary facets (half thickness 0: the
 // mesh's faces are the body's surface), appended to the model.
-void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how, const Vec3& velocity, Model& model,
-               WallSource& wall) {
+void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how, const std::vector<Vec3>& velocity,
+               Model& model, WallSource& wall) {
   TetElements& tets = solid_elements(model);
   wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
   wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
@@ -57,9 +154,9 @@ void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how
   // A tetrahedron's nodes have no rotations (no inertia, no moments): marked
   // fixed, as a rigid wall's, so that no check asks them for an inertia.
   constexpr DofMask kRotations = 0x38;
-  for (const Vec3& x : mesh.points) {
-    const std::size_t v = model.nodes.add(x, 0.0, 0.0);
-    model.nodes.velocity[v] = velocity;
+  for (std::size_t p = 0; p < mesh.points.size(); ++p) {
+    const std::size_t v = model.nodes.add(mesh.points[p], 0.0, 0.0);
+    model.nodes.velocity[v] = velocity[p];
     model.nodes.fixed[v] = kRotations;
   }
   for (const auto& t : mesh.tets)
@@ -80,11 +177,8 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
   for (const auto& node : *array) {
     const toml::table& table = *node.as_table();
     const std::string entry = fmt::format("[[solid_mesh]] #{}", ++number);
-    const TableReader t(table, entry, file,
-                        {"name", "shape", "material", "formulation", "corner", "size", "element_size", "velocity",
-                         "support"});
-    const std::string shape = t.string("shape");
-    if (shape != "box") t.fail("shape", fmt::format("unknown shape '{}': expected \"box\"", shape));
+    const std::string shape = solid_mesh_shape(table, entry, file);
+    const TableReader t(table, entry, file, solid_mesh_keys(shape));
     WallSource wall;
     wall.name = t.string("name");
     wall.entry = entry;
@@ -97,11 +191,17 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
         t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
                                        model.materials[material].name));
     const TetFormulation how = parse_formulation(t);
-    wall.size_key = "element_size";
-    wall.size_where = t.where("element_size");
-    const SolidMesh mesh = generate_box(t);
-    add_solid(mesh, material, how, t.optional_vector("velocity").value_or(Vec3::Zero()), model, wall);
+    wall.size_key = shape == "file" ? (t.has("scale") ? "scale" : "file") : "element_size";
+    wall.size_where = t.where(wall.size_key);
+    const SolidMesh mesh = solid_of_shape(t, shape, file);
+    const std::vector<Vec3> velocity =
+        initial_velocities(mesh, t.optional_vector("velocity").value_or(Vec3::Zero()),
+                           t.optional_vector("angular_velocity").value_or(Vec3::Zero()));
+    add_solid(mesh, material, how, velocity, model, wall);
     read_supports(table, t, file, ShellMesh{mesh.points, {}, mesh.node_sets}, wall.first_node, model, true);
+    read_solid_loads(table, t, file, mesh, wall, out);
+    if (const std::string warning = aspect_ratio_warning(wall, worst_tetrahedron(model, wall)); !warning.empty())
+      out.warnings.push_back(warning);
     out.walls.push_back(std::move(wall));
   }
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <tuple>
 
@@ -34,30 +35,38 @@ std::vector<std::array<std::uint32_t, 4>> freudenthal_tetrahedra(std::size_t nx,
   return tets;
 }
 
-std::vector<std::array<std::uint32_t, 3>> boundary_triangles(const std::vector<Vec3>& points,
-                                                             const std::vector<std::array<std::uint32_t, 4>>& tets) {
+std::vector<BoundaryFace> boundary_faces(const std::vector<std::array<std::uint32_t, 4>>& tets) {
   // Each face by its sorted corners, with the element and face it came from:
   // sorted, a face that appears once is on the boundary.
-  using Face = std::tuple<std::array<std::uint32_t, 3>, std::size_t, int>;
+  using Face = std::tuple<std::array<std::uint32_t, 3>, std::uint32_t, std::uint8_t>;
   std::vector<Face> faces;
   faces.reserve(4 * tets.size());
   for (std::size_t e = 0; e < tets.size(); ++e)
-    for (int opposite = 0; opposite < 4; ++opposite) {
+    for (std::uint8_t opposite = 0; opposite < 4; ++opposite) {
       std::array<std::uint32_t, 3> key;
       for (int a = 0, n = 0; a < 4; ++a)
         if (a != opposite) key[n++] = tets[e][a];
       std::sort(key.begin(), key.end());
-      faces.emplace_back(key, e, opposite);
+      faces.emplace_back(key, static_cast<std::uint32_t>(e), opposite);
     }
   std::sort(faces.begin(), faces.end());
-  std::vector<std::pair<std::size_t, int>> once;
+  std::vector<BoundaryFace> once;
   for (std::size_t f = 0; f < faces.size();) {
     std::size_t g = f + 1;
     while (g < faces.size() && std::get<0>(faces[g]) == std::get<0>(faces[f])) ++g;
-    if (g == f + 1) once.emplace_back(std::get<1>(faces[f]), std::get<2>(faces[f]));
+    if (g == f + 1) once.push_back({std::get<1>(faces[f]), std::get<2>(faces[f])});
     f = g;
   }
-  std::sort(once.begin(), once.end());  // element order: the same mesh, the same facets
+  // Element order: the same mesh, the same facets.
+  std::sort(once.begin(), once.end(), [](const BoundaryFace& a, const BoundaryFace& b) {
+    return std::tie(a.element, a.opposite) < std::tie(b.element, b.opposite);
+  });
+  return once;
+}
+
+std::vector<std::array<std::uint32_t, 3>> boundary_triangles(const std::vector<Vec3>& points,
+                                                             const std::vector<std::array<std::uint32_t, 4>>& tets) {
+  const std::vector<BoundaryFace> once = boundary_faces(tets);
   std::vector<std::array<std::uint32_t, 3>> boundary;
   boundary.reserve(once.size());
   for (const auto& [e, opposite] : once) {
@@ -70,6 +79,39 @@ std::vector<std::array<std::uint32_t, 3>> boundary_triangles(const std::vector<V
     boundary.push_back(t);
   }
   return boundary;
+}
+
+void set_boundary(SolidMesh& mesh) {
+  mesh.boundary = boundary_triangles(mesh.points, mesh.tets);
+  mesh.boundary_face = boundary_faces(mesh.tets);
+}
+
+void finish_generated_mesh(SolidMesh& mesh) {
+  const auto& x = mesh.points;
+  for (auto& t : mesh.tets)
+    if ((x[t[1]] - x[t[0]]).dot((x[t[2]] - x[t[0]]).cross(x[t[3]] - x[t[0]])) < 0.0) std::swap(t[2], t[3]);
+  constexpr std::uint32_t kUnused = ~std::uint32_t{0};
+  std::vector<std::uint32_t> renumbered(mesh.points.size(), kUnused);
+  std::vector<Vec3> kept;
+  // Kept points in their old order, so that the numbering follows the mesher's.
+  for (const auto& t : mesh.tets)
+    for (const std::uint32_t p : t) renumbered[p] = 0;
+  for (std::size_t p = 0; p < mesh.points.size(); ++p)
+    if (renumbered[p] != kUnused) {
+      renumbered[p] = static_cast<std::uint32_t>(kept.size());
+      kept.push_back(mesh.points[p]);
+    }
+  for (auto& t : mesh.tets)
+    for (std::uint32_t& p : t) p = renumbered[p];
+  for (auto it = mesh.node_sets.begin(); it != mesh.node_sets.end();) {
+    std::vector<std::uint32_t> set;
+    for (const std::uint32_t p : it->second)
+      if (renumbered[p] != kUnused) set.push_back(renumbered[p]);
+    it->second = std::move(set);
+    it = it->second.empty() ? mesh.node_sets.erase(it) : std::next(it);
+  }
+  mesh.points = std::move(kept);
+  set_boundary(mesh);
 }
 
 SolidMesh tetrahedral_box(const Vec3& corner, const Vec3& size_m, double target_size_m, std::size_t max_tets) {
@@ -102,7 +144,7 @@ SolidMesh tetrahedral_box(const Vec3& corner, const Vec3& size_m, double target_
     const auto& x = mesh.points;
     if ((x[t[1]] - x[t[0]]).dot((x[t[2]] - x[t[0]]).cross(x[t[3]] - x[t[0]])) < 0.0) std::swap(t[2], t[3]);
   }
-  mesh.boundary = boundary_triangles(mesh.points, mesh.tets);
+  set_boundary(mesh);
   return mesh;
 }
 

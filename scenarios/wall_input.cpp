@@ -99,6 +99,26 @@ TriangleMesh generate_triangles(const TableReader& t, const std::string& shape) 
 
 }  // namespace
 
+std::vector<std::uint32_t> nodes_chosen(const TableReader& t, const ShellMesh& mesh) {
+  if (t.has("node_set")) {
+    if (t.has("min") || t.has("max")) t.fail("node_set", "give either node_set or min and max, not both");
+    const std::string name = t.string("node_set");
+    const auto it = mesh.node_sets.find(name);
+    if (it == mesh.node_sets.end()) {
+      std::string known;
+      for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
+      if (known.empty()) known = "none (an imported or triangulated mesh has none: choose nodes by min and max)";
+      t.fail("node_set", fmt::format("this mesh has no node set '{}'; it has {}", name, known));
+    }
+    return it->second;
+  }
+  const Vec3 lower = t.vector("min"), upper = t.vector("max");
+  if ((upper.array() < lower.array()).any()) t.fail("max", "must not be below min in any coordinate");
+  std::vector<std::uint32_t> chosen = nodes_inside_box(mesh, lower, upper);
+  if (chosen.empty()) t.fail("min", "the box [min, max] holds no node of this mesh");
+  return chosen;
+}
+
 void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
                    const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only) {
   const toml::array* supports = array_of_tables(table, "support", file);
@@ -111,24 +131,7 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
     if (translations_only && (mask & ~DofMask{0x07}) != 0)
       t.fail("fix", "names a rotation, and a solid's nodes have none: fix translations only (\"pinned\" or "
                     "names among x y z)");
-    std::vector<std::uint32_t> chosen;
-    if (t.has("node_set")) {
-      if (t.has("min") || t.has("max")) t.fail("node_set", "give either node_set or min and max, not both");
-      const std::string name = t.string("node_set");
-      const auto it = mesh.node_sets.find(name);
-      if (it == mesh.node_sets.end()) {
-        std::string known;
-        for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
-        if (known.empty()) known = "none (an imported or triangulated mesh has none: choose nodes by min and max)";
-        t.fail("node_set", fmt::format("this mesh has no node set '{}'; it has {}", name, known));
-      }
-      chosen = it->second;
-    } else {
-      const Vec3 lower = t.vector("min"), upper = t.vector("max");
-      if ((upper.array() < lower.array()).any()) t.fail("max", "must not be below min in any coordinate");
-      chosen = nodes_inside_box(mesh, lower, upper);
-      if (chosen.empty()) t.fail("min", "the box [min, max] holds no node of this mesh");
-    }
+    const std::vector<std::uint32_t> chosen = nodes_chosen(t, mesh);
     for (const std::uint32_t p : chosen) model.nodes.fixed[first_node + p] |= mask;
   }
 }

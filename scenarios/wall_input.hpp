@@ -18,6 +18,10 @@ namespace gfem {
 void read_shell_meshes(const toml::table& root, const std::string& file,
                        const std::map<std::string, std::uint16_t>& material_index, Scenario& out);
 
+// The nodes (indices into mesh.points) a table names by node_set, or by a box
+// min, max (m); refused at the key when the set is unknown or the box empty.
+std::vector<std::uint32_t> nodes_chosen(const TableReader& t, const ShellMesh& mesh);
+
 // [[<mesh>.support]] of one mesh: fixities on node sets by name, or on the
 // nodes in a box, of a mesh whose nodes start at first_node. A solid's
 // supports (translations_only) refuse rotations: its nodes have none.

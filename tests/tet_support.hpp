@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -99,6 +102,44 @@ inline Eigen::Matrix<double, 12, 12> element_stiffness(const std::array<Vec3, 4>
   }
   const double volume = jacobian.determinant() / 6.0;
   return volume * b.transpose() * c * b;
+}
+
+// A tetrahedral mesh as an ASCII VTK XML unstructured grid (.vtu), each
+// coordinate with 17 digits (read back to the same bits), VTK_TETRA cells
+// (type 10) unless cell_types says otherwise per cell.
+inline void write_vtu_tetrahedra(const std::filesystem::path& file, const std::vector<Vec3>& points,
+                                 const std::vector<std::array<std::uint32_t, 4>>& tets,
+                                 const std::vector<int>& cell_types = {}) {
+  std::ofstream out(file);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "<UnstructuredGrid>\n"
+      << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", points.size(), tets.size())
+      << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec3& x : points) out << fmt::format("{:.17g} {:.17g} {:.17g}\n", x.x(), x.y(), x.z());
+  out << "</DataArray></Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const auto& t : tets) out << fmt::format("{} {} {} {}\n", t[0], t[1], t[2], t[3]);
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < tets.size(); ++c) out << 4 * (c + 1) << "\n";
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < tets.size(); ++c) out << (c < cell_types.size() ? cell_types[c] : 10) << "\n";
+  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+// The same mesh as a Gmsh ASCII .msh file (format 2.2): node tags from 1,
+// element tags from 1, type 4 (4-node tetrahedron) unless element_types says
+// otherwise (only types with 4 nodes can be written this way).
+inline void write_msh_tetrahedra(const std::filesystem::path& file, const std::vector<Vec3>& points,
+                                 const std::vector<std::array<std::uint32_t, 4>>& tets,
+                                 const std::vector<int>& element_types = {}) {
+  std::ofstream out(file);
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << points.size() << "\n";
+  for (std::size_t p = 0; p < points.size(); ++p)
+    out << fmt::format("{} {:.17g} {:.17g} {:.17g}\n", p + 1, points[p].x(), points[p].y(), points[p].z());
+  out << "$EndNodes\n$Elements\n" << tets.size() << "\n";
+  for (std::size_t e = 0; e < tets.size(); ++e)
+    out << fmt::format("{} {} 2 1 1 {} {} {} {}\n", e + 1, e < element_types.size() ? element_types[e] : 4,
+                       tets[e][0] + 1, tets[e][1] + 1, tets[e][2] + 1, tets[e][3] + 1);
+  out << "$EndElements\n";
 }
 
 }  // namespace gfem::test

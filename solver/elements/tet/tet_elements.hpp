@@ -46,6 +46,9 @@ struct TetElements {
   std::vector<TetFormulation> formulation;
   std::vector<TetReference> reference;
   std::vector<TetState> state;
+  // Pa on the face opposite each corner, a follower load pushing into the
+  // element (positive: compression); empty: no pressure on any element.
+  std::vector<std::array<double, 4>> face_pressure;
 
   std::size_t size() const { return nodes.size(); }
 

@@ -10,6 +10,7 @@
 
 #include "solver/elements/element_kind.hpp"
 #include "solver/elements/tet/tet_elements.hpp"
+#include "solver/elements/tet/tet_face_pressure.hpp"
 #include "solver/elements/tet/tet_kernel.hpp"
 
 namespace gfem {
@@ -39,7 +40,9 @@ struct TetKind {
   }
   static ElementTally internal_forces(Elements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
                                       double dt_s, std::size_t begin, std::size_t end, CornerLoads<corners>& out) {
-    return tet_internal_forces(tets, materials, nodes, dt_s, begin, end, out);
+    const ElementTally tally = tet_internal_forces(tets, materials, nodes, dt_s, begin, end, out);
+    if (!tets.face_pressure.empty()) add_tet_face_pressure_loads(tets, nodes, begin, end, out);
+    return tally;
   }
 
   // tet_stable_length / c_d is a lower bound of the linear element's
