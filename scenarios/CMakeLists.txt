@@ -18,9 +18,14 @@ target_link_libraries(gfem_scenarios PRIVATE VTK::CommonCore VTK::CommonDataMode
 # C++20 no longer accepts; the one file that includes it is C++17.
 set_source_files_properties(vtk_serial.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 # Gmsh's C++ SDK (Debian libgmsh-dev) meshes cylinders and spheres and reads
-# .msh files; only gmsh_session.cpp, solid_shapes.cpp and solid_mesh_file.cpp
-# include it, hence PRIVATE.
+# .msh files, inside a module of its own (scenarios/gmsh/), which
+# gmsh_backend.cpp loads on first use: linked into gfem, Gmsh's 60 libraries
+# would add 0.35 s to every start of every gfem process.
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
-target_include_directories(gfem_scenarios PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(gfem_scenarios PRIVATE ${GMSH_LIBRARY})
+add_library(gfem_gmsh MODULE gmsh/gmsh_module.cpp)
+target_include_directories(gfem_gmsh PRIVATE ${PROJECT_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
+target_link_libraries(gfem_gmsh PRIVATE ${GMSH_LIBRARY} fmt::fmt Eigen3::Eigen)
+add_dependencies(gfem_scenarios gfem_gmsh)
+target_compile_definitions(gfem_scenarios PRIVATE GFEM_GMSH_MODULE="$<TARGET_FILE:gfem_gmsh>")
+target_link_libraries(gfem_scenarios PRIVATE ${CMAKE_DL_LIBS})

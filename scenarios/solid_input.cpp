@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "scenarios/gmsh_session.hpp"
+#include "scenarios/gmsh_backend.hpp"
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/solid_loads.hpp"
@@ -46,8 +46,6 @@ SolidMesh generated(const TableReader& t, Make&& make) {
     t.fail("element_size", e.what());
   } catch (const GmshError& e) {
     t.fail("shape", fmt::format("Gmsh could not mesh it: {}", e.what()));
-  } catch (const std::string& gmsh_message) {
-    t.fail("shape", fmt::format("Gmsh could not mesh it: {}", gmsh_message));
   }
 }
 

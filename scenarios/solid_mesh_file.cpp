@@ -1,14 +1,13 @@
 #include "scenarios/solid_mesh_file.hpp"
 
 #include <fmt/format.h>
-#include <gmsh.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <system_error>
 
-#include "scenarios/gmsh_session.hpp"
+#include "scenarios/gmsh_backend.hpp"
 #include "scenarios/mesh_import.hpp"
 
 namespace gfem {
@@ -34,33 +33,26 @@ void require_file(const std::filesystem::path& file) {
     throw MeshImportError(fmt::format("{}: the file is empty", file.string()));
 }
 
-// The .msh file's tetrahedra and named physical groups. Gmsh throws its
-// messages as std::string; they name no file, so the file is added.
+// The .msh file's tetrahedra and named physical groups. Gmsh's messages
+// name no file; the file is added.
 SolidMesh read_msh(const std::filesystem::path& file, CellNames& names) {
   require_file(file);
+  GmshTetrahedra t;
   try {
-    const GmshSession session;
-    gmsh::open(file.string());
-    std::string error;
-    gmsh::logger::getLastError(error);
-    if (!error.empty()) throw GmshError(error);
-    GmshSession::Tetrahedra t = session.tetrahedra();
-    if (!t.unused_tags.empty() && !t.tets.empty())
-      throw GmshError(fmt::format("node {} belongs to no tetrahedron (it would be a node without mass); remove unused "
-                                  "nodes",
-                                  t.unused_tags.front()));
-    SolidMesh mesh;
-    mesh.node_sets = session.physical_groups(t);
-    mesh.points = std::move(t.points);
-    mesh.tets = std::move(t.tets);
-    names.number = std::move(t.element_tag);
-    return mesh;
-  } catch (const std::string& gmsh_message) {
-    throw MeshImportError(
-        fmt::format("{}: cannot be read: it is not a valid Gmsh mesh file (Gmsh: {})", file.string(), gmsh_message));
+    t = gmsh_call([&](const GmshModule& g) { return g.read_msh(file.string()); });
   } catch (const GmshError& e) {
     throw MeshImportError(fmt::format("{}: {}", file.string(), e.what()));
   }
+  if (!t.unused_tags.empty() && !t.tets.empty())
+    throw MeshImportError(fmt::format("{}: node {} belongs to no tetrahedron (it would be a node without mass); "
+                                      "remove unused nodes",
+                                      file.string(), t.unused_tags.front()));
+  SolidMesh mesh;
+  mesh.node_sets = std::move(t.node_sets);
+  mesh.points = std::move(t.points);
+  mesh.tets = std::move(t.tets);
+  names.number = std::move(t.element_tag);
+  return mesh;
 }
 
 // What is wrong with tetrahedron t, or empty.

@@ -1,13 +1,13 @@
 #include "scenarios/solid_shapes.hpp"
 
 #include <fmt/format.h>
-#include <gmsh.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
-#include "scenarios/gmsh_session.hpp"
+#include "scenarios/gmsh_backend.hpp"
 
 namespace gfem {
 
@@ -30,14 +30,7 @@ void check_count(double volume_m3, double target_size_m, std::size_t max_tets) {
     throw std::invalid_argument(fmt::format("makes about {:.3g} tetrahedra, more than {}", estimate, max_tets));
 }
 
-// Meshes the current Gmsh model's volumes with edges of about target_size_m.
-SolidMesh mesh_current_model(const GmshSession& gmsh_state, double target_size_m) {
-  gmsh::model::occ::synchronize();
-  gmsh::option::setNumber("Mesh.MeshSizeMin", target_size_m);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", target_size_m);
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay: the one that is deterministic on one thread
-  gmsh::model::mesh::generate(3);
-  GmshSession::Tetrahedra t = gmsh_state.tetrahedra();
+SolidMesh mesh_of(GmshTetrahedra t) {
   SolidMesh mesh;
   mesh.points = std::move(t.points);
   mesh.tets = std::move(t.tets);
@@ -63,13 +56,8 @@ SolidMesh tetrahedral_cylinder(const Vec3& base_m, const Vec3& axis_m, double ra
   check_size(radius_m, "the radius");
   check_size(target_size_m, "the element size");
   check_count(std::numbers::pi * radius_m * radius_m * length, target_size_m, max_tets);
-  SolidMesh mesh;
-  {
-    const GmshSession session;
-    gmsh::model::add("cylinder");
-    gmsh::model::occ::addCylinder(base_m.x(), base_m.y(), base_m.z(), axis_m.x(), axis_m.y(), axis_m.z(), radius_m);
-    mesh = mesh_current_model(session, target_size_m);
-  }
+  SolidMesh mesh =
+      mesh_of(gmsh_call([&](const GmshModule& g) { return g.cylinder(base_m, axis_m, radius_m, target_size_m); }));
   const Vec3 along = axis_m / length;
   const double tolerance = 1e-6 * target_size_m;
   mesh.node_sets["bottom"] = points_where(mesh.points, tolerance, [&](const Vec3& x) { return (x - base_m).dot(along); });
@@ -87,13 +75,7 @@ SolidMesh tetrahedral_sphere(const Vec3& centre_m, double radius_m, double targe
   check_size(radius_m, "the radius");
   check_size(target_size_m, "the element size");
   check_count(4.0 / 3.0 * std::numbers::pi * radius_m * radius_m * radius_m, target_size_m, max_tets);
-  SolidMesh mesh;
-  {
-    const GmshSession session;
-    gmsh::model::add("sphere");
-    gmsh::model::occ::addSphere(centre_m.x(), centre_m.y(), centre_m.z(), radius_m);
-    mesh = mesh_current_model(session, target_size_m);
-  }
+  SolidMesh mesh = mesh_of(gmsh_call([&](const GmshModule& g) { return g.sphere(centre_m, radius_m, target_size_m); }));
   mesh.node_sets["surface"] =
       points_where(mesh.points, 1e-6 * target_size_m, [&](const Vec3& x) { return (x - centre_m).norm() - radius_m; });
   finish_generated_mesh(mesh);

@@ -10,7 +10,6 @@
 
 #include "input_support.hpp"
 #include "program_support.hpp"
-#include "scenarios/gmsh_session.hpp"
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/solid_mesh_file.hpp"
 #include "scenarios/solid_shapes.hpp"
