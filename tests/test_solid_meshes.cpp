@@ -311,3 +311,26 @@ file = "part.vtu"
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("part.vtu") && Contains("cell 3") && Contains("inverted"));
 }
+
+TEST_CASE("a .msh file's named physical groups become node sets", "[solid][mesh]") {
+  const gfem_test::TempDir dir("solid_msh_groups");
+  const gfem::SolidMesh box = gfem::tetrahedral_box(Vec3::Zero(), Vec3(0.2, 0.2, 0.2), 0.1, 1000);
+  gfem::test::write_msh_tetrahedra(dir / "box.msh", box.points, box.tets);
+  // The base's boundary triangles as elements of physical group 2, "base".
+  std::string text = gfem_test::read_file(dir / "box.msh");
+  std::string triangles;
+  std::size_t count = 0;
+  for (const auto& f : box.boundary)
+    if (box.points[f[0]].z() == 0.0 && box.points[f[1]].z() == 0.0 && box.points[f[2]].z() == 0.0)
+      triangles += fmt::format("{} 2 2 2 2 {} {} {}\n", 1000 + ++count, f[0] + 1, f[1] + 1, f[2] + 1);
+  REQUIRE(count == 8);  // 2 x 2 cells, two triangles each
+  text = with(text, fmt::format("$Elements\n{}\n", box.tets.size()), fmt::format("$Elements\n{}\n", box.tets.size() + count));
+  text = with(text, "$EndElements", triangles + "$EndElements");
+  text = with(text, "$Nodes", "$PhysicalNames\n2\n3 1 \"body\"\n2 2 \"base\"\n$EndPhysicalNames\n$Nodes");
+  gfem_test::write_file(dir / "box.msh", text);
+  const gfem::SolidMesh read = gfem::read_solid_mesh_file(dir / "box.msh");
+  REQUIRE(read.node_sets.contains("base"));
+  REQUIRE(read.node_sets.contains("body"));
+  CHECK(read.node_sets.at("base") == box.node_sets.at("z0"));
+  CHECK(read.node_sets.at("body").size() == box.points.size());
+}
