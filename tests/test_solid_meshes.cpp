@@ -334,3 +334,27 @@ TEST_CASE("a .msh file's named physical groups become node sets", "[solid][mesh]
   CHECK(read.node_sets.at("base") == box.node_sets.at("z0"));
   CHECK(read.node_sets.at("body").size() == box.points.size());
 }
+
+TEST_CASE("a mistyped cylinder or sphere or solid load is refused at its key", "[solid][input]") {
+  struct Case {
+    std::string from, to, at;  // the change, and where the refusal points
+    std::vector<std::string> words;
+  };
+  const Case c = GENERATE(values<Case>({
+      {"axis = [0.0, 0.0, 0.2]", "axis = [0.0, 0.0, 0.0]", "axis = [0.0, 0.0, 0.0]", {"axis", "length > 0"}},
+      {"radius = 0.1", "radius = 0.0", "radius = 0.0", {"radius"}},
+      {"element_size = 0.06", "element_size = 0.0001", "element_size = 0.0001", {"tetrahedra, more than"}},
+      {"shape = \"cylinder\"", "shape = \"cone\"", "shape = \"cone\"", {"unknown shape 'cone'", "\"cylinder\"", "\"sphere\""}},
+      {"radius = 0.1", "radius = 0.1\ncorner = [0.0, 0.0, 0.0]", "corner = [0.0, 0.0, 0.0]", {"corner"}},
+      {"element_size = 0.06", "element_size = 0.06\n[[solid_mesh.load]]\nnode_set = \"top\"\npressure = 1.0\nforce = [0.0, 0.0, 1.0]",
+       "pressure = 1.0", {"either a pressure or a force"}},
+      {"element_size = 0.06", "element_size = 0.06\n[[solid_mesh.load]]\nnode_set = \"lid\"\npressure = 1.0",
+       "node_set = \"lid\"", {"no node set 'lid'", "'bottom', 'side', 'top'"}},
+      {"element_size = 0.06", "element_size = 0.06\n[[solid_mesh.load]]\npoint = [0.0, 0.0, 0.2]\npressure = 1.0",
+       "point = [0.0, 0.0, 0.2]", {"a pressure acts on faces"}},
+  }));
+  const std::string text = with(kRubber + kCylinder, c.from, c.to);
+  CAPTURE(c.to);
+  gfem::test::input::require_refused(text, gfem::test::input::spot_of(text, c.at), c.words,
+                                     gfem::test::input::Column::ignore);
+}
