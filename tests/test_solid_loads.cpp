@@ -10,6 +10,7 @@
 
 #include "input_support.hpp"
 #include "program_support.hpp"
+#include "solver/elements/tet/tet_face_pressure.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "support.hpp"
 #include "tet_support.hpp"
@@ -190,4 +191,24 @@ TEST_CASE("a block's regular tetrahedra raise no quality warning", "[solid][chec
   // the diagonal sqrt(3) a: aspect ratio sqrt(6) = 2.45, far below 10.
   const gfem::Scenario s = accepted(kBlock);
   for (const std::string& w : s.warnings) CHECK_THAT(w, !Contains("aspect ratio"));
+}
+
+TEST_CASE("a face pressure puts -p A n / 3 on each corner of the face, outward n on the current shape",
+          "[solid][load][tet]") {
+  // The corner tetrahedron of the unit cube: the face opposite corner 0 is
+  // the slanted one, area sqrt(3) / 2, outward normal (1, 1, 1) / sqrt(3):
+  // A n = (1, 1, 1) / 2. Listed either way round, the loads are the same.
+  const std::array<Vec3, 4> x{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  const double p = GENERATE(1e3, -2.5e4);
+  std::array<Vec3, 4> loads{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // Eigen leaves them unset
+  gfem::add_face_pressure({p, 0.0, 0.0, 0.0}, x, loads);
+  CAPTURE(p);
+  CHECK(loads[0].norm() == 0.0);
+  for (int a = 1; a < 4; ++a) CHECK((loads[a] - (-p / 6.0) * Vec3(1, 1, 1)).norm() < 1e-12 * std::abs(p));
+  // Uniform pressure on all four faces: the closed surface's forces sum to zero.
+  std::array<Vec3, 4> all{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  gfem::add_face_pressure({p, p, p, p}, x, all);
+  CHECK((all[0] + all[1] + all[2] + all[3]).norm() < 1e-12 * std::abs(p));
+  // Corner 0 carries a third of the three axis faces, each of area 1/2, outward along -x, -y, -z.
+  CHECK((all[0] - (p / 6.0) * Vec3(1, 1, 1)).norm() < 1e-12 * std::abs(p));
 }
