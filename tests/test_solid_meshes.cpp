@@ -195,9 +195,10 @@ element_size = 0.06
 TEST_CASE("a mesh written to .vtu, .vtk and .msh reads back as the same points and tetrahedra", "[solid][mesh]") {
   const gfem_test::TempDir dir("solid_round_trip");
   const gfem::SolidMesh box = gfem::tetrahedral_box(Vec3(0.1, 0.2, 0.3), Vec3(0.3, 0.2, 0.1), 0.1, 1000);
-  const std::string name = GENERATE("mesh.vtu", "mesh.msh");
-  if (std::string(name).ends_with(".vtu")) gfem::test::write_vtu_tetrahedra(dir / name, box.points, box.tets);
-  else gfem::test::write_msh_tetrahedra(dir / name, box.points, box.tets);
+  const std::string name = GENERATE("mesh.vtu", "mesh.vtk", "mesh.msh");
+  if (name.ends_with(".vtu")) gfem::test::write_vtu_tetrahedra(dir / name, box.points, box.tets);
+  if (name.ends_with(".vtk")) gfem::test::write_vtk_tetrahedra(dir / name, box.points, box.tets);
+  if (name.ends_with(".msh")) gfem::test::write_msh_tetrahedra(dir / name, box.points, box.tets);
   CAPTURE(name);
   const gfem::SolidMesh read = gfem::read_solid_mesh_file(dir / name);
   CHECK(read.points == box.points);

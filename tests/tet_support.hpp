@@ -125,6 +125,19 @@ inline void write_vtu_tetrahedra(const std::filesystem::path& file, const std::v
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
+// The same mesh as a legacy ASCII VTK unstructured grid (.vtk).
+inline void write_vtk_tetrahedra(const std::filesystem::path& file, const std::vector<Vec3>& points,
+                                 const std::vector<std::array<std::uint32_t, 4>>& tets) {
+  std::ofstream out(file);
+  out << "# vtk DataFile Version 3.0\ntetrahedra\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+      << fmt::format("POINTS {} double\n", points.size());
+  for (const Vec3& x : points) out << fmt::format("{:.17g} {:.17g} {:.17g}\n", x.x(), x.y(), x.z());
+  out << fmt::format("CELLS {} {}\n", tets.size(), 5 * tets.size());
+  for (const auto& t : tets) out << fmt::format("4 {} {} {} {}\n", t[0], t[1], t[2], t[3]);
+  out << fmt::format("CELL_TYPES {}\n", tets.size());
+  for (std::size_t c = 0; c < tets.size(); ++c) out << "10\n";
+}
+
 // The same mesh as a Gmsh ASCII .msh file (format 2.2): node tags from 1,
 // element tags from 1, type 4 (4-node tetrahedron) unless element_types says
 // otherwise (only types with 4 nodes can be written this way).
