@@ -15,8 +15,8 @@ namespace {
 
 // Gmsh's Delaunay mesher makes about this many tetrahedra per target edge
 // cubed of volume (a regular tetrahedron of edge h has h^3 / 8.49; measured
-// 6 to 8 on cylinders and spheres): used to refuse a size that asks for too
-// many elements before meshing.
+// 5.2 to 8.0 on the tests' cylinders and spheres): used to refuse a size that
+// asks for too many elements before meshing.
 constexpr double kTetsPerEdgeCubed = 8.5;
 
 void check_size(double length_m, const char* what) {
