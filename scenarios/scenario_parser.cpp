@@ -50,7 +50,7 @@ struct Parser {
 
   void read_run() {
     TableReader t(*root.get("run")->as_table(), "[run]", file,
-                  {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "skin",
+                  {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "stiffness_damping", "skin",
                    "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max"});
     RunSettings& run = out.run;
     run.dt = t.positive("dt");
@@ -75,6 +75,10 @@ struct Parser {
     out.model.mass_damping = t.optional_number("mass_damping").value_or(0.0);
     if (out.model.mass_damping < 0.0 || out.model.mass_damping * run.dt >= 1.0)
       t.fail("mass_damping", fmt::format("expected 0 <= alpha < 1/dt = {} 1/s", 1.0 / run.dt));
+    // beta of C = alpha M + beta K: the tetrahedra carry it (their stable step shortens with it).
+    const double beta = t.optional_number("stiffness_damping").value_or(0.0);
+    if (!(beta >= 0.0) || !std::isfinite(beta)) t.fail("stiffness_damping", "expected a time beta >= 0 s");
+    solid_elements(out.model).stiffness_damping_s = beta;
     skin_location = t.where("skin");
     if (auto skin = t.optional_number("skin")) {
       if (*skin < 0.0) t.fail("skin", "expected a length >= 0 m");

@@ -414,6 +414,7 @@ TEST_CASE("other out-of-range values are refused at the value", "[input]") {
       {"end_time = 1e-4", "end_time = 1e-4\nprobe_every = 5e-7", "5e-7", {"probe_every", "at least dt"}},
       {"end_time = 1e-4", "end_time = 1e-4\nmass_damping = -1.0", "-1.0", {"mass_damping", "alpha"}},
       {"end_time = 1e-4", "end_time = 1e-4\nmass_damping = 2e6", "2e6", {"mass_damping", "1/dt"}},
+      {"end_time = 1e-4", "end_time = 1e-4\nstiffness_damping = -1e-6", "-1e-6", {"stiffness_damping", "beta >= 0"}},
       {"end_time = 1e-4", "end_time = 1e-4\nskin = -0.001", "-0.001", {"skin", ">= 0"}},
       {"end_time = 1e-4", "end_time = 1e-4\ninitial_overlap_tolerance = 0.6", "0.6",
        {"initial_overlap_tolerance", "[0, 0.5]"}},

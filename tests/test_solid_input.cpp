@@ -1,6 +1,7 @@
 // [[solid_mesh]]: a tetrahedral block from a corner, a size and an element
 // size, its supports and boundary facets, and the refusals of mistyped ones.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -175,6 +176,24 @@ TEST_CASE("dt above the smallest tetrahedron's stable step is refused", "[solid]
   CHECK(step < 1e-3);
   const std::string toml = with(no_sphere, "dt = 1e-5", "dt = 1e-3");
   require_refused(toml, spot_of(toml, "dt = 1e-3", "1e-3"), {"stable step", "tetrahedra", "allow_unstable_dt"});
+}
+
+TEST_CASE("stiffness damping shortens the tetrahedra's stable step to (2/omega)(sqrt(1+xi^2)-xi)", "[solid][input]") {
+  const std::string no_sphere = with(kBlock, "[[sphere]]\nmaterial = \"ore\"\nradius = 0.01\nposition = [0.1, 0.05, 0.4]\n", "");
+  const double undamped = accepted(no_sphere).time_step.element_step[gfem::kind_index<gfem::TetKind>];
+  const double xi = GENERATE(0.1, 1.0, 5.0);  // beta omega / 2 of the smallest element's omega = 2 / undamped
+  const double beta = xi * undamped;          // s
+  CAPTURE(xi, beta, undamped);
+  const std::string damped_toml = with(no_sphere, "dt = 1e-5", fmt::format("dt = 1e-7\nstiffness_damping = {:.17g}", beta));
+  const gfem::Scenario damped = accepted(damped_toml);
+  const double step = damped.time_step.element_step[gfem::kind_index<gfem::TetKind>];
+  CHECK(step == Approx(undamped * (std::sqrt(1.0 + xi * xi) - xi)).epsilon(1e-12));
+  CHECK(gfem::solid_elements(damped.model).stiffness_damping_s == beta);
+  // A dt the undamped step allows, above the damped one's 0.9: refused.
+  const double dt = 0.9 * std::sqrt(step * undamped);
+  const std::string dt_text = fmt::format("dt = {:.6g}", dt);
+  const std::string refused = with(damped_toml, "dt = 1e-7", dt_text);
+  require_refused(refused, spot_of(refused, dt_text, dt_text.substr(5)), {"stable step", "tetrahedra"});
 }
 
 TEST_CASE("a sphere overlapping a solid's face at the start is refused naming the solid", "[solid][input]") {

@@ -11,6 +11,7 @@
 
 #include "solver/elements/tet/tet_geometry.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
+#include "solver/integration/central_difference.hpp"
 #include "tet_support.hpp"
 
 namespace {
@@ -239,4 +240,92 @@ TEST_CASE("tet stable step: 1/(c_d sqrt(sum 1/h_a^2)) stays below 2/omega_max of
                                         << "; (h_min / c_d) / critical up to " << altitude_rule);
   CHECK(worst >= 1.0 - 1e-12);
   CHECK(loosest < 4.0);  // the bound is not uselessly small
+}
+
+namespace {
+
+// omega_max (1/s) and its mode of one element, free, lumped mass rho V / 4 a DOF.
+struct HighestMode {
+  double omega = 0.0;
+  Eigen::Matrix<double, 12, 1> shape;
+};
+HighestMode highest_mode(const std::array<gfem::Vec3, 4>& x, const gfem::Material& material) {
+  const double corner_mass = material.density * gfem::tet_shape(x).volume / 4.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>> solver(gfem::test::element_stiffness(x, material) /
+                                                                             corner_mass);
+  return {std::sqrt(solver.eigenvalues()[11]), solver.eigenvectors().col(11)};  // ascending
+}
+
+// Belytschko's limit of central differences with the damping force on
+// v(n-1/2): (2 / omega) (sqrt(1 + xi^2) - xi), xi = beta omega / 2.
+double damped_limit(double omega, double beta_s) {
+  const double xi = beta_s * omega / 2.0;
+  return 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
+}
+
+}  // namespace
+
+TEST_CASE("tet stable step with stiffness damping stays below (2/omega_max)(sqrt(1+xi^2)-xi)", "[tet]") {
+  const double xi = GENERATE(0.1, 1.0, 10.0);  // beta omega_max / 2 of each element
+  CAPTURE(xi);
+  const gfem::Material material{"m", 2.0e11, 0.3, 7800.0};
+  double worst = std::numeric_limits<double>::infinity(), loosest = 0.0;  // of limit / step
+  for (const auto& x : test_shapes()) {
+    gfem::test::TetMesh m;
+    m.materials = {material};
+    for (const auto& p : x) m.nodes.add(p, 0.0, 0.0);
+    m.tets.add({0, 1, 2, 3}, 0, gfem::TetFormulation::linear, m.nodes);
+    const double omega = highest_mode(x, material).omega;
+    m.tets.stiffness_damping_s = 2.0 * xi / omega;
+    const double ratio = damped_limit(omega, m.tets.stiffness_damping_s) /
+                         gfem::TetKind::stable_step(m.tets, 0, m.materials, m.nodes);
+    worst = std::min(worst, ratio);
+    loosest = std::max(loosest, ratio);
+  }
+  INFO(std::setprecision(15) << "damped limit / stable step: worst " << worst << ", loosest " << loosest);
+  CHECK(worst >= 1.0 - 1e-12);
+  // The undamped bound overestimates omega_max by at most 1.73; heavily
+  // damped, the limit goes as 1 / (beta omega^2), so the ratio up to 3.
+  CHECK(loosest < 4.0);
+}
+
+TEST_CASE("tet stiffness damping: the highest mode is stable just below the damped limit and grows above it",
+          "[tet]") {
+  const double xi = GENERATE(0.0, 0.3, 2.0);
+  const double fraction = GENERATE(0.98, 1.02);  // of the damped limit
+  CAPTURE(xi, fraction);
+  gfem::test::TetMesh m = distorted_element(gfem::TetFormulation::linear);  // its forces are K u + beta K v
+  std::array<gfem::Vec3, 4> reference;
+  for (int a = 0; a < 4; ++a) reference[a] = m.nodes.position[a];
+  const HighestMode mode = highest_mode(reference, kSteel);
+  m.tets.stiffness_damping_s = 2.0 * xi / mode.omega;
+  gfem::UpdateParameters p;
+  p.dt = fraction * damped_limit(mode.omega, m.tets.stiffness_damping_s);
+  p.half_kick = true;
+  const double amplitude = 1e-6;  // m
+  for (int a = 0; a < 4; ++a) m.nodes.position[a] += amplitude * mode.shape.segment<3>(3 * a);
+  const auto modal = [&] {  // the mode's amplitude in u = x - X
+    double q = 0.0;
+    for (int a = 0; a < 4; ++a) q += mode.shape.segment<3>(3 * a).dot(m.nodes.position[a] - reference[a]);
+    return std::abs(q);
+  };
+  gfem::TetCornerLoads loads;
+  loads.resize(1, false);
+  double late = 0.0;  // the largest amplitude over the last 100 steps, / the initial
+  const int steps = 600;
+  for (int n = 0; n < steps && late < 1e3; ++n) {
+    REQUIRE(gfem::tet_internal_forces(m.tets, m.materials, m.nodes, p.dt, 0, 1, loads).failed() == 0);
+    gfem::test::gather(m.tets, loads, m.nodes);
+    REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
+    p.half_kick = false;
+    if (n >= steps - 100 || modal() / amplitude >= 1e3) late = std::max(late, modal() / amplitude);
+  }
+  INFO("largest late amplitude / initial " << late);
+  // Above the limit one root of the step's amplification has |r| >= 1.04
+  // (xi = 2; 1.49 undamped): 600 steps grow it beyond 1e3. Below it the
+  // mode keeps (undamped: u_n = u_0 cos n theta) or loses its amplitude.
+  if (fraction < 1.0)
+    CHECK(late <= 1.0 + 1e-9);
+  else
+    CHECK(late >= 1e3);
 }

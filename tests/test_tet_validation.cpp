@@ -186,19 +186,26 @@ TEST_CASE("tet rigid motion: a pre-stressed body turned rigidly carries Q sigma 
   CHECK(error < 1e-10);
 }
 
-TEST_CASE("tet fixed-free bar: the first axial frequency is c / (4 L)", "[tet]") {
-  const gfem::TetFormulation how = GENERATE(gfem::TetFormulation::updated_lagrangian, gfem::TetFormulation::almansi,
-                                            gfem::TetFormulation::linear);
-  CAPTURE(gfem::test::formulation_name(how));
-  // 1 x 1 x 20 cubes of 0.05 m (120 elements), nu = 0: axial waves only.
-  const gfem::Material material{"bar", 2.0e11, 0.0, 7800.0};
-  const double length = 1.0, h = 0.05;
-  gfem::test::TetMesh m = gfem::test::box_mesh(1, 1, 20, gfem::Vec3::Constant(h), material, how);
+namespace {
+
+// A fixed-free bar of 1 x 1 x 20 cubes of 0.05 m (120 elements, L = 1 m),
+// nu = 0 so that its waves are axial, released from the reference in its
+// first mode's velocity shape (1e-5 strain rates) and run by central
+// differences at 0.9 of the stable step: the tip's mean u_z at every step.
+const gfem::Material kBarMaterial{"bar", 2.0e11, 0.0, 7800.0};
+constexpr double kBarLength = 1.0;  // m
+
+struct TipHistory {
+  double dt = 0.0;         // s
+  std::vector<double> u;   // m, after step n + 1
+};
+TipHistory fixed_free_bar(gfem::TetFormulation how, double stiffness_damping_s, double periods) {
+  gfem::test::TetMesh m = gfem::test::box_mesh(1, 1, 20, gfem::Vec3::Constant(0.05), kBarMaterial, how);
+  m.tets.stiffness_damping_s = stiffness_damping_s;
   for (std::size_t v = 0; v < m.nodes.size(); ++v) {
     const double z = m.nodes.position[v].z();
     if (z < 1e-12) m.nodes.fixed[v] = gfem::kAllDofsFixed;
-    // Released from the reference in the first mode's shape, at 1e-5 strain rates.
-    m.nodes.velocity[v] = gfem::Vec3(0.0, 0.0, 0.05 * std::sin(std::numbers::pi * z / (2.0 * length)));
+    m.nodes.velocity[v] = gfem::Vec3(0.0, 0.0, 0.05 * std::sin(std::numbers::pi * z / (2.0 * kBarLength)));
   }
   double smallest_step = 1.0;
   for (std::size_t e = 0; e < m.tets.size(); ++e)
@@ -206,35 +213,108 @@ TEST_CASE("tet fixed-free bar: the first axial frequency is c / (4 L)", "[tet]")
   gfem::UpdateParameters p;
   p.dt = 0.9 * smallest_step;
   p.half_kick = true;
-  const double c = std::sqrt(material.young / material.density);
-  const double expected = c / (4.0 * length);  // Hz
-
-  // Central differences to 1.6 periods; the tip's u_z crosses zero at T/2,
-  // T, 3T/2: the period is the time between the first and the third.
-  const auto tip = [&] {
-    double u = 0.0;
-    for (std::uint32_t v : {m.node(0, 0, 20), m.node(1, 0, 20), m.node(0, 1, 20), m.node(1, 1, 20)})
-      u += 0.25 * (m.nodes.position[v].z() - length);
-    return u;
-  };
+  const double c = std::sqrt(kBarMaterial.young / kBarMaterial.density);
+  const double period = 4.0 * kBarLength / c;  // s, of the first mode
+  TipHistory history;
+  history.dt = p.dt;
   gfem::TetCornerLoads loads;
   loads.resize(m.tets.size(), false);
-  std::vector<double> crossings;
-  double previous = tip();
-  const std::size_t steps = static_cast<std::size_t>(1.6 / expected / p.dt);
-  for (std::size_t n = 0; n < steps && crossings.size() < 3; ++n) {
+  const std::size_t steps = static_cast<std::size_t>(periods * period / p.dt);
+  for (std::size_t n = 0; n < steps; ++n) {
     REQUIRE(gfem::tet_internal_forces(m.tets, m.materials, m.nodes, p.dt, 0, m.tets.size(), loads).failed() == 0);
     gfem::test::gather(m.tets, loads, m.nodes);
     REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
     p.half_kick = false;
-    const double now = tip();
-    if (n > 0 && (previous > 0.0) != (now > 0.0))  // linear between steps n and n + 1
-      crossings.push_back(p.dt * (double(n) + previous / (previous - now)));
-    previous = now;
+    double u = 0.0;
+    for (std::uint32_t v : {m.node(0, 0, 20), m.node(1, 0, 20), m.node(0, 1, 20), m.node(1, 1, 20)})
+      u += 0.25 * (m.nodes.position[v].z() - kBarLength);
+    history.u.push_back(u);
   }
-  REQUIRE(crossings.size() == 3);
+  return history;
+}
+
+// The times (s) at which u changes sign, linear between steps.
+std::vector<double> zero_crossings(const TipHistory& h) {
+  std::vector<double> t;
+  for (std::size_t n = 1; n < h.u.size(); ++n)
+    if ((h.u[n - 1] > 0.0) != (h.u[n] > 0.0))
+      t.push_back(h.dt * (double(n) + h.u[n - 1] / (h.u[n - 1] - h.u[n])));
+  return t;
+}
+
+// |u| at its extremes, one between each two crossings (the first from the start).
+std::vector<double> extremes(const TipHistory& h) {
+  std::vector<double> peaks{0.0};
+  for (std::size_t n = 1; n < h.u.size(); ++n) {
+    if ((h.u[n - 1] > 0.0) != (h.u[n] > 0.0)) peaks.push_back(0.0);
+    peaks.back() = std::max(peaks.back(), std::abs(h.u[n]));
+  }
+  peaks.pop_back();  // the last half cycle is not complete
+  return peaks;
+}
+
+}  // namespace
+
+TEST_CASE("tet fixed-free bar: the first axial frequency is c / (4 L)", "[tet]") {
+  const gfem::TetFormulation how = GENERATE(gfem::TetFormulation::updated_lagrangian, gfem::TetFormulation::almansi,
+                                            gfem::TetFormulation::linear);
+  CAPTURE(gfem::test::formulation_name(how));
+  const double expected = std::sqrt(kBarMaterial.young / kBarMaterial.density) / (4.0 * kBarLength);  // Hz
+  // The tip's u_z crosses zero at T/2, T, 3T/2: the period is the time
+  // between the first and the third.
+  const TipHistory tip = fixed_free_bar(how, 0.0, 1.6);
+  const std::vector<double> crossings = zero_crossings(tip);
+  REQUIRE(crossings.size() >= 3);
   const double frequency = 1.0 / (crossings[2] - crossings[0]);
   INFO("f = " << frequency << " Hz, c / (4 L) = " << expected << " Hz, error " << frequency / expected - 1.0
-              << ", " << steps << " steps of " << p.dt << " s");
+              << ", " << tip.u.size() << " steps of " << tip.dt << " s");
   CHECK(std::abs(frequency / expected - 1.0) < 0.005);
+}
+
+TEST_CASE("tet fixed-free bar with stiffness damping: mode 1 decays at zeta = beta omega / 2", "[tet]") {
+  const gfem::TetFormulation how = GENERATE(gfem::TetFormulation::updated_lagrangian, gfem::TetFormulation::almansi,
+                                            gfem::TetFormulation::linear);
+  const double zeta_wanted = GENERATE(0.02, 0.08);
+  CAPTURE(gfem::test::formulation_name(how), zeta_wanted);
+  const double omega_1 = 2.0 * std::numbers::pi * std::sqrt(kBarMaterial.young / kBarMaterial.density) /
+                         (4.0 * kBarLength);  // 1/s, c / (4 L)
+  const double beta = 2.0 * zeta_wanted / omega_1;  // s
+  const TipHistory tip = fixed_free_bar(how, beta, 3.1);
+  const std::vector<double> crossings = zero_crossings(tip), peaks = extremes(tip);
+  REQUIRE(crossings.size() >= 4);
+  REQUIRE(peaks.size() >= 6);
+  // Damped period from the crossings; over two periods the extremes shrink
+  // by exp(4 pi zeta / sqrt(1 - zeta^2)); omega_n = omega_d / sqrt(1 -
+  // zeta^2), both measured here. Peak-to-peak (two extremes on opposite
+  // sides): the updated Lagrangian's first step, the half kick, takes v(0)
+  // for v(-1/2) and offsets its mean by v(0) dt, 2 % of the amplitude here.
+  const double omega_d = 2.0 * std::numbers::pi / (crossings[3] - crossings[1]);
+  const double decrement = std::log((peaks[0] + peaks[1]) / (peaks[4] + peaks[5])) /
+                           (4.0 * std::numbers::pi);  // zeta / sqrt(1 - zeta^2)
+  const double zeta = decrement / std::sqrt(1.0 + decrement * decrement);
+  const double omega_n = omega_d / std::sqrt(1.0 - zeta * zeta);
+  const double expected = beta * omega_n / 2.0;
+  INFO(gfem::test::formulation_name(how) << ": zeta " << zeta << ", beta omega_n / 2 = " << expected << " (omega_n " << omega_n << " 1/s, c / 4L gives "
+               << omega_1 << "), error " << zeta / expected - 1.0 << ", " << tip.u.size() << " steps of " << tip.dt
+               << " s");
+  // Measured: within 0.2 % (0.16 % at zeta = 0.02, the higher modes' residue in the first extremes).
+  CHECK(std::abs(zeta / expected - 1.0) < 0.005);
+}
+
+TEST_CASE("tet stiffness damping: a rigid translation and turn make no damping force", "[tet]") {
+  // Linear is left out: it is not objective, a turn strains it.
+  const gfem::TetFormulation how = GENERATE(gfem::TetFormulation::almansi, gfem::TetFormulation::updated_lagrangian);
+  const std::size_t steps = GENERATE(10, 100);
+  CAPTURE(gfem::test::formulation_name(how), steps);
+  gfem::test::TetMesh m = patch_mesh(how);
+  // Large: a rate of deformation of 1e-6 1/s would show as beta E 1e-6 = 2e2 Pa.
+  m.tets.stiffness_damping_s = 1e-3;
+  gfem::TetCornerLoads loads;
+  loads.resize(m.tets.size(), false);
+  double largest_load = 0.0;
+  turn_rigidly(m, steps, loads, largest_load);
+  const double stress_scale = kSteel.young * 1e-12;  // Pa, as for the undamped turn
+  INFO("largest corner load " << largest_load << " N, largest |sigma| " << largest_stress(m.tets) << " Pa");
+  CHECK(largest_load < stress_scale / 9.0);
+  CHECK(largest_stress(m.tets) < stress_scale);
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "scenarios/solid_mesh.hpp"
@@ -99,6 +100,43 @@ inline Eigen::Matrix<double, 12, 12> element_stiffness(const std::array<Vec3, 4>
   }
   const double volume = jacobian.determinant() / 6.0;
   return volume * b.transpose() * c * b;
+}
+
+// The assembled stiffness of the elements on their reference shape, dense
+// (small meshes only), DOF 3 v + d for node v and axis d.
+inline Eigen::MatrixXd assembled_stiffness(const TetElements& tets, const std::vector<Material>& materials,
+                                           std::size_t node_count) {
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(3 * node_count, 3 * node_count);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    const Eigen::Matrix<double, 12, 12> ke = element_stiffness(tets.reference[e].position, materials[tets.material[e]]);
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        k.block<3, 3>(3 * tets.nodes[e][a], 3 * tets.nodes[e][b]) += ke.block<3, 3>(3 * a, 3 * b);
+  }
+  return k;
+}
+
+// The translational DOFs 3 v + d that are not fixed (bit d of nodes.fixed).
+inline std::vector<Eigen::Index> free_dofs(const NodeStore& nodes) {
+  std::vector<Eigen::Index> free;
+  for (std::size_t v = 0; v < nodes.size(); ++v)
+    for (int d = 0; d < 3; ++d)
+      if (((nodes.fixed[v] >> d) & 1) == 0) free.push_back(static_cast<Eigen::Index>(3 * v + d));
+  return free;
+}
+
+// The highest eigenvalue of M^-1 K (1/s2) over the free DOFs, M the lumped
+// masses: omega_max^2 of the discrete system, from the symmetric
+// M^-1/2 K M^-1/2.
+inline double highest_eigenvalue(const Eigen::MatrixXd& k, const NodeStore& nodes) {
+  const std::vector<Eigen::Index> free = free_dofs(nodes);
+  const auto n = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd a(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j)
+      a(i, j) = k(free[i], free[j]) / std::sqrt(nodes.mass[free[i] / 3] * nodes.mass[free[j] / 3]);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(a, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().maxCoeff();
 }
 
 }  // namespace gfem::test

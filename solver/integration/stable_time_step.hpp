@@ -5,6 +5,17 @@
 
 namespace gfem {
 
+// The central-difference limit 2 / omega of an undamped mode, shortened by
+// stiffness-proportional damping beta (s) whose damping force lags half a
+// step (it reads v(n-1/2)): with xi = beta omega / 2 the limit is
+// (2 / omega) (sqrt(1 + xi^2) - xi) (Belytschko, Liu & Moran, sec. 6.2).
+// undamped_step_s is 2 / omega; beta = 0 returns it unchanged.
+inline double damped_stable_step(double undamped_step_s, double stiffness_damping_s) {
+  if (stiffness_damping_s == 0.0) return undamped_step_s;
+  const double xi = stiffness_damping_s / undamped_step_s;  // beta omega / 2 with omega = 2 / step
+  return undamped_step_s / (std::sqrt(1.0 + xi * xi) + xi);  // = sqrt(1 + xi^2) - xi, without the cancellation
+}
+
 // Rayleigh wave step of a sphere: pi R sqrt(rho/G) / (0.1631 nu + 0.8766) (s).
 inline double rayleigh_time_step(double radius_m, double density, double shear_modulus, double poisson) {
   return std::numbers::pi * radius_m * std::sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766);

@@ -46,6 +46,10 @@ struct TetElements {
   std::vector<TetFormulation> formulation;
   std::vector<TetReference> reference;
   std::vector<TetState> state;
+  // beta of the stiffness-proportional damping C = alpha M + beta K, the
+  // same for every element ([run] stiffness_damping, s): the kernel adds the
+  // viscous stress beta C : D to the forces, never to the stored stress.
+  double stiffness_damping_s = 0.0;
 
   std::size_t size() const { return nodes.size(); }
 

@@ -4,6 +4,7 @@
 
 #include "solver/elements/tet/tet_geometry.hpp"
 #include "solver/elements/tet/tet_stress.hpp"
+#include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
 
@@ -54,24 +55,33 @@ FailureRecord non_finite_loads(const std::array<Vec3, 4>& x, std::size_t e) {
   return r;
 }
 
-// The new stress of element e (not stored) and the shape its forces act on.
+// The velocity gradient grad v(n-1/2) of element e on the geometry its
+// rates live on: the mid-step x(n) - dt/2 v(n-1/2) for the finite
+// formulations, where a rigid rotation's chord velocities have an exactly
+// skew gradient (Cayley), so it neither strains nor damps; the reference
+// for the linear one, whose forces are K u and K v there.
+Mat3 velocity_gradient(const TetElements& tets, std::size_t e, const NodeStore& nodes, const std::array<Vec3, 4>& x,
+                       double dt_s) {
+  std::array<Vec3, 4> v;
+  for (int a = 0; a < 4; ++a) v[a] = nodes.velocity[tets.nodes[e][a]];
+  if (tets.formulation[e] == TetFormulation::linear) return field_gradient(v, tets.reference[e].gradient);
+  std::array<Vec3, 4> mid;
+  for (int a = 0; a < 4; ++a) mid[a] = x[a] - 0.5 * dt_s * v[a];
+  return field_gradient(v, tet_shape(mid).gradient);
+}
+
+// The new stress of element e (not stored) and the shape its forces act on;
+// l is the velocity gradient (read by the updated Lagrangian only).
 struct StressAndShape {
   Mat3 stress;
   TetShape shape;
 };
-StressAndShape element_stress(const TetElements& tets, std::size_t e, const Lame& c, const NodeStore& nodes,
-                              const std::array<Vec3, 4>& x, const TetShape& now, double dt_s) {
+StressAndShape element_stress(const TetElements& tets, std::size_t e, const Lame& c, const std::array<Vec3, 4>& x,
+                              const TetShape& now, const Mat3& l, double dt_s) {
   const TetReference& ref = tets.reference[e];
   switch (tets.formulation[e]) {
-    case TetFormulation::updated_lagrangian: {
-      std::array<Vec3, 4> v, mid;
-      for (int a = 0; a < 4; ++a) {
-        v[a] = nodes.velocity[tets.nodes[e][a]];
-        mid[a] = x[a] - 0.5 * dt_s * v[a];
-      }
-      const Mat3 l = field_gradient(v, tet_shape(mid).gradient);
+    case TetFormulation::updated_lagrangian:
       return {hughes_winget_update(tensor_of(tets.state[e].stress), l, dt_s, c), now};
-    }
     case TetFormulation::almansi:
     case TetFormulation::linear: {
       std::array<Vec3, 4> u;
@@ -107,10 +117,18 @@ ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>&
       keep_first(tally.first_failure, inverted_shape(now, x, e));
       continue;
     }
-    const StressAndShape s = element_stress(tets, e, lame(materials[tets.material[e]]), nodes, x, now, dt_s);
-    bool finite = s.stress.allFinite();
+    const Lame c = lame(materials[tets.material[e]]);
+    const bool damped = tets.stiffness_damping_s > 0.0;
+    const bool needs_rate = damped || tets.formulation[e] == TetFormulation::updated_lagrangian;
+    const Mat3 l = needs_rate ? velocity_gradient(tets, e, nodes, x, dt_s) : Mat3::Zero();
+    const StressAndShape s = element_stress(tets, e, c, x, now, l, dt_s);
+    // beta C : D, the stiffness-proportional part of C = alpha M + beta K:
+    // it loads the nodes and is not stored (it is no elastic history).
+    const Mat3 force_stress =
+        damped ? Mat3(s.stress + tets.stiffness_damping_s * isotropic_stress(c, 0.5 * (l + l.transpose()))) : s.stress;
+    bool finite = force_stress.allFinite();
     for (int a = 0; a < 4; ++a) {
-      loads[a] = -s.shape.volume * (s.stress * s.shape.gradient[a]);  // minus the internal force
+      loads[a] = -s.shape.volume * (force_stress * s.shape.gradient[a]);  // minus the internal force
       finite = finite && loads[a].allFinite();
     }
     if (!finite) {
@@ -126,7 +144,9 @@ ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>&
 
 double tet_element_stable_step(const TetElements& tets, std::size_t element, const std::vector<Material>& materials,
                                const NodeStore& nodes) {
-  return tet_stable_length(corners(nodes, tets.nodes[element])) / dilatational_wave_speed(materials[tets.material[element]]);
+  const double undamped = tet_stable_length(corners(nodes, tets.nodes[element])) /
+                          dilatational_wave_speed(materials[tets.material[element]]);
+  return undamped > 0.0 ? damped_stable_step(undamped, tets.stiffness_damping_s) : undamped;
 }
 
 }  // namespace gfem

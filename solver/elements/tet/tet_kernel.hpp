@@ -26,10 +26,14 @@ void add_tet_lumped_mass(const TetElements& tets, const std::vector<Material>& m
 // reference. An element whose current volume is not positive is skipped
 // (zero loads, stress kept) and counted as inverted; loads that come out
 // not finite are zeroed, the stress kept, and counted as non-finite.
+// With tets.stiffness_damping_s = beta > 0 the forces also carry the
+// viscous stress beta C : D, D = sym grad v(n-1/2) on the mid-step geometry
+// (linear: on the reference), so that they are those of beta K v.
 ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
                                  double dt_s, std::size_t begin, std::size_t end, TetCornerLoads& out);
 
-// tet_stable_length / c_d on the current geometry (s; 0 when degenerate).
+// tet_stable_length / c_d on the current geometry, shortened for the
+// stiffness damping by damped_stable_step (s; 0 when degenerate).
 double tet_element_stable_step(const TetElements& tets, std::size_t element, const std::vector<Material>& materials,
                                const NodeStore& nodes);
 
