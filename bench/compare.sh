@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
-#   bench/compare.sh [dense|hopper_rigid|hopper|shells|empty|scale|all] [--steps N]
+#   bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N]
 #
 #   dense         scenarios/dense.toml vs bench/peers/dense.in, 5000 steps
 #   hopper_rigid  scenarios/hopper_rigid.toml vs bench/peers/hopper.in (the same rigid
@@ -8,6 +8,10 @@
 #   hopper        scenarios/hopper.toml (deformable shells, frames, VTK) vs hopper.in, 20000 steps
 #   shells        hopper.toml's shell walls without the ore, 2000 steps: ns per
 #                 shell element-step per core
+#   solids        scenarios/solid_block.toml (1152 tetrahedra, 297 spheres), 6667 steps
+#                 (0.02 s): ns per tetrahedron-step, 1 and 2 threads; with
+#                 GFEM_BENCH_BASELINE=OLD_GFEM it alternates that binary with this
+#                 build's, GFEM_BENCH_ROUNDS times (default 3), and prints the ratio
 #   empty         the step graph on 8 spheres without contacts, 100000 steps: microseconds per step
 #   scale         the dense bed at about 1e4, 1e5 and 1e6 spheres, 200 steps: ns per
 #                 particle-step and peak memory per particle
@@ -33,7 +37,7 @@ peers=${GFEM_PEERS_DIR:-$here/bench/peers}
 dt=1e-5  # every benchmark scenario's dt, and the peers'
 
 usage() {
-  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|empty|scale|all] [--steps N] [--no-one-thread]" >&2
+  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N] [--no-one-thread]" >&2
   exit 2
 }
 
@@ -43,7 +47,7 @@ mode_given=0
 one_thread=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    dense|hopper_rigid|hopper|shells|empty|scale|all)
+    dense|hopper_rigid|hopper|shells|solids|empty|scale|all)
       [ "$mode_given" -eq 0 ] || { echo "compare.sh: give one benchmark, not '$mode' and '$1'" >&2; usage; }
       mode=$1; mode_given=1; shift ;;
     --steps)
@@ -51,7 +55,7 @@ while [ $# -gt 0 ]; do
       steps_override=$2; shift 2 ;;
     --steps=*) steps_override=${1#--steps=}; shift ;;
     --no-one-thread) one_thread=0; shift ;;
-    -h|--help) sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
@@ -322,6 +326,39 @@ bench_shells() {
   done
 }
 
+# The solid block: the tetrahedra's element stage, ns per tetrahedron-step
+# (stage wall / (elements x steps)), 1 and 2 threads; old and new binaries
+# alternate so that the shared machine's load falls on both alike.
+bench_solids() {
+  local steps=${steps_override:-6667} toml=$here/scenarios/solid_block.toml dt=3e-6  # solid_block's dt
+  local rounds=${GFEM_BENCH_ROUNDS:-3} baseline=${GFEM_BENCH_BASELINE:-} new=$gfem
+  local elements
+  elements=$("$gfem" check "$toml" 2>/dev/null | sed -n 's/^solid_elements: //p')
+  echo "== solids: solid_block.toml ($elements tetrahedra), $steps steps, $rounds rounds${baseline:+, alternating with $baseline} =="
+  echo "| binary   | threads | round | element stage s | ns per tetrahedron-step |   wall s | state_hash       |"
+  echo "|----------|---------|-------|-----------------|-------------------------|----------|------------------|"
+  local t r which stage
+  for t in 1 2; do
+    for r in $(seq "$rounds"); do
+      for which in ${baseline:+baseline} this; do
+        if [ "$which" = baseline ]; then gfem=$baseline; else gfem=$new; fi
+        gfem_run "solids_$which" "$toml" "$t" "$steps"
+        stage=$(sed -n 's/^  element internal forces *\([0-9.]*\).*/\1/p' "$scratch/gfem_solids_${which}_$t/stderr.txt")
+        awk -v b="$which" -v t="$t" -v r="$r" -v e="$elements" -v n="$g_steps" -v w="$g_wall" -v s="$stage" -v h="$g_hash" \
+          'BEGIN { printf "| %-8s | %7d | %5d | %15.3f | %23.1f | %8.3f | %s |\n", b, t, r, s, s * 1e9 / (e * n), w, h }' |
+          tee -a "$scratch/solids_rows.txt"
+      done
+    done
+  done
+  gfem=$new
+  if [ -n "$baseline" ]; then  # the smallest stage time of each binary and thread count
+    awk -F'|' '{ gsub(/ /, "", $2); k = $2 " " ($3 + 0); v = $5 + 0; if (!(k in m) || v < m[k]) m[k] = v }
+      END { for (t = 1; t <= 2; ++t) if (("this " t) in m && ("baseline " t) in m)
+              printf "this / baseline, fastest of each, %d thread(s): %.3f\n", t, m["this " t] / m["baseline " t] }' \
+      "$scratch/solids_rows.txt"
+  fi
+}
+
 case "$mode" in
   dense|hopper_rigid|hopper|all) install_missing liggghts openmpi-bin ;;
 esac
@@ -333,6 +370,7 @@ case "$mode" in
   hopper) bench_hopper ;;
   empty) bench_empty ;;
   shells) bench_shells ;;
+  solids) bench_solids ;;
   scale) bench_scale ;;
-  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_empty; bench_scale ;;
+  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_solids; bench_empty; bench_scale ;;
 esac

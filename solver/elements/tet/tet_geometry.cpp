@@ -6,20 +6,6 @@
 
 namespace gfem {
 
-TetShape tet_shape(const std::array<Vec3, 4>& x) {
-  const Vec3 a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
-  const Vec3 bc = b.cross(c), ca = c.cross(a), ab = a.cross(b);
-  const double det = a.dot(bc);  // 6 V
-  TetShape s;
-  s.volume = det / 6.0;
-  // Rows of the inverse of [a b c]: grad N_1..3; grad N_0 closes the sum.
-  s.gradient[1] = bc / det;
-  s.gradient[2] = ca / det;
-  s.gradient[3] = ab / det;
-  s.gradient[0] = -(s.gradient[1] + s.gradient[2] + s.gradient[3]);
-  return s;
-}
-
 double tet_smallest_altitude(const std::array<Vec3, 4>& x) {
   const double six_volume = std::abs((x[1] - x[0]).dot((x[2] - x[0]).cross(x[3] - x[0])));
   double largest_face = 0.0;  // twice the area

@@ -11,8 +11,24 @@ struct TetShape {
   double volume = 0.0;           // m3, signed: (x1 - x0) . ((x2 - x0) x (x3 - x0)) / 6
   std::array<Vec3, 4> gradient;  // 1/m, grad N_a (constant); |grad N_a| = 1 / h_a, h_a the altitude of corner a
 };
-// Gradients are NaN or infinite where the volume is 0.
-TetShape tet_shape(const std::array<Vec3, 4>& corner_position_m);
+// Gradients are NaN or infinite where the volume is 0. Inline: the kernel
+// calls it twice an element and step.
+inline TetShape tet_shape(const std::array<Vec3, 4>& x) {
+  const Vec3 a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
+  const Vec3 bc = b.cross(c), ca = c.cross(a), ab = a.cross(b);
+  const double det = a.dot(bc);  // 6 V
+  TetShape s;
+  s.volume = det / 6.0;
+  // Rows of the inverse of [a b c]: grad N_1..3; grad N_0 closes the sum.
+  // One division, not nine: a division costs the kernel as much as ten
+  // products (this reorders the rounding, not the formula).
+  const double inverse = 1.0 / det;
+  s.gradient[1] = bc * inverse;
+  s.gradient[2] = ca * inverse;
+  s.gradient[3] = ab * inverse;
+  s.gradient[0] = -(s.gradient[1] + s.gradient[2] + s.gradient[3]);
+  return s;
+}
 
 // The smallest altitude, 3 V / largest face area (m; 0 when degenerate).
 double tet_smallest_altitude(const std::array<Vec3, 4>& corner_position_m);

@@ -70,29 +70,24 @@ Mat3 velocity_gradient(const TetElements& tets, std::size_t e, const NodeStore& 
   return field_gradient(v, tet_shape(mid).gradient);
 }
 
-// The new stress of element e (not stored) and the shape its forces act on;
-// l is the velocity gradient (read by the updated Lagrangian only).
-struct StressAndShape {
-  Mat3 stress;
-  TetShape shape;
-};
-StressAndShape element_stress(const TetElements& tets, std::size_t e, const Lame& c, const std::array<Vec3, 4>& x,
-                              const TetShape& now, const Mat3& l, double dt_s) {
+// The new stress of element e (not stored); l is the velocity gradient
+// (read by the updated Lagrangian only).
+Mat3 element_stress(const TetElements& tets, std::size_t e, const Lame& c, const std::array<Vec3, 4>& x,
+                    const Mat3& l, double dt_s) {
   const TetReference& ref = tets.reference[e];
   switch (tets.formulation[e]) {
     case TetFormulation::updated_lagrangian:
-      return {hughes_winget_update(tensor_of(tets.state[e].stress), l, dt_s, c), now};
+      return hughes_winget_update(tensor_of(tets.state[e].stress), l, dt_s, c);
     case TetFormulation::almansi:
     case TetFormulation::linear: {
       std::array<Vec3, 4> u;
       for (int a = 0; a < 4; ++a) u[a] = x[a] - ref.position[a];
       const Mat3 h = field_gradient(u, ref.gradient);
-      if (tets.formulation[e] == TetFormulation::almansi)
-        return {almansi_stress(Mat3::Identity() + h, c), now};
-      return {linear_stress(h, c), TetShape{ref.volume, ref.gradient}};
+      if (tets.formulation[e] == TetFormulation::almansi) return almansi_stress(Mat3::Identity() + h, c);
+      return linear_stress(h, c);
     }
   }
-  return {Mat3::Zero(), now};  // not reached: the switch is exhaustive
+  return Mat3::Zero();  // not reached: the switch is exhaustive
 }
 
 }  // namespace
@@ -107,6 +102,9 @@ void add_tet_lumped_mass(const TetElements& tets, const std::vector<Material>& m
 ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
                                  double dt_s, std::size_t begin, std::size_t end, TetCornerLoads& out) {
   ElementTally tally;
+  // Lame's constants of the last material seen: a mesh is mostly one.
+  std::size_t lame_material = materials.size();
+  Lame c;
   for (std::size_t e = begin; e < end; ++e) {
     std::array<Vec3, 4>& loads = out.force[e];
     for (Vec3& f : loads) f.setZero();
@@ -117,18 +115,23 @@ ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>&
       keep_first(tally.first_failure, inverted_shape(now, x, e));
       continue;
     }
-    const Lame c = lame(materials[tets.material[e]]);
+    if (tets.material[e] != lame_material) c = lame(materials[lame_material = tets.material[e]]);
     const bool damped = tets.stiffness_damping_s > 0.0;
     const bool needs_rate = damped || tets.formulation[e] == TetFormulation::updated_lagrangian;
     const Mat3 l = needs_rate ? velocity_gradient(tets, e, nodes, x, dt_s) : Mat3::Zero();
-    const StressAndShape s = element_stress(tets, e, c, x, now, l, dt_s);
+    const Mat3 stress = element_stress(tets, e, c, x, l, dt_s);
     // beta C : D, the stiffness-proportional part of C = alpha M + beta K:
     // it loads the nodes and is not stored (it is no elastic history).
-    const Mat3 force_stress =
-        damped ? Mat3(s.stress + tets.stiffness_damping_s * isotropic_stress(c, 0.5 * (l + l.transpose()))) : s.stress;
+    Mat3 damped_stress;
+    if (damped) damped_stress = stress + tets.stiffness_damping_s * isotropic_stress(c, 0.5 * (l + l.transpose()));
+    const Mat3& force_stress = damped ? damped_stress : stress;
+    // The forces act on x(n), the linear formulation's on the reference.
+    const bool on_reference = tets.formulation[e] == TetFormulation::linear;
+    const double volume = on_reference ? tets.reference[e].volume : now.volume;
+    const std::array<Vec3, 4>& gradient = on_reference ? tets.reference[e].gradient : now.gradient;
     bool finite = force_stress.allFinite();
     for (int a = 0; a < 4; ++a) {
-      loads[a] = -s.shape.volume * (force_stress * s.shape.gradient[a]);  // minus the internal force
+      loads[a] = -volume * (force_stress * gradient[a]);  // minus the internal force
       finite = finite && loads[a].allFinite();
     }
     if (!finite) {
@@ -137,7 +140,7 @@ ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>&
       keep_first(tally.first_failure, non_finite_loads(x, e));
       continue;
     }
-    tets.state[e].stress = voigt_of(s.stress);
+    tets.state[e].stress = voigt_of(stress);
   }
   return tally;
 }

@@ -35,10 +35,35 @@ TetStress voigt_of(const Mat3& t) {
 }
 
 Mat3 hughes_winget_update(const Mat3& stress, const Mat3& l, double dt_s, const Lame& c) {
-  const Mat3 d = 0.5 * (l + l.transpose()) * dt_s;      // strain increment
-  const Mat3 w = 0.5 * (l - l.transpose()) * (0.5 * dt_s);  // half the spin increment
-  const Mat3 q = (Mat3::Identity() - w).inverse() * (Mat3::Identity() + w);
-  return q * stress * q.transpose() + isotropic_stress(c, d);
+  // The strain increment D dt and the axial vector w of half the spin
+  // increment W = skew(L) dt/2, from the symmetric and skew parts of L.
+  const double half = 0.5 * dt_s, quarter = 0.25 * dt_s;
+  const double dxx = l(0, 0) * dt_s, dyy = l(1, 1) * dt_s, dzz = l(2, 2) * dt_s;
+  const double dyz = half * (l(1, 2) + l(2, 1)), dzx = half * (l(2, 0) + l(0, 2)), dxy = half * (l(0, 1) + l(1, 0));
+  const double wx = quarter * (l(2, 1) - l(1, 2)), wy = quarter * (l(0, 2) - l(2, 0)), wz = quarter * (l(1, 0) - l(0, 1));
+  // (I - W)^-1 (I + W) of a skew W is I + k (W + W^2), k = 2 / (1 + |w|^2),
+  // with W^2 = w w^T - |w|^2 I (W^3 = -|w|^2 W): the same rotation without
+  // a general 3 x 3 inverse.
+  const double w2 = wx * wx + wy * wy + wz * wz;
+  const double k = 2.0 / (1.0 + w2);
+  Mat3 q;
+  q << 1.0 + k * (wx * wx - w2), k * (wx * wy - wz), k * (wx * wz + wy),  //
+      k * (wy * wx + wz), 1.0 + k * (wy * wy - w2), k * (wy * wz - wx),   //
+      k * (wz * wx - wy), k * (wz * wy + wx), 1.0 + k * (wz * wz - w2);
+  // Q sigma Q^T is symmetric: its upper half, mirrored.
+  const Mat3 t = q * stress;
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) r(j, i) = r(i, j) = t(i, 0) * q(j, 0) + t(i, 1) * q(j, 1) + t(i, 2) * q(j, 2);
+  // + C : (D dt) = lambda tr(D dt) I + 2 mu D dt.
+  const double pressure = c.lambda * (dxx + dyy + dzz), shear = 2.0 * c.mu;
+  r(0, 0) += pressure + shear * dxx;
+  r(1, 1) += pressure + shear * dyy;
+  r(2, 2) += pressure + shear * dzz;
+  r(2, 1) = r(1, 2) += shear * dyz;
+  r(0, 2) = r(2, 0) += shear * dzx;
+  r(1, 0) = r(0, 1) += shear * dxy;
+  return r;
 }
 
 Mat3 almansi_stress(const Mat3& f, const Lame& c) {
