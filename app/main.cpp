@@ -88,9 +88,10 @@ int check(const std::string& file) {
       fmt::print("{}_elements: {}\n{}_step_s: {:.6g} (dt is {:.3g} of it)\n", Kind::step_name,
                  s.model.elements.of<Kind>().size(), Kind::step_name, step, s.run.dt / step);
   });
+  // The parser gives every element kind the same beta.
   if (const double beta = gfem::solid_elements(s.model).stiffness_damping_s;
-      beta > 0.0 && gfem::solid_elements(s.model).size() > 0)
-    fmt::print("stiffness_damping_s: {} (solid_step_s includes it: (2/omega)(sqrt(1 + xi^2) - xi), xi = beta omega / 2)\n",
+      beta > 0.0 && (gfem::solid_elements(s.model).size() > 0 || gfem::shell_elements(s.model).size() > 0))
+    fmt::print("stiffness_damping_s: {} (the element steps include it: (2/omega)(sqrt(1 + xi^2) - xi), xi = beta omega / 2)\n",
                beta);
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,

@@ -75,10 +75,11 @@ struct Parser {
     out.model.mass_damping = t.optional_number("mass_damping").value_or(0.0);
     if (out.model.mass_damping < 0.0 || out.model.mass_damping * run.dt >= 1.0)
       t.fail("mass_damping", fmt::format("expected 0 <= alpha < 1/dt = {} 1/s", 1.0 / run.dt));
-    // beta of C = alpha M + beta K: the tetrahedra carry it (their stable step shortens with it).
+    // beta of C = alpha M + beta K: the element kinds carry it (their stable steps shorten with it).
     const double beta = t.optional_number("stiffness_damping").value_or(0.0);
     if (!(beta >= 0.0) || !std::isfinite(beta)) t.fail("stiffness_damping", "expected a time beta >= 0 s");
     solid_elements(out.model).stiffness_damping_s = beta;
+    shell_elements(out.model).stiffness_damping_s = beta;
     skin_location = t.where("skin");
     if (auto skin = t.optional_number("skin")) {
       if (*skin < 0.0) t.fail("skin", "expected a length >= 0 m");

@@ -64,6 +64,46 @@ TEST_CASE("shell kernel: one step from rest gives the internal force K u", "[she
   CHECK(difference < 1e-6);
 }
 
+TEST_CASE("shell kernel: stiffness damping adds beta K v to the forces, not to the resultants", "[shell]") {
+  // One step from rest with v = u / dt: the forces are K u + beta K v =
+  // (1 + beta / dt) K u, the resultants those of K u alone.
+  const double beta_over_dt = GENERATE(0.5, 3.0);
+  CAPTURE(beta_over_dt);
+  gfem::test::ShellMesh m = distorted_element(0.05, 0.02);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd u(24);
+  for (int d = 0; d < 24; ++d) u[d] = 1e-9 * uniform(random);
+  const double dt = 1e-6;  // s
+  for (int i = 0; i < 4; ++i) {
+    m.nodes.velocity[i] = u.segment<3>(6 * i) / dt;
+    m.nodes.angular_velocity[i] = u.segment<3>(6 * i + 3) / dt;
+  }
+  gfem::ShellElements undamped = gfem::shell_elements(m);
+  gfem::shell_elements(m).stiffness_damping_s = beta_over_dt * dt;
+  gfem::ShellCornerLoads loads, undamped_loads;
+  loads.resize(1);
+  undamped_loads.resize(1);
+  REQUIRE(gfem::shell_internal_forces(gfem::shell_elements(m), m.materials, m.nodes, dt, 0, 1, loads).inverted == 0);
+  REQUIRE(gfem::shell_internal_forces(undamped, m.materials, m.nodes, dt, 0, 1, undamped_loads).inverted == 0);
+  const Eigen::VectorXd ku = gfem::shell_stiffness(undamped, m.materials, m.nodes, 0.0) * u;
+  Eigen::VectorXd internal(24);
+  for (int i = 0; i < 4; ++i) {
+    internal.segment<3>(6 * i) = -loads.force[0][i];
+    internal.segment<3>(6 * i + 3) = -loads.moment[0][i];
+  }
+  const double difference = (internal - (1.0 + beta_over_dt) * ku).cwiseAbs().maxCoeff() /
+                            ((1.0 + beta_over_dt) * ku.cwiseAbs().maxCoeff());
+  INFO("max |f - (1 + beta/dt) K u| / max |(1 + beta/dt) K u| = " << difference);
+  CHECK(difference < 1e-6);  // as for K u alone: the O(u) geometry change
+  CHECK(gfem::shell_elements(m).state[0].resultant == undamped.state[0].resultant);
+  // The stable step: (2/omega)(sqrt(1 + xi^2) - xi) with omega = 2 / (L_s / c), xi = beta omega / 2.
+  const double step = gfem::shell_element_stable_step(undamped, 0, m.materials, m.nodes);
+  const double xi = beta_over_dt * dt / step;
+  CHECK(gfem::shell_element_stable_step(gfem::shell_elements(m), 0, m.materials, m.nodes) ==
+        Approx(step * (std::sqrt(1.0 + xi * xi) - xi)).epsilon(1e-12));
+}
+
 TEST_CASE("shell kernel: a large rigid rotation and translation make no stress", "[shell]") {
   const double warp = GENERATE(0.0, 0.05);
   gfem::test::ShellMesh m = distorted_element(0.05, warp);

@@ -35,6 +35,10 @@ struct ShellElements {
   std::vector<std::uint16_t> material;               // index into std::vector<Material>
   std::vector<ShellState> state;                     // one per element
   std::vector<double> pressure;  // Pa, a follower load along each element's +e3 normal; empty: none
+  // beta of the stiffness-proportional damping C = alpha M + beta K, the
+  // same for every element ([run] stiffness_damping, s): the kernel adds
+  // beta times the resultant rates to the forces, never to the state.
+  double stiffness_damping_s = 0.0;
 
   std::size_t size() const { return nodes.size(); }
 

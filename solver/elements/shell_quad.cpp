@@ -7,6 +7,7 @@
 #include "solver/lanes.hpp"
 #include "solver/elements/shell_kinematics.hpp"
 #include "solver/elements/shell_quad.hpp"
+#include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
 
@@ -160,11 +161,14 @@ ShellTally shell_internal_forces(ShellElements& shells, const std::vector<Materi
     for (std::size_t k = 0; k < kShellResultantCount; ++k)
       for (int l = 0; l < kBlock; ++l) sigma[k].v[l] = shells.state[element[l]].resultant[k];
     Block weighted[kShellResultantCount];
+    const bool damped = shells.stiffness_damping_s > 0.0;
     for (std::size_t k = 0; k < kShellResultantCount; ++k) {
       sigma[k] += Block(dt_s) * resultant_rate[k];
+      // The forces' resultants: + beta times their rates (beta K v), not stored.
+      const Block loading = damped ? sigma[k] + Block(shells.stiffness_damping_s) * resultant_rate[k] : sigma[k];
       // B^T W sigma: the centre point's resultants (per unit length) weigh
       // with the area, the hourglass ones (per element) with one.
-      weighted[k] = k < kShellMembraneHourglass ? sigma[k] * now.area : sigma[k];
+      weighted[k] = k < kShellMembraneHourglass ? loading * now.area : loading;
     }
     Block internal[24];
     shell::strain_transpose(now, weighted, internal);
@@ -235,7 +239,8 @@ double shell_element_stable_step(const ShellElements& shells, std::size_t elemen
   for (int i = 0; i < 4; ++i) longest = std::max(longest, (x[(i + 1) % 4] - x[i]).norm());
   const Material& m = materials[shells.material[element]];
   const double c = std::sqrt(m.young / (m.density * (1.0 - m.poisson * m.poisson)));  // m/s
-  return area / longest / c;
+  const double undamped = area / longest / c;
+  return undamped > 0.0 ? damped_stable_step(undamped, shells.stiffness_damping_s) : undamped;
 }
 
 double shell_stable_time_step(const ShellElements& shells, const std::vector<Material>& materials,
