@@ -49,6 +49,10 @@ struct TetElements {
   // Pa on the face opposite each corner, a follower load pushing into the
   // element (positive: compression); empty: no pressure on any element.
   std::vector<std::array<double, 4>> face_pressure;
+  // beta of the stiffness-proportional damping C = alpha M + beta K, the
+  // same for every element ([run] stiffness_damping, s): the kernel adds the
+  // viscous stress beta C : D to the forces, never to the stored stress.
+  double stiffness_damping_s = 0.0;
 
   std::size_t size() const { return nodes.size(); }
 
