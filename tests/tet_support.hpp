@@ -154,6 +154,8 @@ inline void write_msh_tetrahedra(const std::filesystem::path& file, const std::v
     out << fmt::format("{} {} 2 1 1 {} {} {} {}\n", e + 1, e < element_types.size() ? element_types[e] : 4,
                        tets[e][0] + 1, tets[e][1] + 1, tets[e][2] + 1, tets[e][3] + 1);
   out << "$EndElements\n";
+}
+
 // The assembled stiffness of the elements on their reference shape, dense
 // (small meshes only), DOF 3 v + d for node v and axis d.
 inline Eigen::MatrixXd assembled_stiffness(const TetElements& tets, const std::vector<Material>& materials,
