@@ -88,6 +88,9 @@ int check(const std::string& file) {
       fmt::print("{}_elements: {}\n{}_step_s: {:.6g} (dt is {:.3g} of it)\n", Kind::step_name,
                  s.model.elements.of<Kind>().size(), Kind::step_name, step, s.run.dt / step);
   });
+  if (ts.contact_penalty_step > 0.0)
+    fmt::print("contact_nodes: {}\ncontact_penalty_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.contact_nodes.size(),
+               ts.contact_penalty_step, s.run.dt / ts.contact_penalty_step);
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);

@@ -60,6 +60,9 @@ struct TimeStepEstimate {
   // s, per element kind (kind_index): the stable step of its smallest
   // element (Kind::stable_step); 0: none of that kind.
   std::array<double, kElementKindCount> element_step{};
+  // s, 2 / sqrt(lambda) of the stiffest node-to-surface penalty spring
+  // (solver/contact/contact_nodes.hpp contact_penalty_eigenvalue); 0: none.
+  double contact_penalty_step = 0.0;
 };
 
 // A file the scenario reads besides itself (an imported mesh): a checkpoint

@@ -13,6 +13,7 @@
 #include "solver/contact/facet_geometry.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/contact/restitution.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 #include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
@@ -240,6 +241,22 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
     check(allowed, fmt::format("the stable step {:.4g} s of the {} ({:.2g} {})", allowed, Kind::plural,
                                Kind::stable_step_fraction, Kind::stable_step_basis));
   });
+  // Node-to-surface penalty springs add their largest eigenvalue to the
+  // mesh's (Weyl): the solids' step with contact is 2 / sqrt(lambda_mesh +
+  // lambda_contact), of which dt may take the tetrahedra's fraction.
+  if (!model.contact_nodes.empty()) {
+    const double lambda_contact = contact_penalty_eigenvalue(model.contact_nodes);
+    double lambda_mesh = 0.0;
+    for (const double step : est.element_step)
+      if (step > 0.0) lambda_mesh = std::max(lambda_mesh, 4.0 / (step * step));
+    if (lambda_contact > 0.0) {
+      est.contact_penalty_step = 2.0 / std::sqrt(lambda_contact);
+      const double allowed = TetKind::stable_step_fraction * 2.0 / std::sqrt(lambda_mesh + lambda_contact);
+      check(allowed, fmt::format("the stable step {:.4g} s of the solids with their contact penalty ({:.2g} of "
+                                 "2 / sqrt(lambda_elements + lambda_penalty)); lower contact_penalty or dt",
+                                 allowed, TetKind::stable_step_fraction));
+    }
+  }
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
         dt_where, "warning",

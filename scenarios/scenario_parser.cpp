@@ -23,6 +23,7 @@
 #include "scenarios/wall_input.hpp"
 #include "solver/elements/shell_quad.hpp"
 #include "solver/detection/pair_detection.hpp"
+#include "solver/contact/contact_nodes.hpp"
 
 namespace gfem {
 
@@ -310,7 +311,8 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no elements");
   const double smallest_radius =
       out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
-  if (out.run.skin < 0.0) out.run.skin = 0.2 * smallest_radius;
+  if (out.run.skin < 0.0)
+    out.run.skin = out.model.spheres.size() > 0 ? 0.2 * smallest_radius : default_node_contact_skin(out.model);
   if (out.model.spheres.size() > 0 && out.run.skin > 2.0 * smallest_radius)
     out.warnings.push_back(located_message(p.skin_location, "warning",
                                            fmt::format("[run].skin = {} m is more than the smallest sphere's diameter "

@@ -44,8 +44,8 @@ SolidMesh generate_box(const TableReader& t) {
 
 // The mesh's nodes, elements and boundary facets (half thickness 0: the
 // mesh's faces are the body's surface), appended to the model.
-void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how, const Vec3& velocity, Model& model,
-               WallSource& wall) {
+void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how, const Vec3& velocity,
+               std::uint32_t body, Model& model, WallSource& wall) {
   TetElements& tets = solid_elements(model);
   wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
   wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
@@ -66,7 +66,23 @@ void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how
     tets.add({wall.first_node + t[0], wall.first_node + t[1], wall.first_node + t[2], wall.first_node + t[3]},
              material, how, model.nodes);
   for (const auto& f : mesh.boundary)
-    model.facets.add({wall.first_node + f[0], wall.first_node + f[1], wall.first_node + f[2], kNoNode}, 0.0, material);
+    model.facets.add({wall.first_node + f[0], wall.first_node + f[1], wall.first_node + f[2], kNoNode}, 0.0, material,
+                     body);
+}
+
+// Node-to-surface contact (docs/solids.md, "Contact between bodies") uses the
+// interaction of the solid's material with every other surface it may touch:
+// planes, shells, rigid walls and the solids read before it (the later ones
+// check against this one). Without one the run could not choose a friction.
+void require_surface_interactions(const TableReader& t, const Model& model, std::uint16_t material) {
+  const auto require = [&](std::uint16_t other, std::string_view what) {
+    if (!model.interactions.has(material, other))
+      t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}'), which the solid's nodes touch on {}",
+                                     model.materials[material].name, model.materials[other].name, what));
+  };
+  for (const Plane& plane : model.planes) require(plane.material, "a plane");
+  for (std::size_t f = 0; f < model.facets.size(); ++f)
+    require(model.facets.material[f], model.facets.body[f] == kNoBody ? "a wall or shell" : "another solid");
 }
 
 }  // namespace
@@ -82,7 +98,7 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
     const std::string entry = fmt::format("[[solid_mesh]] #{}", ++number);
     const TableReader t(table, entry, file,
                         {"name", "shape", "material", "formulation", "corner", "size", "element_size", "velocity",
-                         "support"});
+                         "support", "contact_penalty"});
     const std::string shape = t.string("shape");
     if (shape != "box") t.fail("shape", fmt::format("unknown shape '{}': expected \"box\"", shape));
     WallSource wall;
@@ -96,11 +112,20 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
       if (!model.interactions.has(s, material))
         t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
                                        model.materials[material].name));
+    require_surface_interactions(t, model, material);
+    const double penalty = t.optional_positive("contact_penalty").value_or(kDefaultContactPenaltyFactor);
+    if (penalty > kLargestContactPenaltyFactor)
+      t.fail("contact_penalty", fmt::format("must be at most {}, not {}: stiffer node contacts chatter and gain energy "
+                                            "(docs/solids.md)", kLargestContactPenaltyFactor, penalty));
     const TetFormulation how = parse_formulation(t);
     wall.size_key = "element_size";
     wall.size_where = t.where("element_size");
     const SolidMesh mesh = generate_box(t);
-    add_solid(mesh, material, how, t.optional_vector("velocity").value_or(Vec3::Zero()), model, wall);
+    const auto body = static_cast<std::uint32_t>(number - 1);
+    add_solid(mesh, material, how, t.optional_vector("velocity").value_or(Vec3::Zero()), body, model, wall);
+    add_contact_nodes(model.contact_nodes, model.facets, wall.first_facet, wall.facet_count, solid_elements(model),
+                      wall.first_element, wall.element_count, body, material, model.materials, penalty,
+                      model.nodes);
     read_supports(table, t, file, ShellMesh{mesh.points, {}, mesh.node_sets}, wall.first_node, model, true);
     out.walls.push_back(std::move(wall));
   }

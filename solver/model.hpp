@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/facets.hpp"
+#include "solver/contact/contact_nodes.hpp"
 #include "solver/contact/interaction_table.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
@@ -20,7 +21,8 @@ struct Model {
   SphereElements spheres;
   std::vector<Plane> planes;
   ElementArrays elements;  // every finite-element kind's arrays, by kind (solver/elements/element_kinds.hpp)
-  Facets facets;  // wall surfaces spheres touch
+  Facets facets;  // wall surfaces spheres touch (and solids' contact nodes)
+  ContactNodes contact_nodes;  // the solids' boundary nodes, for node-to-surface contact
   std::vector<Material> materials;
   InteractionTable interactions;
   Vec3 gravity = Vec3::Zero();  // m/s2

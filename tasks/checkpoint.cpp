@@ -169,6 +169,26 @@ FacetContactList get_facet_contacts(Reader& r, const Model& model, const std::st
   return list;
 }
 
+// Node-to-surface contacts (format 6): the slots with history, as pairs of
+// (contact-node rank, target). Whether the keys are the nodes' ids is
+// checked once the ids are read.
+PairList get_node_contacts(Reader& r, const Model& model, const std::string& file) {
+  PairList pairs = get_pairs(r, model.contact_nodes.size(), std::numeric_limits<std::uint32_t>::max(), file);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t target = pairs.second[p];
+    const bool known = is_plane_target(target) ? (target & ~kPlaneTarget) < model.planes.size()
+                                               : target < model.facets.size();
+    if (!known) throw CheckpointError(fmt::format("{}: inconsistent node contact history in the checkpoint", file));
+  }
+  return pairs;
+}
+
+bool node_keys_match_ids(const PairList& pairs, const Model& model, const std::vector<GlobalId>& node_id) {
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    if (pairs.key[p] != pair_key(node_id[model.contact_nodes.node[pairs.first[p]]], pairs.second[p])) return false;
+  return true;
+}
+
 // Per element kind, in list order: the count, then each element's state as
 // its bytes (doubles only: ElementKind requires it, so no padding is written).
 void put_element_states(Writer& w, const Model& model) {
@@ -340,6 +360,9 @@ std::uint64_t checkpoint_size_limit(const Model& model) {
                        8.0 + static_cast<double>(kPairBytes) * spheres * static_cast<double>(model.planes.size()) +
                        8.0 + static_cast<double>(kFacetContactBytes) * spheres * static_cast<double>(model.facets.size()) +
                        element_state_bytes(model) +
+                       // node contacts: at most one per node and target body or plane
+                       8.0 + static_cast<double>(kPairBytes) * static_cast<double>(model.contact_nodes.size()) *
+                                 (static_cast<double>(model.planes.size() + model.facets.size()) + 1.0) +
                        2.0 * (8.0 + 4.0) + 4.0 * (static_cast<double>(model.nodes.size()) + spheres);  // the ids
   return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
 }
@@ -369,6 +392,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   put_element_states(payload, sim.model());
   put_ids(payload, nodes.id, nodes.next_id);
   put_ids(payload, sim.model().spheres.id, sim.model().spheres.next_id);
+  put_pairs(payload, sim.contacts().node_contacts.pairs);
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -439,6 +463,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
     throw CheckpointError(fmt::format("{}: inconsistent contact history in the checkpoint", file));
   if (!keys_match_ids(c.facet_contacts.pairs, c.sphere_id, false))
     throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
+  if (format >= 6) c.node_contacts = get_node_contacts(r, model, file);
+  if (!node_keys_match_ids(c.node_contacts, model, c.node_id))
+    throw CheckpointError(fmt::format("{}: inconsistent node contact history in the checkpoint", file));
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }
@@ -454,6 +481,7 @@ void restore(Simulation& sim, const Checkpoint& c) {
   sim.restore_state(c.steps, c.position, c.velocity, c.angular_velocity, c.sphere_pairs, c.plane_pairs,
                     c.facet_contacts);
   put_element_states(sim.model(), c.element_states);
+  sim.restore_node_contacts(c.node_contacts);
 }
 
 }  // namespace gfem

@@ -38,10 +38,12 @@ namespace gfem {
 // 3: adds the run id and the CRC of every file the scenario reads (meshes).
 // 4: appends the global ids of nodes and spheres (solver/global_id.hpp).
 // 5: adds the tetrahedra's states after the shells'.
+// 6: appends the node-to-surface contacts of solids with their history
+//    (format 5 files are read with none: they were written before it).
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
@@ -73,6 +75,7 @@ struct Checkpoint {
   std::vector<std::uint64_t> output_bytes;  // series.csv, then each probe file
   PairList sphere_pairs, plane_pairs;       // keys, ids and history only
   FacetContactList facet_contacts;          // keys, ids, history, feature and point
+  PairList node_contacts;                   // solids' node-to-surface contacts: keys, ids, history
   ElementStates element_states;             // every element's state, per kind (shell resultants)
   // Global ids in storage order, and the next id of each kind (format 3:
   // the positions, and the counts).

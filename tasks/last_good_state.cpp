@@ -20,6 +20,8 @@ void LastGoodState::keep(const Simulation& sim, const std::vector<std::uint64_t>
   plane_incidence_ = c.plane_incidence;
   facet_contacts_ = c.facet_contacts;
   facet_incidence_ = c.facet_incidence;
+  node_contacts_ = c.node_contacts;
+  node_incidence_ = c.node_incidence;
   copy_element_states(sim.model_, element_states_);
 }
 
@@ -39,6 +41,8 @@ void LastGoodState::restore_into(Simulation& sim) const {
   c.plane_incidence = plane_incidence_;
   c.facet_contacts = facet_contacts_;
   c.facet_incidence = facet_incidence_;
+  c.node_contacts = node_contacts_;
+  c.node_incidence = node_incidence_;
   // The lists no longer match the grid of the failed step: a further step
   // would rebuild them first.
   c.rebuild_due = true;

@@ -33,6 +33,8 @@ class LastGoodState {
   NodeIncidence sphere_incidence_, plane_incidence_;
   FacetContactList facet_contacts_;
   FacetIncidence facet_incidence_;
+  NodeContactList node_contacts_;
+  NodeContactIncidence node_incidence_;
   ElementStates element_states_;
 };
 

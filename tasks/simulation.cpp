@@ -34,6 +34,17 @@ void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& pos
   contacts_.rebuild_due = true;
 }
 
+void Simulation::restore_node_contacts(const PairList& pairs) {
+  NodeContactList list;
+  list.pairs = pairs;
+  list.pairs.record.assign(pairs.size(), ForceRecord{});
+  list.pairs.engaged.assign(pairs.size(), 1);
+  list.weight.assign(pairs.size(), {});
+  contacts_.node_contacts = std::move(list);
+  contacts_.node_incidence = NodeContactIncidence{};
+  contacts_.rebuild_due = true;
+}
+
 void Simulation::renumber_spheres(std::span<const std::uint32_t> order) {
   permute_spheres(model_, order);
   permute_spheres(contacts_, model_, order);

@@ -33,7 +33,8 @@ class Simulation {
 
   // Contacts touching after the last step's force stage.
   std::uint32_t touching_contacts() const {
-    return report().sphere_contacts.touching + report().plane_contacts.touching + report().facet_contacts.touching;
+    return report().sphere_contacts.touching + report().plane_contacts.touching + report().facet_contacts.touching +
+           report().node_contacts.touching;
   }
   // State of the step just taken (see synchronise) and its energies.
   void synchronised(SynchronisedState& out) const { synchronise(model_.nodes, update_, out); }
@@ -48,6 +49,10 @@ class Simulation {
   void restore_state(std::uint64_t steps, const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
                      const std::vector<Vec3>& angular_velocity, PairList sphere_pairs, PairList plane_pairs,
                      FacetContactList facet_contacts);
+
+  // The solids' node-to-surface contacts with history (keys, ids, history
+  // only), after restore_state: the next step's rebuild carries them by key.
+  void restore_node_contacts(const PairList& pairs);
 
   // Renumbers the sphere storage (solver/renumbering.hpp: the sphere at
   // position order[k] goes to position k), ids kept, in the model and the

@@ -167,6 +167,14 @@ void StepGraph::compute_contact_forces() {
           return compute_facet_contacts(model_, contacts_.facet_contacts, update_.dt, b, e);
         },
         [](ContactTally a, const ContactTally& b) { return a += b; });
+    // Node-to-surface contacts go node by node: one node's slots are its own.
+    report_.node_contacts = reduce_over(
+        contacts_.node_contacts.node_start.empty() ? 0 : model_.contact_nodes.size(), grains_.spheres,
+        ContactTally{},
+        [&](std::size_t b, std::size_t e) {
+          return compute_node_contacts(model_, contacts_.node_contacts, update_.dt, b, e);
+        },
+        [](ContactTally a, const ContactTally& b) { return a += b; });
   });
 }
 
@@ -194,6 +202,7 @@ void StepGraph::gather() {
       gather_contact_forces(model_.nodes, contacts_.sphere_incidence, contacts_.sphere_pairs,
                             contacts_.plane_incidence, contacts_.plane_pairs, contacts_.facet_incidence,
                             contacts_.facet_contacts, b, e);
+      add_node_contact_forces(model_.nodes, contacts_.node_incidence, contacts_.node_contacts, b, e);
       for_each_element_kind([&]<class Kind>() {
         const auto& loads = corner_loads_.of<Kind>();
         if (!loads.force.empty()) add_corner_loads(model_.nodes, corner_incidence_[kind_index<Kind>], loads, b, e);

@@ -47,6 +47,7 @@ struct StepReport {
   ContactTally sphere_contacts;         // touching sphere-sphere pairs
   ContactTally plane_contacts;          // touching sphere-plane pairs
   ContactTally facet_contacts;          // sphere-facet contacts (one per touched feature)
+  ContactTally node_contacts;           // node-to-surface contacts of solids (one per node and target body)
   std::array<ElementTally, kElementKindCount> elements;  // per element kind (kind_index): elements that went wrong
   bool finite = true;                   // every updated value finite
   std::size_t first_non_finite_node = kAllNodesFinite;  // else the lowest node that was not (it kept x(n))
@@ -64,7 +65,7 @@ struct StepReport {
 
   bool failed() const {
     return !finite || sphere_contacts.excessive_overlaps > 0 || plane_contacts.excessive_overlaps > 0 ||
-           facet_contacts.excessive_overlaps > 0 ||
+           facet_contacts.excessive_overlaps > 0 || node_contacts.excessive_overlaps > 0 ||
            std::any_of(elements.begin(), elements.end(), [](const ElementTally& t) { return t.failed() > 0; }) ||
            std::any_of(stage_errors.begin(), stage_errors.end(), [](const std::string& m) { return !m.empty(); });
   }

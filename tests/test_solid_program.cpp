@@ -71,3 +71,84 @@ TEST_CASE("a solid that inverts stops the run naming the tetrahedron, exit 3", "
   CHECK(fs::exists(dir / "out" / "checkpoint.gfem"));
   CHECK(fs::exists(dir / "out" / "solids.csv"));
 }
+
+namespace {
+
+// A 0.1 x 0.1 x 0.05 m rubber box (2 x 2 x 1 cells of 5 cm) dropped from
+// 1 cm onto a 0.2 x 0.2 x 0.1 m one (4 x 4 x 2 cells) pinned at its base,
+// off its nodes; mass damping settles it within 0.15 s.
+const std::string kBoxOnBox = R"([run]
+dt = 1e-4
+end_time = 0.15
+gravity = [0.0, 0.0, -9.81]
+mass_damping = 100.0
+
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.0
+density = 1000.0
+
+[[interaction]]
+materials = ["rubber", "rubber"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
+
+[[solid_mesh]]
+name = "base"
+shape = "box"
+material = "rubber"
+corner = [0.0, 0.0, 0.0]
+size = [0.2, 0.2, 0.1]
+element_size = 0.05
+
+[[solid_mesh.support]]
+node_set = "z0"
+fix = "pinned"
+
+[[solid_mesh]]
+name = "top"
+shape = "box"
+material = "rubber"
+corner = [0.037, 0.061, 0.11]
+size = [0.1, 0.1, 0.05]
+element_size = 0.05
+)";
+
+// Nodes on the surface of a box of nx x ny x nz cells.
+std::size_t boundary_nodes(std::size_t nx, std::size_t ny, std::size_t nz) {
+  return (nx + 1) * (ny + 1) * (nz + 1) - (nx - 1) * (ny - 1) * (nz - 1);
+}
+
+}  // namespace
+
+TEST_CASE("gfem check prints the solids' contact nodes and their penalty's step", "[solid][contact][cli]") {
+  const TempDir dir("box_on_box_check");
+  write_file(dir / "boxes.toml", kBoxOnBox);
+  const Result r = gfem(dir, "check boxes.toml");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(has_line(r.out, fmt::format("contact_nodes: {}", boundary_nodes(4, 4, 2) + boundary_nodes(2, 2, 1))));
+  CHECK_THAT(r.out, Contains("contact_penalty_step_s: "));
+}
+
+TEST_CASE("a box dropped on another through gfem run comes to rest on it", "[solid][contact][cli]") {
+  const TempDir dir("box_on_box_run");
+  write_file(dir / "boxes.toml", kBoxOnBox);
+  const Result r = gfem(dir, "run boxes.toml --out out --threads 2");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = lines_of(read_file(dir / "out" / "solids.csv"));
+  constexpr std::size_t kBase = 4 * 4 * 2 * 6, kTop = 2 * 2 * 1 * 6;
+  REQUIRE(rows.size() == 1 + kBase + kTop);
+  // Falling freely for 0.15 s it would have dropped g t^2 / 2 = 11 cm, far
+  // through the base; resting on the base's top (z = 0.1 m) its one layer of
+  // elements has its centroids between 0.1 m and 0.1 m + its height 0.05 m.
+  for (std::size_t e = kBase; e < kBase + kTop; ++e) {
+    const auto fields = fields_of(rows[1 + e]);
+    CAPTURE(e, fields[3]);
+    CHECK(fields[3] > 0.1);
+    CHECK(fields[3] < 0.15);
+  }
+}

@@ -6,6 +6,7 @@
 
 #include "solver/detection/cell_grid.hpp"
 #include "solver/contact/facet_contacts.hpp"
+#include "solver/contact/node_contacts.hpp"
 #include "solver/detection/facet_detection.hpp"
 #include "solver/gather/node_incidence.hpp"
 #include "solver/detection/pair_detection.hpp"
@@ -29,6 +30,14 @@ struct ContactState {
   FacetContactList facet_contacts;
   FacetContactList previous_facet_contacts;  // scratch for the history merge
   FacetIncidence facet_incidence;
+  // Node-to-surface contacts of the deformable bodies (Model::contact_nodes;
+  // solver/detection/node_detection.hpp): a grid over the contact nodes with
+  // the facets binned in it, the list, its scratch twin and its gather map.
+  CellGrid node_grid;
+  FacetBins node_facet_bins;
+  NodeContactList node_contacts;
+  NodeContactList previous_node_contacts;  // scratch for the history merge
+  NodeContactIncidence node_incidence;
   // Per node (spheres' and walls' alike): the lists hold while no node has
   // moved more than half the skin since they were built.
   std::vector<Vec3> position_at_build;

@@ -6,6 +6,7 @@
 
 #include "solver/core/csr.hpp"
 #include "solver/detection/facet_detection.hpp"
+#include "solver/detection/node_detection.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/gather/node_incidence.hpp"
 
@@ -87,6 +88,7 @@ void rebuild_contact_lists(ContactState& c, const Model& model, const RangeLoop&
                [&](std::uint32_t k) { return count_plane_candidates(in, by_id[k]); },
                [&](std::uint32_t k, std::size_t o, PairList& p) { fill_plane_candidates(in, by_id[k], o, p); });
   if (model.facets.size() > 0) rebuild_facet_list(c, model, in, over_spheres);
+  if (!model.contact_nodes.empty()) rebuild_node_contact_list(c, model, over_spheres);
   c.position_at_build = model.nodes.position;
   c.rebuild_due = false;
   ++c.rebuild_count;
