@@ -84,15 +84,20 @@ std::string with_payload(const std::string& bytes, const std::string& payload, s
 // The bytes format 4 appends to the payload: per kind a count, the ids and the next id.
 std::size_t id_section_bytes(const gfem::Model& m) { return 2 * (8 + 4) + 4 * (m.nodes.size() + m.spheres.size()); }
 
-// The payload of `bytes` (a format 5 checkpoint of a model without
-// tetrahedra) as format 4 wrote it: without the tetrahedra's count (0), the
-// 8 bytes before the ids; and as format 3: without the ids either.
+// The bytes format 6 appends after the ids: the node contacts' count (0
+// in a model without solids) and none.
+constexpr std::size_t kNodeContactSectionBytes = 8;
+
+// The payload of `bytes` (a format 6 checkpoint of a model without
+// tetrahedra) as format 4 wrote it: without the node contacts' count after
+// the ids and the tetrahedra's count (0), the 8 bytes before the ids; and
+// as format 3: without the ids either.
 std::string older_payload(const std::string& bytes, const gfem::Model& m, std::uint32_t version) {
-  const std::size_t ids_at = bytes.size() - id_section_bytes(m), tet_count_at = ids_at - 8;
+  const std::size_t ids_at = bytes.size() - kNodeContactSectionBytes - id_section_bytes(m), tet_count_at = ids_at - 8;
   std::uint64_t tets = 1;
   std::memcpy(&tets, bytes.data() + tet_count_at, sizeof tets);
   REQUIRE(tets == 0);
-  return bytes.substr(60, tet_count_at - 60) + (version >= 4 ? bytes.substr(ids_at) : std::string());
+  return bytes.substr(60, tet_count_at - 60) + (version >= 4 ? bytes.substr(ids_at, id_section_bytes(m)) : std::string());
 }
 
 std::vector<std::uint32_t> shuffled(std::size_t n) {
@@ -400,12 +405,13 @@ TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoi
   gfem::write_checkpoint(file, sim, of_scenario(scenario.source_crc), {});
   const std::string bytes = read_bytes(file);
   std::string payload = bytes.substr(60);
-  const std::size_t last_sphere_id = payload.size() - 8;
+  const std::size_t last_sphere_id = payload.size() - kNodeContactSectionBytes - 8;
   payload.replace(last_sphere_id, 4, payload.substr(last_sphere_id - 4, 4));  // two spheres of one id
   write_bytes(file, with_payload(bytes, payload, gfem::kCheckpointFormatVersion));
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
                     Contains("ids are not those of this scenario"));
   write_bytes(file, with_payload(bytes, bytes.substr(60), 2));
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
-                    Contains("format version 2, this gfem reads versions 3 to 5"));
+                    Contains(fmt::format("format version 2, this gfem reads versions 3 to {}",
+                                         gfem::kCheckpointFormatVersion)));
 }
