@@ -103,6 +103,9 @@ int check(const std::string& file) {
       beta > 0.0 && (gfem::solid_elements(s.model).size() > 0 || gfem::shell_elements(s.model).size() > 0))
     fmt::print("stiffness_damping_s: {} (the element steps include it: (2/omega)(sqrt(1 + xi^2) - xi), xi = beta omega / 2)\n",
                beta);
+  if (ts.contact_penalty_step > 0.0)
+    fmt::print("contact_nodes: {}\ncontact_penalty_step_s: {:.6g} (dt is {:.3g} of it)\n", s.model.contact_nodes.size(),
+               ts.contact_penalty_step, s.run.dt / ts.contact_penalty_step);
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);

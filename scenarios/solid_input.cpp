@@ -106,7 +106,7 @@ SolidMesh solid_of_shape(const TableReader& t, const std::string& shape, const s
 // refused as unknown).
 std::vector<std::string_view> solid_mesh_keys(const std::string& shape) {
   std::vector<std::string_view> keys = {"name",     "shape",   "material", "formulation", "velocity",
-                                        "angular_velocity", "support", "load"};
+                                        "angular_velocity", "support", "load", "contact_penalty"};
   if (shape == "box") keys.insert(keys.end(), {"corner", "size", "element_size"});
   if (shape == "cylinder") keys.insert(keys.end(), {"base", "axis", "radius", "element_size"});
   if (shape == "sphere") keys.insert(keys.end(), {"centre", "radius", "element_size"});
@@ -117,7 +117,7 @@ std::vector<std::string_view> solid_mesh_keys(const std::string& shape) {
 std::string solid_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
   const TableReader probe(table, entry, file,
                           {"name", "shape", "material", "formulation", "velocity", "angular_velocity", "support",
-                           "load", "corner", "size", "element_size", "base", "axis", "radius", "centre", "file",
+                           "load", "contact_penalty", "corner", "size", "element_size", "base", "axis", "radius", "centre", "file",
                            "scale", "translate"});
   std::string shape = probe.string("shape");
   if (shape != "box" && shape != "cylinder" && shape != "sphere" && shape != "file")
@@ -140,7 +140,7 @@ std::vector<Vec3> initial_velocities(const SolidMesh& mesh, const Vec3& velocity
 // The mesh's nodes, elements and boundary facets (half thickness 0: the
 // mesh's faces are the body's surface), appended to the model.
 void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how, const std::vector<Vec3>& velocity,
-               Model& model, WallSource& wall) {
+               std::uint32_t body, Model& model, WallSource& wall) {
   TetElements& tets = solid_elements(model);
   wall.first_node = static_cast<std::uint32_t>(model.nodes.size());
   wall.node_count = static_cast<std::uint32_t>(mesh.points.size());
@@ -161,7 +161,23 @@ void add_solid(const SolidMesh& mesh, std::uint16_t material, TetFormulation how
     tets.add({wall.first_node + t[0], wall.first_node + t[1], wall.first_node + t[2], wall.first_node + t[3]},
              material, how, model.nodes);
   for (const auto& f : mesh.boundary)
-    model.facets.add({wall.first_node + f[0], wall.first_node + f[1], wall.first_node + f[2], kNoNode}, 0.0, material);
+    model.facets.add({wall.first_node + f[0], wall.first_node + f[1], wall.first_node + f[2], kNoNode}, 0.0, material,
+                     body);
+}
+
+// Node-to-surface contact (docs/solids.md, "Contact between bodies") uses the
+// interaction of the solid's material with every other surface it may touch:
+// planes, shells, rigid walls and the solids read before it (the later ones
+// check against this one). Without one the run could not choose a friction.
+void require_surface_interactions(const TableReader& t, const Model& model, std::uint16_t material) {
+  const auto require = [&](std::uint16_t other, std::string_view what) {
+    if (!model.interactions.has(material, other))
+      t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}'), which the solid's nodes touch on {}",
+                                     model.materials[material].name, model.materials[other].name, what));
+  };
+  for (const Plane& plane : model.planes) require(plane.material, "a plane");
+  for (std::size_t f = 0; f < model.facets.size(); ++f)
+    require(model.facets.material[f], model.facets.body[f] == kNoBody ? "a wall or shell" : "another solid");
 }
 
 }  // namespace
@@ -188,6 +204,11 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
       if (!model.interactions.has(s, material))
         t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')", model.materials[s].name,
                                        model.materials[material].name));
+    require_surface_interactions(t, model, material);
+    const double penalty = t.optional_positive("contact_penalty").value_or(kDefaultContactPenaltyFactor);
+    if (penalty > kLargestContactPenaltyFactor)
+      t.fail("contact_penalty", fmt::format("must be at most {}, not {}: stiffer node contacts chatter and gain energy "
+                                            "(docs/solids.md)", kLargestContactPenaltyFactor, penalty));
     const TetFormulation how = parse_formulation(t);
     wall.size_key = shape == "file" ? (t.has("scale") ? "scale" : "file") : "element_size";
     wall.size_where = t.where(wall.size_key);
@@ -195,7 +216,11 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
     const std::vector<Vec3> velocity =
         initial_velocities(mesh, t.optional_vector("velocity").value_or(Vec3::Zero()),
                            t.optional_vector("angular_velocity").value_or(Vec3::Zero()));
-    add_solid(mesh, material, how, velocity, model, wall);
+    const auto body = static_cast<std::uint32_t>(number - 1);
+    add_solid(mesh, material, how, velocity, body, model, wall);
+    add_contact_nodes(model.contact_nodes, model.facets, wall.first_facet, wall.facet_count, solid_elements(model),
+                      wall.first_element, wall.element_count, body, material, model.materials, penalty,
+                      model.nodes);
     read_supports(table, t, file, ShellMesh{mesh.points, {}, mesh.node_sets}, wall.first_node, model, true);
     read_solid_loads(table, t, file, mesh, wall, out);
     if (const std::string warning = aspect_ratio_warning(wall, worst_tetrahedron(model, wall)); !warning.empty())
