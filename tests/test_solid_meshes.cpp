@@ -155,6 +155,13 @@ name = "rubber"
 young = 1e7
 poisson = 0.3
 density = 1000.0
+
+# Two rubber solids touch each other through their boundary nodes.
+[[interaction]]
+materials = ["rubber", "rubber"]
+normal = "hertz"
+restitution = 0.5
+friction = 0.5
 )";
 
 const std::string kCylinder = R"(
