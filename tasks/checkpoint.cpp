@@ -186,6 +186,13 @@ constexpr std::uint32_t first_format_with() {
   return std::is_same_v<Kind, TetKind> ? 5 : 2;
 }
 
+// The first format whose states have this gfem's layout: the shells' gained
+// the drilling resultant in 6.
+template <class Kind>
+constexpr std::uint32_t first_format_with_current_state() {
+  return std::is_same_v<Kind, ShellKind> ? 6 : first_format_with<Kind>();
+}
+
 // An older format without a kind's section can only have been written for a
 // model without elements of that kind: read one only for such a model.
 void get_element_states(Reader& r, std::uint32_t format, const Model& model, ElementStates& states,
@@ -199,6 +206,10 @@ void get_element_states(Reader& r, std::uint32_t format, const Model& model, Ele
       states.of<Kind>().clear();
       return;
     }
+    if (format < first_format_with_current_state<Kind>() && expected > 0)
+      throw CheckpointError(fmt::format("{}: checkpoint format {} holds the {} in an older layout (this gfem reads "
+                                        "theirs from format {}): resume it with the gfem that wrote it", file, format,
+                                        Kind::plural, first_format_with_current_state<Kind>()));
     const std::uint64_t n = r.count(sizeof(typename Kind::State));
     if (n != expected)
       throw CheckpointError(fmt::format("{}: {} {} in the checkpoint, {} in the scenario", file, n, Kind::plural, expected));

@@ -13,7 +13,7 @@
 //            contacts (the same, with the feature and point they lie on),
 //            per element kind, in the order of ElementKinds
 //            (solver/elements/element_kinds.hpp), the element count and each
-//            element's state (for shells, the 14 resultants; for
+//            element's state (for shells, the 15 resultants, 14 before format 6; for
 //            tetrahedra, format 5, the 6 stresses), and (format 4)
 //            the global id of every node and sphere in storage order, each
 //            list followed by the id its next new element would get.
@@ -38,10 +38,12 @@ namespace gfem {
 // 3: adds the run id and the CRC of every file the scenario reads (meshes).
 // 4: appends the global ids of nodes and spheres (solver/global_id.hpp).
 // 5: adds the tetrahedra's states after the shells'.
+// 6: a shell's state has 15 resultants (the drilling moment added); a
+//    checkpoint of an older format is read only for a model without shells.
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,

@@ -64,6 +64,29 @@ inline ShellMesh cylinder_quarter(double radius, double half_length, double half
   return m;
 }
 
+// A strip of length L along x and width b, its cross-section turned about x
+// from 0 at x = 0 to twist_rad at x = L (MacNeal-Harder's twisted beam for
+// twist = pi/2; flat for 0): node (i, j) at (x, s cos phi, s sin phi),
+// s = -b/2 .. b/2, phi = twist x / L.
+inline ShellMesh twisted_strip(double length, double width, double twist_rad, std::size_t n_length,
+                               std::size_t n_width, double thickness_m, const Material& material) {
+  ShellMesh m;
+  m.nx = n_length;
+  m.ny = n_width;
+  m.materials = {material};
+  for (std::size_t j = 0; j <= n_width; ++j)
+    for (std::size_t i = 0; i <= n_length; ++i) {
+      const double x = length * double(i) / double(n_length), s = width * (double(j) / double(n_width) - 0.5);
+      const double phi = twist_rad * x / length;
+      m.nodes.add(Vec3(x, s * std::cos(phi), s * std::sin(phi)), 0.0, 0.0);
+    }
+  for (std::size_t j = 0; j < n_width; ++j)
+    for (std::size_t i = 0; i < n_length; ++i)
+      gfem::shell_elements(m).add({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)}, thickness_m, 0);
+  add_shell_lumped_mass(gfem::shell_elements(m), m.materials, m.nodes);
+  return m;
+}
+
 // Sums corner loads into nodes.force / nodes.torque (serial gather).
 inline void gather(const ShellElements& shells, const ShellCornerLoads& loads, NodeStore& nodes, bool add = false) {
   if (!add)

@@ -372,23 +372,22 @@ TEST_CASE("a format 3 checkpoint is read with ids equal to the positions", "[che
   CHECK(fmt::format("{:016x}", run_steps(resumed, kLastStep)) == fmt::format("{:016x}", expected));
 }
 
-// Format 4 came before the tetrahedra: the same payload without their count.
-TEST_CASE("a format 4 checkpoint of a shell model is read and resumes to the same bits", "[checkpoint][shell]") {
+// Formats before 6 stored 14 resultants per shell (no drilling moment): a
+// shell model's older checkpoint is refused with the reason, not misread.
+TEST_CASE("a format 4 checkpoint of a shell model is refused: its shell states have the older layout",
+          "[checkpoint][shell]") {
   const TempDir dir("format_4");
   const gfem::Scenario scenario = gfem::test::scenario_from(gfem::test::pile_in_shell_bin_toml());
   REQUIRE(gfem::shell_elements(scenario.model).size() > 0);
-  gfem::Simulation whole = gfem::test::simulation_from(scenario);
-  const std::uint64_t expected = run_steps(whole, 1200);
   gfem::Simulation first_part = gfem::test::simulation_from(scenario);
-  run_steps(first_part, 900);
+  run_steps(first_part, 10);
   const fs::path file = dir.path / "checkpoint.gfem";
   gfem::write_checkpoint(file, first_part, of_scenario(scenario.source_crc), {});
   const std::string bytes = read_bytes(file);
   write_bytes(file, with_payload(bytes, older_payload(bytes, scenario.model, 4), 4));
-
-  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
-  gfem::restore(resumed, gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
-  CHECK(fmt::format("{:016x}", run_steps(resumed, 1200)) == fmt::format("{:016x}", expected));
+  CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
+                    Contains("format 4 holds the shell elements in an older layout") &&
+                        Contains("resume it with the gfem that wrote it"));
 }
 
 TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoint][ids][input]") {
@@ -407,5 +406,5 @@ TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoi
                     Contains("ids are not those of this scenario"));
   write_bytes(file, with_payload(bytes, bytes.substr(60), 2));
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
-                    Contains("format version 2, this gfem reads versions 3 to 5"));
+                    Contains("format version 2, this gfem reads versions 3 to 6"));
 }

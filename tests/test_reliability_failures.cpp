@@ -181,7 +181,8 @@ TEST_CASE("a shell failure names the lowest inverted element, its centre, area a
   const std::string element = fmt::format("shell element {} (nodes {}, {}, {}, {})", *first, n[0], n[1], n[2], n[3]);
   REQUIRE_THAT(failed->message, Contains(element) && Contains("inverted or degenerate") && Contains("Jacobian"));
   require_near(vector_after(failed->message, element + " centred at"), centre);
-  CHECK(number_after(failed->message, "area") == Approx(geometry.area).epsilon(2e-3));
+  // The message prints 3 significant digits: within 0.5 % of the value.
+  CHECK(number_after(failed->message, "area") == Approx(geometry.area).epsilon(5e-3));
 }
 
 TEST_CASE("a sphere driven into a mesh wall fails naming the sphere, the facet, its depth and radius",

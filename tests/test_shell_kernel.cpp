@@ -156,7 +156,7 @@ TEST_CASE("shell stable step bounds the highest frequency of a free plate mesh",
   CAPTURE(thickness, nx);
   const gfem::test::ShellMesh m = gfem::test::rectangular_plate(1.0, 1.0, nx, nx, thickness, kSteel);
   const double dt = gfem::shell_stable_time_step(gfem::shell_elements(m), m.materials, m.nodes);
-  const double all = highest_frequency(m, [](int d) { return d % 6 != 5; });  // drilling: no stiffness
+  const double all = highest_frequency(m, [](int) { return true; });
   // Measured at dt = L_s / c: omega_max dt = 2.014 (4 x 4) and 2.006 (8 x 8),
   // from the dilatation of the free corner elements; the safety factor 0.9
   // used for runs keeps it at 1.81.
@@ -228,10 +228,11 @@ TEST_CASE("shell plate vibrating freely at 0.9 of the stable step keeps its ener
 }
 
 TEST_CASE("shell element has no zero-energy mode beyond rigid motion and drilling", "[shell]") {
-  // 24 DOFs: 6 rigid motions and 4 drilling rotations (no element stiffness)
-  // are the only zero eigenvalues; the drilling penalty of the static solver
-  // leaves the 6 rigid motions. The hourglass control removes the 5 spurious
-  // modes of the one-point element.
+  // 24 DOFs: 6 rigid motions and the 3 corner drilling modes that leave the
+  // mean theta_z unchanged (the one-point drilling stiffness holds only the
+  // mean against omega) are the only zero eigenvalues; the drilling
+  // regulariser of the static solver leaves the 6 rigid motions. The
+  // hourglass control removes the 5 spurious modes of the one-point element.
   const double drilling = GENERATE(0.0, gfem::kShellDrillingFraction);
   const double thickness = GENERATE(0.01, 0.3);
   const double warp = GENERATE(0.0, 0.05);
@@ -248,7 +249,7 @@ TEST_CASE("shell element has no zero-energy mode beyond rigid motion and drillin
   int zero = 0;
   for (int i = 0; i < 24; ++i) zero += eigenvalues[i] < 1e-10 * largest;
   INFO("eigenvalues / largest: " << (eigenvalues / largest).transpose());
-  CHECK(zero == (drilling > 0.0 ? 6 : 10));
+  CHECK(zero == (drilling > 0.0 ? 6 : 9));
 }
 
 TEST_CASE("shell kernel: a stressed element turned rigidly keeps its resultants", "[shell]") {

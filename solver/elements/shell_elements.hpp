@@ -10,6 +10,13 @@
 namespace gfem {
 
 inline constexpr double kShellShearFactor = 5.0 / 6.0;  // transverse shear correction
+// Drilling modulus gamma of the one-point Hughes-Brezzi term, as a fraction
+// of G: U = 1/2 gamma t A (mean theta_z - omega)^2. Without it a warped mesh
+// is tens of times too flexible (docs/shells.md, "Warped quads"); 0.1 is
+// inside the plateau where the twisted beam no longer depends on it (0.04 to
+// 4 G move its tip by under 1 %) and keeps the drilling frequencies well below
+// the translational ones.
+inline constexpr double kShellDrillingModulus = 0.1;
 
 // Layout of ShellState::resultant: generalised stresses in the element's
 // corotational local frame (e1, e2 in the plane, e3 the normal), conjugate to
@@ -21,7 +28,8 @@ enum ShellResultant : std::size_t {
   kShellMembraneHourglass = 8,   // 2: local x, y               N
   kShellBendingHourglass = 10,   // 2: conjugate to (theta_y, -theta_x) hourglass   N m
   kShellShearHourglass = 12,     // 2: conjugate to the xi, eta shear gradients     N
-  kShellResultantCount = 14,
+  kShellDrilling = 14,           // 1: conjugate to mean theta_z - omega (in-plane rotation)   N m
+  kShellResultantCount = 15,
 };
 
 struct ShellState {

@@ -150,6 +150,10 @@ void strain(const Frame<T>& g, const T (&v)[24], T (&e)[kShellResultantCount]) {
   e[kShellShear + 1] = (g.xi_x * cov_eta - g.eta_x * cov_xi) * inv_det;
   e[kShellShearHourglass + 0] = T(0.5) * (e32 - e01);
   e[kShellShearHourglass + 1] = T(0.5) * (e12 - e03);
+  // Drilling (Hughes-Brezzi at the centre): the corners' mean theta_z less
+  // the in-plane rotation omega = (dv/dx - du/dy) / 2 of the projections.
+  e[kShellDrilling] = T(0.25) * (v[rz(0)] + v[rz(1)] + v[rz(2)] + v[rz(3)]);
+  for (int i = 0; i < 4; ++i) e[kShellDrilling] -= T(0.5) * (g.b1[i] * vy[i] - g.b2[i] * u[i]);
 }
 
 // Local nodal loads f = B^T s conjugate to generalised stresses s.
@@ -160,6 +164,8 @@ void strain_transpose(const Frame<T>& g, const T (&s)[kShellResultantCount], T (
     const T &b1 = g.b1[i], &b2 = g.b2[i], &gi = g.gamma[i];
     fu[i] = b1 * s[kShellMembrane + 0] + b2 * s[kShellMembrane + 2] + gi * s[kShellMembraneHourglass + 0];
     fv[i] = b2 * s[kShellMembrane + 1] + b1 * s[kShellMembrane + 2] + gi * s[kShellMembraneHourglass + 1];
+    fu[i] += T(0.5) * b2 * s[kShellDrilling];
+    fv[i] -= T(0.5) * b1 * s[kShellDrilling];
     fty[i] = b1 * s[kShellBending + 0] + b2 * s[kShellBending + 2] + gi * s[kShellBendingHourglass + 0];
     ftx[i] = -(b2 * s[kShellBending + 1] + b1 * s[kShellBending + 2] + gi * s[kShellBendingHourglass + 1]);
     fw[i] = T(0.0);
@@ -178,7 +184,7 @@ void strain_transpose(const Frame<T>& g, const T (&s)[kShellResultantCount], T (
     f[uz(i)] = fw[i];
     f[rx(i)] = ftx[i] + g.warp[i] * fv[i];
     f[ry(i)] = fty[i] - g.warp[i] * fu[i];
-    f[rz(i)] = T(0.0);  // no drilling stiffness
+    f[rz(i)] = T(0.25) * s[kShellDrilling];
   }
 }
 
@@ -212,7 +218,7 @@ struct Moduli {
   T young, poisson, thickness;  // Pa, -, m
 };
 
-// Resultant rates r = C e (rows 0-7 per unit length, 8-13 per element).
+// Resultant rates r = C e (rows 0-7 per unit length, 8-14 per element).
 template <class T>
 void material(const Frame<T>& g, const Moduli<T>& m, const T (&e)[kShellResultantCount],
               T (&r)[kShellResultantCount]) {
@@ -239,6 +245,8 @@ void material(const Frame<T>& g, const Moduli<T>& m, const T (&e)[kShellResultan
   hourglass(kShellBendingHourglass, out_of_plane);
   r[kShellShearHourglass + 0] = shear * h.shear_xi * e[kShellShearHourglass + 0];
   r[kShellShearHourglass + 1] = shear * h.shear_eta * e[kShellShearHourglass + 1];
+  const T drilling = T(kShellDrillingModulus) * m.young / (T(2.0) * (T(1.0) + nu)) * t * g.area;  // N m per rad
+  r[kShellDrilling] = drilling * e[kShellDrilling];
 }
 
 }  // namespace gfem::shell

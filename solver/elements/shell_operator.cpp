@@ -58,6 +58,7 @@ namespace {
 
 using shell::rx;
 using shell::ry;
+using shell::rz;
 using shell::ux;
 using shell::uy;
 using shell::uz;
@@ -95,6 +96,7 @@ ShellMaterialMatrix shell_material_matrix(const ShellGeometry& g, double t, cons
   c.block<2, 2>(kShellBendingHourglass, kShellBendingHourglass) = e * t * t * t / 12.0 * mode;
   c(kShellShearHourglass, kShellShearHourglass) = shear * h.shear_xi;
   c(kShellShearHourglass + 1, kShellShearHourglass + 1) = shear * h.shear_eta;
+  c(kShellDrilling, kShellDrilling) = kShellDrillingModulus * m.shear_modulus() * t * g.area;
   return c;
 }
 
@@ -118,6 +120,9 @@ ShellOperator shell_operator(const ShellGeometry& g, double t, const Material& m
     b(kShellMembraneHourglass + 1, uy(i)) = gi;
     b(kShellBendingHourglass + 0, ry(i)) = gi;   // phi_x = theta_y
     b(kShellBendingHourglass + 1, rx(i)) = -gi;  // phi_y = -theta_x
+    b(kShellDrilling, rz(i)) = 0.25;              // mean theta_z - (dv/dx - du/dy) / 2
+    b(kShellDrilling, uy(i)) = -0.5 * b1;
+    b(kShellDrilling, ux(i)) = 0.5 * b2;
   }
   // Transverse shear from the assumed (MITC4, Bathe-Dvorkin) covariant field
   // tied at the edge midpoints. Centre value: the mean of opposite tying

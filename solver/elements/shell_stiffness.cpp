@@ -28,7 +28,8 @@ Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const s
     const ShellOperator op = shell_operator(g, t, material);
     Matrix24 k = op.strain.transpose() * op.weight.asDiagonal() * op.material * op.strain;
 
-    // Drilling penalty on theta_z(i) - omega, omega = (dv/dx - du/dy)/2 at the centre.
+    // Static-only regulariser of the corner drilling modes: theta_z(i) - omega,
+    // omega = (dv/dx - du/dy)/2 at the centre (shell_stiffness.hpp).
     const double k_drill = drilling_fraction * material.shear_modulus() * t * g.area;  // N m
     for (int i = 0; i < 4; ++i) {
       Eigen::Matrix<double, 1, 24> row = Eigen::Matrix<double, 1, 24>::Zero();

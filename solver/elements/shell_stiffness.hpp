@@ -14,9 +14,13 @@
 
 namespace gfem {
 
-// Default drilling penalty: k_d = 1e-6 G t A per element on each corner's
-// theta_z - (membrane in-plane rotation), local frame; zero work in rigid
-// motion, only there to make K non-singular (docs/shells.md).
+// Default drilling regulariser of the static solve: k_d = 1e-6 G t A on each
+// corner's theta_z - (membrane in-plane rotation), local frame, on top of the
+// element's own drilling stiffness (one point, mean theta_z: it leaves three
+// corner drilling modes per element free, which a flat mesh does not tie
+// together). Zero work in rigid motion, only there to make K non-singular;
+// the explicit kernel does not need it (rotary inertia), pass 0 to compare
+// with the kernel (docs/shells.md).
 inline constexpr double kShellDrillingFraction = 1e-6;
 
 // K on the positions in nodes (6 n x 6 n, N/m, N, N m per rad). Throws
