@@ -12,10 +12,10 @@ namespace gfem {
 inline constexpr double kShellShearFactor = 5.0 / 6.0;  // transverse shear correction
 // Drilling modulus gamma of the one-point Hughes-Brezzi term, as a fraction
 // of G: U = 1/2 gamma t A (mean theta_z - omega)^2. Without it a warped mesh
-// is tens of times too flexible (docs/shells.md, "Warped quads"); 0.1 is
-// inside the plateau where the twisted beam no longer depends on it (0.04 to
-// 4 G move its tip by under 1 %) and keeps the drilling frequencies well below
-// the translational ones.
+// is tens of times too flexible (docs/shells.md, "Drilling stiffness"); 0.1
+// is inside the plateau where the twisted beam hardly depends on it (from
+// 0.04 G to 4 G its tip stays within 0.8 % of the published values) and keeps
+// the drilling frequencies well below the translational ones.
 inline constexpr double kShellDrillingModulus = 0.1;
 
 // Layout of ShellState::resultant: generalised stresses in the element's
