@@ -41,24 +41,24 @@ double tip_deflection(const gfem::test::ShellMesh& m, int direction, double dril
 
 }  // namespace
 
-TEST_CASE("twisted beam: tip deflections of MacNeal-Harder within 1.5 %, steady under refinement",
+TEST_CASE("twisted beam: tip deflections of MacNeal-Harder within 1.5 % on 12 x 2, 24 x 4 and 48 x 8",
           "[shell][validation][warped]") {
   // The tip section lies in the xz plane: a z load is in its plane (5.424e-3),
   // a y load normal to it (1.754e-3), MacNeal & Harder's values. Before the
-  // drilling stiffness: 0.199 and 0.0882 on 12 x 2, and no better on 24 x 4.
+  // drilling stiffness: 0.199 and 0.0882 on 12 x 2, and no better finer.
   const int direction = GENERATE(kUz, kUy);
   const double expected = direction == kUz ? 5.424e-3 : 1.754e-3;
-  double coarse = 0.0;
-  for (std::size_t refine : {1, 2}) {
+  double coarser = 0.0;
+  for (std::size_t refine : {1, 2, 4}) {
     const gfem::test::ShellMesh m = clamped_strip(std::numbers::pi / 2.0, 12 * refine, 2 * refine);
     const double tip = tip_deflection(m, direction, gfem::kShellDrillingFraction);
     INFO("direction " << direction << ", mesh " << 12 * refine << " x " << 2 * refine << ": tip " << tip
                       << ", expected " << expected << ", deviation " << (tip / expected - 1.0) * 100 << " %");
     CHECK(tip == Approx(expected).epsilon(0.015));
-    if (refine == 1) coarse = tip;
-    // Refinement moves the answer by well under the tolerance (warped meshes
-    // used to get more flexible as the warp per element fell).
-    else CHECK(std::abs(tip - coarse) < 0.01 * expected);
+    // Each refinement moves the answer by well under the tolerance (measured
+    // at most 0.22 %; warped meshes used to stay 40 times too flexible).
+    if (refine > 1) CHECK(std::abs(tip - coarser) < 0.005 * expected);
+    coarser = tip;
   }
 }
 
