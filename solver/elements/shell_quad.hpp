@@ -39,10 +39,10 @@ struct ShellGeometry {
 };
 ShellGeometry shell_geometry(const std::array<Vec3, 4>& corner_position_m);
 
-// Generalised strains (14) from local nodal DOFs (24: per node ux, uy, uz,
+// Generalised strains (15) from local nodal DOFs (24: per node ux, uy, uz,
 // theta_x, theta_y, theta_z); rows in ShellResultant order.
 using ShellStrainMatrix = Eigen::Matrix<double, kShellResultantCount, 24>;
-// Resultant = material * strain (rows 0-7 per unit area, rows 8-13 per element).
+// Resultant = material * strain (rows 0-7 per unit area, rows 8-14 per element).
 using ShellMaterialMatrix = Eigen::Matrix<double, kShellResultantCount, kShellResultantCount>;
 using ShellResultantVector = Eigen::Matrix<double, kShellResultantCount, 1>;
 using ShellDofVector = Eigen::Matrix<double, 24, 1>;
@@ -50,14 +50,14 @@ using ShellDofVector = Eigen::Matrix<double, 24, 1>;
 struct ShellOperator {
   ShellStrainMatrix strain;        // B
   ShellMaterialMatrix material;    // C
-  ShellResultantVector weight;     // area for rows 0-7, 1 for the hourglass rows
+  ShellResultantVector weight;     // area for rows 0-7, 1 for the hourglass and drilling rows
 };
 // B, C and the weights W: internal local force = B^T W sigma, stiffness B^T W C B.
 ShellOperator shell_operator(const ShellGeometry& g, double thickness_m, const Material& m);
 
 // The same operator applied without forming it, for one element: the
 // double instance of the templates the explicit kernel runs on four elements
-// at a time (shell_kinematics.hpp). B is 14 x 24 with about 90 non-zeros and
+// at a time (shell_kinematics.hpp). B is 15 x 24 with about 100 non-zeros and
 // C is block-diagonal; the tests hold these to the dense forms above.
 ShellResultantVector shell_strain_times(const ShellGeometry& g, const ShellDofVector& v);         // B v
 ShellDofVector shell_strain_transpose_times(const ShellGeometry& g, const ShellResultantVector& s);  // B^T s
