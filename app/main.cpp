@@ -71,8 +71,11 @@ int check(const std::string& file) {
              s.model.planes.size(), s.model.materials.size());
   fmt::print("sphere_mass_kg: {:.6g}\n", mass);
   fmt::print("dt_s: {}\nsteps: {}\n", s.run.dt, gfem::steps_to_reach(s.run.end_time, s.run.dt));
-  fmt::print("rayleigh_step_s: {:.6g} (sphere {}; dt is {:.3g} of it)\n", ts.rayleigh_step, ts.rayleigh_sphere,
-             s.run.dt / ts.rayleigh_step);
+  if (s.model.spheres.size() > 0)
+    fmt::print("rayleigh_step_s: {:.6g} (sphere {}; dt is {:.3g} of it)\n", ts.rayleigh_step, ts.rayleigh_sphere,
+               s.run.dt / ts.rayleigh_step);
+  else
+    fmt::print("rayleigh_step_s: none (no spheres)\n");
   if (ts.smallest_contact_time > 0.0)
     fmt::print("contact_time_s: {:.6g} ({}; {:.0f} steps)\n", ts.smallest_contact_time, ts.contact_time_source,
                ts.smallest_contact_time / s.run.dt);

@@ -39,6 +39,7 @@ TEST_CASE("gfem check prints a solid's element count and stable step", "[solid][
   CHECK_THAT(r.out, Contains("solid_step_s: "));
   CHECK_THAT(r.out, Contains("walls: 1 (36 facets, 4 kg)"));  // 2 x 2 (1 + 4 + 4) triangles, rho V
   CHECK(r.out.find("shell_elements") == std::string::npos);
+  CHECK(has_line(r.out, "rayleigh_step_s: none (no spheres)"));  // not "inf (sphere 0; dt is 0 of it)"
 }
 
 TEST_CASE("a run of a solid writes solids.csv and the solid columns of series.csv", "[solid][cli]") {
