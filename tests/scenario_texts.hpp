@@ -7,6 +7,22 @@
 
 namespace test_scenarios {
 
+// Soft ore-like balls (E = 1e8 Pa) and a rubber (E = 1e7 Pa) for solids
+// under spheres; the interactions are each test's own.
+inline const std::string kBallAndRubberToml = R"(
+[[material]]
+name = "ball"
+young = 1e8
+poisson = 0.25
+density = 2367.0
+
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.3
+density = 1000.0
+)";
+
 // Two hooke spheres with a stiffness far too small for their speed: they
 // pass through each other and the overlap soon exceeds half a radius: the
 // run fails (exit 3). The first sphere is probed.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "scenario_texts.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/state_hash.hpp"
 #include "support.hpp"
@@ -30,17 +31,7 @@ dt = 2e-5
 end_time = 0.03
 gravity = [0.0, 0.0, -9.81]
 
-[[material]]
-name = "ball"
-young = 1e8
-poisson = 0.25
-density = 2367.0
-
-[[material]]
-name = "rubber"
-young = 1e7
-poisson = 0.3
-density = 1000.0
+)" + test_scenarios::kBallAndRubberToml + R"(
 
 [[interaction]]
 materials = ["ball", "ball"]

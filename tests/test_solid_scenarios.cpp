@@ -46,17 +46,7 @@ end_time = 0.15
 gravity = [0.0, 0.0, -9.81]
 mass_damping = 100.0
 
-[[material]]
-name = "ball"
-young = 1e8
-poisson = 0.25
-density = 2367.0
-
-[[material]]
-name = "rubber"
-young = 1e7
-poisson = 0.3
-density = 1000.0
+)" + test_scenarios::kBallAndRubberToml + R"(
 
 [[interaction]]
 materials = ["ball", "ball"]
