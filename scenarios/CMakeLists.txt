@@ -27,5 +27,7 @@ add_library(gfem_gmsh MODULE gmsh/gmsh_module.cpp)
 target_include_directories(gfem_gmsh PRIVATE ${PROJECT_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
 target_link_libraries(gfem_gmsh PRIVATE ${GMSH_LIBRARY} fmt::fmt Eigen3::Eigen)
 add_dependencies(gfem_scenarios gfem_gmsh)
-target_compile_definitions(gfem_scenarios PRIVATE GFEM_GMSH_MODULE="$<TARGET_FILE:gfem_gmsh>")
+# On gmsh_backend.cpp alone: an absolute path on every file's compile line
+# would keep a compiler cache from reusing their objects across clones.
+set_property(SOURCE gmsh_backend.cpp APPEND PROPERTY COMPILE_DEFINITIONS GFEM_GMSH_MODULE="$<TARGET_FILE:gfem_gmsh>")
 target_link_libraries(gfem_scenarios PRIVATE ${CMAKE_DL_LIBS})

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "support/paths.hpp"
+
 namespace gfem_test {
 
 namespace fs = std::filesystem;
@@ -81,7 +83,7 @@ struct Result {
 // Runs `gfem <arguments>` in `dir`, capturing stdout and stderr.
 inline Result gfem(const TempDir& dir, const std::string& arguments) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = fmt::format("cd {} && {} {} > {} 2> {}", quoted(dir.path()), quoted(GFEM_EXECUTABLE),
+  const std::string command = fmt::format("cd {} && {} {} > {} 2> {}", quoted(dir.path()), quoted(gfem_test::gfem_executable()),
                                           arguments, quoted(out), quoted(err));
   INFO("command: " << command);
   const int raw = std::system(command.c_str());

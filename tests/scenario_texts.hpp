@@ -4,6 +4,7 @@
 #include <string>
 
 #include "program_support.hpp"  // no gfem headers: see above
+#include "support/paths.hpp"
 
 namespace test_scenarios {
 
@@ -96,7 +97,7 @@ inline std::string shortened_liner_demo(const std::string& output_table) {
     return text.replace(at, from.size(), to);
   };
   std::string toml =
-      gfem_test::read_file(gfem_test::fs::path(GFEM_SOURCE_DIR) / "scenarios" / "ore_on_rubber_liner.toml");
+      gfem_test::read_file(gfem_test::fs::path(gfem_test::gfem_source_dir()) / "scenarios" / "ore_on_rubber_liner.toml");
   toml = with(toml, "min = [-0.12, -0.12, 0.14]", "min = [-0.1, -0.1, 0.0601]");
   toml = with(toml, "max = [0.12, 0.12, 0.20]", "max = [0.1, 0.1, 0.1]");
   toml = with(toml, "gap = 1e-4", "gap = 1e-5");

@@ -16,6 +16,7 @@
 #include "support.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/thread_limit.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -214,17 +215,20 @@ TEST_CASE("a checkpoint write killed half way leaves the previous one loadable",
 TEST_CASE("gfem stopped by SIGTERM leaves complete output and resumes to the same bits", "[checkpoint][cli]") {
   const TempDir dir("sigterm");
   std::string toml = pile();
-  toml.replace(toml.find("end_time = 0.05"), 15, "end_time = 1.0\nprobe_every = 1e-3");
+  toml.replace(toml.find("end_time = 0.05"), 15, "end_time = 0.3\nprobe_every = 1e-3");
   write_bytes(dir.path / "pile.toml", toml);
-  const std::string gfem = GFEM_EXECUTABLE;
+  const std::string gfem = gfem_test::gfem_executable();
   auto shell = [&](const std::string& command) {
     const int status = std::system(("cd " + dir.path.string() + " && " + command).c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
   REQUIRE(shell(gfem + " run pile.toml --out whole > whole.txt 2>/dev/null") == 0);
-  // Stop a second run part way; it checkpoints and exits 128 + SIGTERM.
-  const int stopped = shell(gfem + " run pile.toml --out part > part.txt 2>part.err & pid=$!; sleep 1.5; "
-                                   "kill -TERM $pid; wait $pid");
+  // Stop a second run part way, when it reports 10 % progress (a signal
+  // sent on a clock instead would need a longer run for the sanitizers'
+  // slower builds); it checkpoints and exits 128 + SIGTERM.
+  const std::string err = (dir.path / "part.err").string();  // the loop runs outside `cd dir`
+  const int stopped = shell(gfem + " run pile.toml --out part > part.txt 2> " + err + " & pid=$!; while kill -0 $pid " +
+                            "2> /dev/null && ! grep -qs progress: " + err + "; do sleep 0.01; done; kill -TERM $pid; wait $pid");
   INFO("stderr: " << read_bytes(dir.path / "part.err"));
   REQUIRE(stopped == 128 + SIGTERM);
   const std::string series = read_bytes(dir.path / "part" / "series.csv");
@@ -242,7 +246,7 @@ TEST_CASE("gfem refuses a damaged checkpoint with exit 2", "[checkpoint][cli]") 
   write_bytes(dir.path / "pile.toml", pile());
   write_bytes(dir.path / "junk.gfem", "GFEMCKPT but nothing else");
   const int status =
-      std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE +
+      std::system(("cd " + dir.path.string() + " && " + gfem_test::gfem_executable() +
                    " run pile.toml --out o --restart junk.gfem > /dev/null 2> err.txt").c_str());
   CHECK(WEXITSTATUS(status) == 2);
   CHECK_THAT(read_bytes(dir.path / "err.txt"), Contains("junk.gfem") && Contains("checkpoint"));
@@ -264,7 +268,7 @@ TEST_CASE("a full disk stops gfem with a message and the last checkpoint intact"
   std::string toml = pile();
   toml.replace(toml.find("end_time = 0.05"), 15, "end_time = 0.5\ncheckpoint_every = 2e-4\nprobe_every = 2e-5");
   write_bytes(dir.path / "pile.toml", toml);
-  const int status = std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE +
+  const int status = std::system(("cd " + dir.path.string() + " && " + gfem_test::gfem_executable() +
                                   " run pile.toml --out disk/out > out.txt 2> err.txt").c_str());
   const std::string err = read_bytes(dir.path / "err.txt");
   INFO("stderr: " << err);
@@ -281,7 +285,7 @@ TEST_CASE("gfem refuses a run that needs more memory than allowed, unless --forc
   const TempDir dir("memory");
   write_bytes(dir.path / "pile.toml", pile());
   auto run = [&](const std::string& flags) {
-    const int status = std::system(("cd " + dir.path.string() + " && " + GFEM_EXECUTABLE + " run pile.toml --out o " +
+    const int status = std::system(("cd " + dir.path.string() + " && " + gfem_test::gfem_executable() + " run pile.toml --out o " +
                                     flags + " > out.txt 2> err.txt").c_str());
     return WEXITSTATUS(status);
   };

@@ -15,6 +15,7 @@
 
 #include "program_support.hpp"
 #include "scenario_texts.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace gfem_test;
@@ -386,7 +387,7 @@ TEST_CASE("a run that goes numerically wrong exits 3, names the step and spheres
 TEST_CASE("gfem check accepts every scenario shipped in the repository", "[cli]") {
   const TempDir dir("check_shipped");
   std::vector<fs::path> files;
-  const fs::path scenarios = fs::path(GFEM_SOURCE_DIR) / "scenarios";
+  const fs::path scenarios = fs::path(gfem_test::gfem_source_dir()) / "scenarios";
   for (const fs::path& folder : {scenarios, scenarios / "validation"})
     for (const auto& entry : fs::directory_iterator(folder))
       if (entry.path().extension() == ".toml") files.push_back(entry.path());

@@ -5,10 +5,11 @@
 #include <cmath>
 
 #include "support.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
-gfem::Scenario hopper() { return gfem::load_scenario(std::string(GFEM_SOURCE_DIR) + "/scenarios/hopper.toml"); }
+gfem::Scenario hopper() { return gfem::load_scenario(std::string(gfem_test::gfem_source_dir()) + "/scenarios/hopper.toml"); }
 
 }  // namespace
 

@@ -26,6 +26,7 @@
 #include "solver/elements/sphere_elements.hpp"
 #include "solver/integration/stable_time_step.hpp"
 #include "support.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -398,7 +399,7 @@ struct Measured {
 // whatever other children the test process has had).
 Measured measured_gfem(const TempDir& dir, const std::string& shell_prefix, const std::string& arguments) {
   const std::string command = fmt::format("cd {} && {} exec {} {} > stdout.txt 2> stderr.txt", gfem_test::quoted(dir.path()),
-                                          shell_prefix, gfem_test::quoted(GFEM_EXECUTABLE), arguments);
+                                          shell_prefix, gfem_test::quoted(gfem_test::gfem_executable()), arguments);
   INFO("command: " << command);
   const pid_t child = ::fork();
   REQUIRE(child >= 0);

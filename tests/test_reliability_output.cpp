@@ -17,6 +17,7 @@
 #include "tasks/output_manifest.hpp"
 #include "tasks/row_file.hpp"
 #include "tasks/run_driver.hpp"
+#include "support/paths.hpp"
 
 using gfem_test::fields_of;
 using gfem_test::lines_of;
@@ -115,7 +116,7 @@ int run_and_signal(const TempDir& dir, const std::string& arguments, const std::
       "cd {} && {{ {} run {} --out {} > part.out 2> part.err & pid=$!; i=0; "
       "while [ \"$(stat -c %s {}/series.csv 2>/dev/null || echo 0)\" -le {} ] && [ $i -lt 6000 ]; do "
       "sleep 0.02; i=$((i+1)); done; sleep {}; kill -{} $pid; wait $pid 2>/dev/null; }}",
-      quoted(dir.path()), quoted(GFEM_EXECUTABLE), arguments, out, out, bytes, seconds, signal);
+      quoted(dir.path()), quoted(gfem_test::gfem_executable()), arguments, out, out, bytes, seconds, signal);
   const int raw = std::system(command.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "support.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ std::string read_text(const std::string& path) {
 // to a corner of the box: 523 touching spheres in 6 layers
 // that settle against the floor and two walls.
 std::string small_dense_bed() {
-  std::string toml = read_text(std::string(GFEM_SOURCE_DIR) + "/scenarios/dense.toml");
+  std::string toml = read_text(std::string(gfem_test::gfem_source_dir()) + "/scenarios/dense.toml");
   const std::string full = "max = [0.24, 0.24, 0.225]";
   const std::size_t at = toml.find(full);
   REQUIRE(at != std::string::npos);

@@ -18,6 +18,7 @@
 #include "scenarios/triangle_walls.hpp"
 #include "scenarios/wall_stl.hpp"
 #include "support.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -134,7 +135,7 @@ TEST_CASE("scenarios/hopper_rigid.toml's walls are the LIGGGHTS peer's 18 triang
   // 100 mm outlet at z = 0.55 m, 250 mm tall; a bin 480 x 480 x 500 mm on
   // z = 0; each face (lower i, lower i + 1, upper i + 1, upper i) cut along
   // its diagonal from lower i, the bin's floor first.
-  const gfem::Scenario s = gfem::load_scenario(fs::path(GFEM_SOURCE_DIR) / "scenarios" / "hopper_rigid.toml");
+  const gfem::Scenario s = gfem::load_scenario(fs::path(gfem_test::gfem_source_dir()) / "scenarios" / "hopper_rigid.toml");
   REQUIRE(s.walls.size() == 2);
   const auto hopper = corners_of(gfem::wall_triangles(s.model, s.walls[0]));
   const auto bin = corners_of(gfem::wall_triangles(s.model, s.walls[1]));

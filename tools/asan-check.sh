@@ -7,7 +7,9 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$here/build-asan
 jobs=${GFEM_JOBS:-$(nproc)}
 
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFEM_SANITIZE=address,undefined
+source "$here/tools/compiler-cache.sh"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGFEM_SANITIZE=address,undefined \
+  "${compiler_cache_args[@]}"
 cmake --build "$build" -j "$jobs"
 # The full-size hopper run (8768 spheres and 5668 shells for 5000 steps) is
 # left to the Release suite: under ASan it takes over 20 minutes on two cores,

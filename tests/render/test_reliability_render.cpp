@@ -14,6 +14,7 @@
 #include "../program_support.hpp"
 #include "../support.hpp"
 #include "scenarios/scenario.hpp"
+#include "../support/paths.hpp"
 
 using namespace gfem_test;
 namespace fs = std::filesystem;
@@ -102,7 +103,7 @@ TEST_CASE("the memory estimate of a run with large frames is within a factor 2 o
   write_file(dir / "frame.toml", toml);
   const double estimate = static_cast<double>(gfem::estimated_memory_bytes(gfem::parse_scenario(toml, "frame.toml")));
   const std::string command = fmt::format("cd {} && exec {} run frame.toml --out out > stdout.txt 2> stderr.txt",
-                                          quoted(dir.path()), quoted(GFEM_EXECUTABLE));
+                                          quoted(dir.path()), quoted(gfem_test::gfem_executable()));
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
   if (child == 0) {
