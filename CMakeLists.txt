@@ -21,7 +21,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # that must handle it (solver/contact/contact_law_table.hpp).
 add_compile_options(-Werror=switch)
 if(GFEM_SANITIZE)
-  add_compile_options(-fsanitize=${GFEM_SANITIZE} -fno-omit-frame-pointer -g)
+  # -O1 and line tables only (-g1, enough for the reports' file:line): with
+  # -O2 -g a test file took 2.2 times as long to compile under ASan + UBSan
+  # (139 s against 64 s of CPU for tests/test_tet_kernel.cpp), and compiling
+  # was most of CI's time. These come after the build type's flags and win.
+  add_compile_options(-fsanitize=${GFEM_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${GFEM_SANITIZE})
   if(GFEM_SANITIZE MATCHES "undefined")
     # oneTBB's flow graph destroys each task, then frees it through its static

@@ -20,8 +20,10 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -176,6 +178,42 @@ std::vector<Point3> read_points(vtkPointSet& data, const std::string& source) {
 
 void require_data(const void* data, const std::string& source) {
   if (!data) bad(source, "no data set");
+}
+
+// The point ids of every cell, each checked against the point count. A cell
+// must be one of `types` with its number of points (gfem writes `written`);
+// one with fewer than N points (a triangle among quads) ends in kNoCorner.
+struct CellShape {
+  int vtk_type;
+  vtkIdType points;
+};
+template <std::size_t N>
+std::vector<std::array<std::uint32_t, N>> read_cells(vtkUnstructuredGrid& data, std::initializer_list<CellShape> types,
+                                                     const char* written, const std::string& source) {
+  const vtkIdType points = data.GetNumberOfPoints();
+  const vtkIdType count = data.GetNumberOfCells();
+  std::vector<std::array<std::uint32_t, N>> cells(static_cast<std::size_t>(count));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType k = 0; k < count; ++k) {
+    const int type = data.GetCellType(k);
+    const CellShape* shape = std::find_if(types.begin(), types.end(), [&](const CellShape& t) { return t.vtk_type == type; });
+    if (shape == types.end()) {
+      const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
+      bad(source, fmt::format("cell {} is a {} (VTK type {}); gfem writes {} only", k,
+                              name ? name : "cell of unknown type", type, written));
+    }
+    data.GetCellPoints(k, ids);
+    if (ids->GetNumberOfIds() != shape->points)
+      bad(source, fmt::format("cell {} has {} points where its type has {}", k, ids->GetNumberOfIds(), shape->points));
+    auto& cell = cells[static_cast<std::size_t>(k)];
+    cell.fill(kNoCorner);
+    for (vtkIdType c = 0; c < shape->points; ++c) {
+      const vtkIdType id = ids->GetId(c);
+      if (id < 0 || id >= points) bad(source, fmt::format("cell {} names point {} of {}", k, id, points));
+      cell[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(id);
+    }
+  }
+  return cells;
 }
 
 }  // namespace
@@ -333,24 +371,7 @@ WallFrame walls_from_vtk(vtkUnstructuredGrid* data, const std::string& source) {
   walls.position = read_points(*data, source);
   const vtkIdType points = data->GetNumberOfPoints();
   const vtkIdType cells = data->GetNumberOfCells();
-  walls.cells.resize(static_cast<std::size_t>(cells));
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType k = 0; k < cells; ++k) {
-    const int type = data->GetCellType(k);
-    if (type != VTK_QUAD && type != VTK_TRIANGLE) {
-      const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
-      bad(source, fmt::format("cell {} is a {} (VTK type {}); gfem writes quads and triangles only", k,
-                              name ? name : "cell of unknown type", type));
-    }
-    data->GetCellPoints(k, ids);
-    auto& cell = walls.cells[static_cast<std::size_t>(k)];
-    cell[3] = kNoCorner;
-    for (vtkIdType c = 0; c < ids->GetNumberOfIds(); ++c) {
-      const vtkIdType id = ids->GetId(c);
-      if (id < 0 || id >= points) bad(source, fmt::format("cell {} names point {} of {}", k, id, points));
-      cell[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(id);
-    }
-  }
+  walls.cells = read_cells<4>(*data, {{VTK_QUAD, 4}, {VTK_TRIANGLE, 3}}, "quads and triangles", source);
   walls.displacement =
       read_doubles<3>(require_array<double>(data->GetPointData(), "point data", "displacement", 3, points, source));
   walls.von_mises =
@@ -364,22 +385,7 @@ SolidFrame solids_from_vtk(vtkUnstructuredGrid* data, const std::string& source)
   solids.position = read_points(*data, source);
   const vtkIdType points = data->GetNumberOfPoints();
   const vtkIdType cells = data->GetNumberOfCells();
-  solids.cells.resize(static_cast<std::size_t>(cells));
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType k = 0; k < cells; ++k) {
-    const int type = data->GetCellType(k);
-    if (type != VTK_TETRA) {
-      const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
-      bad(source, fmt::format("cell {} is a {} (VTK type {}); gfem writes solids as tetrahedra only", k,
-                              name ? name : "cell of unknown type", type));
-    }
-    data->GetCellPoints(k, ids);
-    for (vtkIdType c = 0; c < 4; ++c) {
-      const vtkIdType id = ids->GetId(c);
-      if (id < 0 || id >= points) bad(source, fmt::format("cell {} names point {} of {}", k, id, points));
-      solids.cells[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(id);
-    }
-  }
+  solids.cells = read_cells<4>(*data, {{VTK_TETRA, 4}}, "solids as tetrahedra", source);
   vtkPointData* pd = data->GetPointData();
   vtkCellData* cd = data->GetCellData();
   solids.displacement = read_doubles<3>(require_array<double>(pd, "point data", "displacement", 3, points, source));
