@@ -1,6 +1,8 @@
 // Solids in the frames and VTK files: the copy of a run's tetrahedra, their
 // boundary surface, the .vtu that ParaView reads, and the picture.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -20,6 +22,7 @@
 #include "render/frame_capture.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/solid_surface.hpp"
+#include "render/vtk_datasets.hpp"
 #include "render/vtk_files.hpp"
 #include "scenarios/solid_mesh.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
@@ -192,6 +195,35 @@ TEST_CASE("solids written as .vtu read back by VTK's reader as tetrahedra with t
   CHECK(back.stress == s.stress);
   CHECK(back.principal == s.principal);
   CHECK(back.von_mises == s.von_mises);
+}
+
+TEST_CASE("a solid data set whose cell is not a whole tetrahedron is refused, naming the cell", "[vtk][solid][input]") {
+  const SolidFrame s = box_frame(gfem::Vec3::Zero(), gfem::Vec3(0.2, 0.1, 0.1), 0.1, 1e5);
+  vtkSmartPointer<vtkUnstructuredGrid> data = solids_to_vtk(s);
+  REQUIRE(solids_from_vtk(data, "good.vtu").cells == s.cells);
+  // The last cell replaced by a tetrahedron of three points, then by a triangle.
+  const vtkIdType last = data->GetNumberOfCells() - 1;
+  const auto& corners = s.cells.back();
+  const vtkIdType three[3] = {corners[0], corners[1], corners[2]};
+  vtkNew<vtkUnstructuredGrid> broken;
+  broken->DeepCopy(data);
+  const bool triangle = GENERATE(false, true);
+  CAPTURE(triangle);
+  vtkNew<vtkCellArray> cells;
+  std::vector<int> types;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType e = 0; e < last; ++e) {
+    data->GetCellPoints(e, ids);
+    cells->InsertNextCell(ids);
+    types.push_back(VTK_TETRA);
+  }
+  cells->InsertNextCell(3, three);
+  types.push_back(triangle ? VTK_TRIANGLE : VTK_TETRA);
+  broken->SetCells(types.data(), cells);
+  const std::string expected = triangle ? fmt::format("cell {} is a vtkTriangle", last)
+                                        : fmt::format("cell {} has 3 points where its type has 4", last);
+  CHECK_THROWS_WITH(solids_from_vtk(broken, "broken.vtu"),
+                    Catch::Contains("broken.vtu") && Catch::Contains(expected));
 }
 
 TEST_CASE("a capture of a solid copies its tetrahedra's Cauchy stress, principal stresses, von Mises and x - X",
