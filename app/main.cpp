@@ -238,8 +238,9 @@ std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, cons
   }
 }
 
-int run(const std::string& file, const RunOptions& o) {
-  gfem::Scenario s = load(file);
+// The command-line options a scenario cannot take, refused before anything
+// is written: the exit status, or none.
+std::optional<int> refuse_run_options(const std::string& file, const gfem::Scenario& s, const RunOptions& o) {
   if (o.checkpoint_every >= 0.0 && o.checkpoint_every < s.run.dt * (1.0 - 1e-9)) {
     fmt::print(stderr, "{}: error: --checkpoint-every {} s is below the scenario's dt = {} s; it must be at least "
                        "one step\n", file, o.checkpoint_every, s.run.dt);
@@ -259,7 +260,10 @@ int run(const std::string& file, const RunOptions& o) {
                s.run.dt);
     return kExitBadInput;
   }
-  const gfem::ThreadLimit limit(o.threads);
+  return std::nullopt;
+}
+
+gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const RunOptions& o) {
   gfem::RunPlan plan;
   plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
   plan.probe_every = s.run.probe_every;
@@ -271,7 +275,57 @@ int run(const std::string& file, const RunOptions& o) {
   plan.checkpoint_path = *plan.output_dir / "checkpoint.gfem";
   plan.checkpoint_identity = identity_of(s);
   plan.stop_requested = [] { return g_stop_signal != 0; };
+  return plan;
+}
 
+void write_movie(const std::string& file, const RunOptions& o, const gfem::FrameOutput& frames,
+                 const gfem::RunPlan& plan) {
+  if (!o.movie || !frames.active()) return;
+  const std::filesystem::path frames_dir = *plan.output_dir / "frames";
+  const std::string problem = gfem::make_movie(frames_dir, *plan.output_dir / "movie.mp4", o.movie_fps);
+  if (problem.empty()) fmt::print("movie: {}\n", (*plan.output_dir / "movie.mp4").string());
+  else fmt::print(stderr, "{}: warning: {}\n", file, problem);
+}
+
+// --profile's table, or the one line of stage times a plain run prints.
+void print_stage_times(const RunOptions& o, const gfem::Simulation& sim, const gfem::RunSummary& r) {
+  if (o.profile) {
+    fmt::print(stderr, "{}", gfem::format_profile({sim.graph().stage_seconds(), r.output_s, r.wall_s, r.steps,
+                                                   r.particles, element_total(sim.model())}));
+    return;
+  }
+  std::string stages;
+  for (std::size_t k = 0; k < gfem::kStageCount; ++k)
+    stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
+                          sim.graph().stage_seconds()[k]);
+  fmt::print(stderr, "stage wall seconds: {}\n", stages);
+}
+
+// The lines a finished, stopped or failed run ends with.
+void print_run_summary(const std::string& file, const gfem::Simulation& sim, const gfem::RunSummary& r,
+                       const gfem::RunPlan& plan, const std::vector<gfem::WallSource>& walls) {
+  if (r.interrupted)
+    fmt::print(stderr, "{}: stopped by signal {} at step {}; resume with: gfem run {} --out {} --restart {}\n", file,
+               static_cast<int>(g_stop_signal), sim.steps(), file, plan.output_dir->string(),
+               plan.checkpoint_path->string());
+  fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "
+             "state_hash={:016x}\n",
+             r.failed ? "failed" : r.interrupted ? "stopped" : "done", sim.steps(), r.particles,
+             gfem::ThreadLimit::active(), r.rebuilds, r.wall_s, r.particle_steps_per_s, r.state_hash);
+  if (!plan.census.regions.empty() || plan.census.has_domain) {
+    std::string counts;
+    for (std::size_t k = 0; k < plan.census.regions.size(); ++k)
+      counts += fmt::format("in_{}={} ", plan.census.regions[k].name, r.census.in_region[k]);
+    fmt::print("particles: {}elsewhere={} lost={}\n", counts, r.census.elsewhere, r.census.lost);
+  }
+  print_largest_element_stress(r, walls);
+}
+
+int run(const std::string& file, const RunOptions& o) {
+  gfem::Scenario s = load(file);
+  if (const std::optional<int> refused = refuse_run_options(file, s, o)) return *refused;
+  const gfem::ThreadLimit limit(o.threads);
+  gfem::RunPlan plan = plan_of(file, s, o);
   std::optional<gfem::Checkpoint> resume;
   if (!o.restart.empty()) {
     try {
@@ -308,22 +362,8 @@ int run(const std::string& file, const RunOptions& o) {
                                       [&] { return gfem::run_to_end(sim, plan, std::ref(progress)); });
   progress.finish();
   in_stage("'writing the frames and VTK files'", [&] { frames.finish(); });
-  if (o.movie && frames.active()) {
-    const std::filesystem::path frames_dir = *plan.output_dir / "frames";
-    const std::string problem = gfem::make_movie(frames_dir, *plan.output_dir / "movie.mp4", o.movie_fps);
-    if (problem.empty()) fmt::print("movie: {}\n", (*plan.output_dir / "movie.mp4").string());
-    else fmt::print(stderr, "{}: warning: {}\n", file, problem);
-  }
-  if (o.profile) {
-    fmt::print(stderr, "{}", gfem::format_profile({sim.graph().stage_seconds(), r.output_s, r.wall_s, r.steps,
-                                                   r.particles, element_total(sim.model())}));
-  } else {
-    std::string stages;
-    for (std::size_t k = 0; k < gfem::kStageCount; ++k)
-      stages += fmt::format("{}{} {:.3f}", k ? ", " : "", gfem::stage_name(static_cast<gfem::Stage>(k)),
-                            sim.graph().stage_seconds()[k]);
-    fmt::print(stderr, "stage wall seconds: {}\n", stages);
-  }
+  write_movie(file, o, frames, plan);
+  print_stage_times(o, sim, r);
   if (const auto stage = sim.report().out_of_memory(); r.failed && stage) {
     fmt::print(stderr, "{}: error: out of memory in stage '{}' at step {}: the run needs more memory than the machine "
                        "gives it (gfem check prints an estimate); output up to the last good step is in {}\n",
@@ -331,21 +371,7 @@ int run(const std::string& file, const RunOptions& o) {
     return kExitError;
   }
   if (r.failed) print_failure(file, r, sim, plan);
-  if (r.interrupted)
-    fmt::print(stderr, "{}: stopped by signal {} at step {}; resume with: gfem run {} --out {} --restart {}\n", file,
-               static_cast<int>(g_stop_signal), sim.steps(), file, plan.output_dir->string(),
-               plan.checkpoint_path->string());
-  fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "
-             "state_hash={:016x}\n",
-             r.failed ? "failed" : r.interrupted ? "stopped" : "done", sim.steps(), r.particles,
-             gfem::ThreadLimit::active(), r.rebuilds, r.wall_s, r.particle_steps_per_s, r.state_hash);
-  if (!plan.census.regions.empty() || plan.census.has_domain) {
-    std::string counts;
-    for (std::size_t k = 0; k < plan.census.regions.size(); ++k)
-      counts += fmt::format("in_{}={} ", plan.census.regions[k].name, r.census.in_region[k]);
-    fmt::print("particles: {}elsewhere={} lost={}\n", counts, r.census.elsewhere, r.census.lost);
-  }
-  print_largest_element_stress(r, walls);
+  print_run_summary(file, sim, r, plan, walls);
   if (r.failed) return kExitRunFailed;
   if (r.interrupted) return 128 + static_cast<int>(g_stop_signal);
   return kExitOk;
