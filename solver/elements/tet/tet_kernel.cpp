@@ -1,10 +1,13 @@
 #include "solver/elements/tet/tet_kernel.hpp"
+#include "solver/elements/tet/tet_kernel_alone.hpp"
 
 #include <cmath>
 
 #include "solver/elements/tet/tet_geometry.hpp"
 #include "solver/elements/tet/tet_stress.hpp"
+#include "solver/elements/tet/tet_block.hpp"
 #include "solver/integration/stable_time_step.hpp"
+#include "solver/lanes.hpp"
 
 namespace gfem {
 
@@ -12,13 +15,6 @@ namespace {
 
 std::array<Vec3, 4> corners(const NodeStore& nodes, const std::array<std::uint32_t, 4>& n) {
   return {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]};
-}
-
-// sum_a p_a (x) g_a: the gradient of the linear field with nodal values p_a.
-Mat3 field_gradient(const std::array<Vec3, 4>& p, const std::array<Vec3, 4>& g) {
-  Mat3 h = Mat3::Zero();
-  for (int a = 0; a < 4; ++a) h += p[a] * g[a].transpose();
-  return h;
 }
 
 // Why element e was skipped: its signed volume, reported against the corner
@@ -55,39 +51,186 @@ FailureRecord non_finite_loads(const std::array<Vec3, 4>& x, std::size_t e) {
   return r;
 }
 
-// The velocity gradient grad v(n-1/2) of element e on the geometry its
-// rates live on: the mid-step x(n) - dt/2 v(n-1/2) for the finite
-// formulations, where a rigid rotation's chord velocities have an exactly
-// skew gradient (Cayley), so it neither strains nor damps; the reference
-// for the linear one, whose forces are K u and K v there.
-Mat3 velocity_gradient(const TetElements& tets, std::size_t e, const NodeStore& nodes, const std::array<Vec3, 4>& x,
-                       double dt_s) {
-  std::array<Vec3, 4> v;
-  for (int a = 0; a < 4; ++a) v[a] = nodes.velocity[tets.nodes[e][a]];
-  if (tets.formulation[e] == TetFormulation::linear) return field_gradient(v, tets.reference[e].gradient);
-  std::array<Vec3, 4> mid;
-  for (int a = 0; a < 4; ++a) mid[a] = x[a] - 0.5 * dt_s * v[a];
-  return field_gradient(v, tet_shape(mid).gradient);
+// Elements per block of the lane kernel: Lanes<4> is two SSE2 or one AVX
+// register per value, and four elements' divisions in flight at once.
+constexpr int kBlock = 4;
+using Block = Lanes<kBlock>;
+
+GFEM_ALWAYS_INLINE double& lane(double& t, int) { return t; }
+GFEM_ALWAYS_INLINE double lane(const double& t, int) { return t; }
+GFEM_ALWAYS_INLINE double& lane(Block& t, int l) { return t.v[l]; }
+GFEM_ALWAYS_INLINE double lane(const Block& t, int l) { return t.v[l]; }
+
+// What the kernel reads of one element (T = double) or of a block.
+template <class T>
+struct ElementInput {
+  Vec3Of<T> x[4];                   // m, x(n)
+  Vec3Of<T> v[4];                   // m/s, v(n-1/2)
+  Vec3Of<T> reference[4];           // m, X_a (total formulations)
+  Vec3Of<T> reference_gradient[4];  // 1/m, grad_X N_a
+  T reference_volume;               // m3
+  tet::Sym3<T> stress;              // Pa, the stored Cauchy stress
+  T lambda, mu;                     // Pa, Lame's constants
+};
+
+template <class T>
+struct ElementOutput {
+  T volume;              // m3, on x(n): not positive means inverted
+  tet::Sym3<T> stress;   // Pa, the new stress (to store)
+  Vec3Of<T> load[4];     // N, minus the internal forces
+  T finite;              // 0 where the force stress and the loads are finite, NaN otherwise
+};
+
+// Lame's constants per material, computed once a call (a division each).
+class LameTable {
+ public:
+  explicit LameTable(const std::vector<Material>& materials) : materials_(materials), known_(materials.size(), false),
+                                                                 lame_(materials.size()) {}
+  const Lame& of(std::uint16_t m) {
+    if (!known_[m]) {
+      lame_[m] = lame(materials_[m]);
+      known_[m] = true;
+    }
+    return lame_[m];
+  }
+
+ private:
+  const std::vector<Material>& materials_;
+  std::vector<bool> known_;
+  std::vector<Lame> lame_;
+};
+
+// Fills lanes [0, N) of `in` from elements element[0..N).
+template <class T, int N>
+void load_input(const TetElements& tets, const NodeStore& nodes, const std::size_t (&element)[N], LameTable& lames,
+                ElementInput<T>& in) {
+  const bool total = tets.formulation[element[0]] != TetFormulation::updated_lagrangian;
+  for (int l = 0; l < N; ++l) {
+    const std::size_t e = element[l];
+    for (int a = 0; a < 4; ++a) {
+      const std::uint32_t n = tets.nodes[e][a];
+      const Vec3& x = nodes.position[n];
+      const Vec3& v = nodes.velocity[n];
+      lane(in.x[a].x, l) = x.x(), lane(in.x[a].y, l) = x.y(), lane(in.x[a].z, l) = x.z();
+      lane(in.v[a].x, l) = v.x(), lane(in.v[a].y, l) = v.y(), lane(in.v[a].z, l) = v.z();
+    }
+    if (total) {
+      const TetReference& r = tets.reference[e];
+      for (int a = 0; a < 4; ++a) {
+        lane(in.reference[a].x, l) = r.position[a].x(), lane(in.reference[a].y, l) = r.position[a].y();
+        lane(in.reference[a].z, l) = r.position[a].z();
+        lane(in.reference_gradient[a].x, l) = r.gradient[a].x(), lane(in.reference_gradient[a].y, l) = r.gradient[a].y();
+        lane(in.reference_gradient[a].z, l) = r.gradient[a].z();
+      }
+      lane(in.reference_volume, l) = r.volume;
+    }
+    const TetStress& s = tets.state[e].stress;
+    lane(in.stress.xx, l) = s[kTetXX], lane(in.stress.yy, l) = s[kTetYY], lane(in.stress.zz, l) = s[kTetZZ];
+    lane(in.stress.yz, l) = s[kTetYZ], lane(in.stress.zx, l) = s[kTetZX], lane(in.stress.xy, l) = s[kTetXY];
+    const Lame& c = lames.of(tets.material[e]);
+    lane(in.lambda, l) = c.lambda;
+    lane(in.mu, l) = c.mu;
+  }
 }
 
-// The new stress of element e (not stored); l is the velocity gradient
-// (read by the updated Lagrangian only).
-Mat3 element_stress(const TetElements& tets, std::size_t e, const Lame& c, const std::array<Vec3, 4>& x,
-                    const Mat3& l, double dt_s) {
-  const TetReference& ref = tets.reference[e];
-  switch (tets.formulation[e]) {
+// The velocity gradient grad v(n-1/2) on the geometry the rates live on:
+// the mid-step x(n) - dt/2 v(n-1/2) for the finite formulations, where a
+// rigid rotation's chord velocities have an exactly skew gradient (Cayley),
+// so it neither strains nor damps; the reference for the linear one, whose
+// forces are K u and K v there.
+template <class T>
+GFEM_ALWAYS_INLINE tet::Mat3Of<T> velocity_gradient(TetFormulation how, const ElementInput<T>& in, double dt_s) {
+  if (how == TetFormulation::linear) return tet::field_gradient(in.v, in.reference_gradient);
+  Vec3Of<T> mid[4];
+  const T half_step(0.5 * dt_s);
+  for (int a = 0; a < 4; ++a) mid[a] = in.x[a] - half_step * in.v[a];
+  return tet::field_gradient(in.v, tet::shape(mid).gradient);
+}
+
+// The new stress, the loads and their checks of one element or block, all
+// of formulation `how`. beta: the stiffness damping (s).
+template <class T>
+GFEM_ALWAYS_INLINE ElementOutput<T> element_forces(TetFormulation how, const ElementInput<T>& in, double dt_s,
+                                                   double beta) {
+  ElementOutput<T> out;
+  const tet::Shape<T> now = tet::shape(in.x);
+  out.volume = now.volume;
+  const bool damped = beta > 0.0;
+  tet::Mat3Of<T> l{};
+  if (damped || how == TetFormulation::updated_lagrangian) l = velocity_gradient(how, in, dt_s);
+  switch (how) {
     case TetFormulation::updated_lagrangian:
-      return hughes_winget_update(tensor_of(tets.state[e].stress), l, dt_s, c);
+      out.stress = tet::hughes_winget(in.stress, l, dt_s, in.lambda, in.mu);
+      break;
     case TetFormulation::almansi:
     case TetFormulation::linear: {
-      std::array<Vec3, 4> u;
-      for (int a = 0; a < 4; ++a) u[a] = x[a] - ref.position[a];
-      const Mat3 h = field_gradient(u, ref.gradient);
-      if (tets.formulation[e] == TetFormulation::almansi) return almansi_stress(Mat3::Identity() + h, c);
-      return linear_stress(h, c);
+      Vec3Of<T> u[4];
+      for (int a = 0; a < 4; ++a) u[a] = in.x[a] - in.reference[a];
+      const tet::Mat3Of<T> h = tet::field_gradient(u, in.reference_gradient);
+      out.stress = how == TetFormulation::almansi ? tet::almansi(h, in.lambda, in.mu)
+                                                  : tet::isotropic(tet::symmetric_part(h), in.lambda, in.mu);
+      break;
     }
   }
-  return Mat3::Zero();  // not reached: the switch is exhaustive
+  // beta C : D, the stiffness-proportional part of C = alpha M + beta K:
+  // it loads the nodes and is not stored (it is no elastic history).
+  const tet::Sym3<T> s =
+      damped ? out.stress + T(beta) * tet::isotropic(tet::symmetric_part(l), in.lambda, in.mu) : out.stress;
+  // The forces act on x(n), the linear formulation's on the reference.
+  const bool on_reference = how == TetFormulation::linear;
+  const T& volume = on_reference ? in.reference_volume : now.volume;
+  const Vec3Of<T>(&gradient)[4] = on_reference ? in.reference_gradient : now.gradient;
+  // x - x is 0 for a finite x and NaN otherwise; a sum of such is 0 only if all are.
+  T finite = ((s.xx - s.xx) + (s.yy - s.yy)) + ((s.zz - s.zz) + (s.yz - s.yz)) + ((s.zx - s.zx) + (s.xy - s.xy));
+  tet::corner_loads(s, volume, gradient, out.load);
+  for (const Vec3Of<T>& f : out.load) finite = finite + ((f.x - f.x) + (f.y - f.y)) + (f.z - f.z);
+  out.finite = finite;
+  return out;
+}
+
+// Stores lane l of `out` as element e's loads and stress, or records why
+// it was skipped (zero loads, the stress kept).
+template <class T>
+void store_output(TetElements& tets, const NodeStore& nodes, const ElementOutput<T>& out, int l, std::size_t e,
+                  ElementTally& tally, TetCornerLoads& loads) {
+  std::array<Vec3, 4>& f = loads.force[e];
+  if (!(lane(out.volume, l) > 0.0)) {  // NaN too
+    const std::array<Vec3, 4> x = corners(nodes, tets.nodes[e]);
+    for (Vec3& corner : f) corner.setZero();
+    ++tally.inverted;
+    keep_first(tally.first_failure, inverted_shape(tet_shape(x), x, e));
+    return;
+  }
+  if (!(lane(out.finite, l) == 0.0)) {
+    for (Vec3& corner : f) corner.setZero();
+    ++tally.non_finite;
+    keep_first(tally.first_failure, non_finite_loads(corners(nodes, tets.nodes[e]), e));
+    return;
+  }
+  for (int a = 0; a < 4; ++a) f[a] = Vec3(lane(out.load[a].x, l), lane(out.load[a].y, l), lane(out.load[a].z, l));
+  TetStress& s = tets.state[e].stress;
+  s[kTetXX] = lane(out.stress.xx, l), s[kTetYY] = lane(out.stress.yy, l), s[kTetZZ] = lane(out.stress.zz, l);
+  s[kTetYZ] = lane(out.stress.yz, l), s[kTetZX] = lane(out.stress.zx, l), s[kTetXY] = lane(out.stress.xy, l);
+}
+
+void one_element(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t e, LameTable& lames,
+                 ElementTally& tally, TetCornerLoads& out) {
+  ElementInput<double> in;
+  const std::size_t element[1] = {e};
+  load_input(tets, nodes, element, lames, in);
+  store_output(tets, nodes, element_forces(tets.formulation[e], in, dt_s, tets.stiffness_damping_s), 0, e, tally,
+               out);
+}
+
+// Elements [first, first + kBlock), of one formulation, side by side.
+void one_block(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t first, LameTable& lames,
+               ElementTally& tally, TetCornerLoads& out) {
+  ElementInput<Block> in;
+  std::size_t element[kBlock];
+  for (int l = 0; l < kBlock; ++l) element[l] = first + static_cast<std::size_t>(l);
+  load_input(tets, nodes, element, lames, in);
+  const ElementOutput<Block> result = element_forces(tets.formulation[first], in, dt_s, tets.stiffness_damping_s);
+  for (int l = 0; l < kBlock; ++l) store_output(tets, nodes, result, l, element[l], tally, out);
 }
 
 }  // namespace
@@ -102,46 +245,28 @@ void add_tet_lumped_mass(const TetElements& tets, const std::vector<Material>& m
 ElementTally tet_internal_forces(TetElements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
                                  double dt_s, std::size_t begin, std::size_t end, TetCornerLoads& out) {
   ElementTally tally;
-  // Lame's constants of the last material seen: a mesh is mostly one.
-  std::size_t lame_material = materials.size();
-  Lame c;
-  for (std::size_t e = begin; e < end; ++e) {
-    std::array<Vec3, 4>& loads = out.force[e];
-    for (Vec3& f : loads) f.setZero();
-    const std::array<Vec3, 4> x = corners(nodes, tets.nodes[e]);
-    const TetShape now = tet_shape(x);
-    if (!(now.volume > 0.0)) {  // NaN too
-      ++tally.inverted;
-      keep_first(tally.first_failure, inverted_shape(now, x, e));
-      continue;
+  LameTable lames(materials);
+  std::size_t e = begin;
+  for (; e + kBlock <= end; e += kBlock) {
+    const TetFormulation how = tets.formulation[e];
+    bool shared = true;
+    for (int l = 1; l < kBlock; ++l) shared = shared && tets.formulation[e + static_cast<std::size_t>(l)] == how;
+    if (shared) {
+      one_block(tets, nodes, dt_s, e, lames, tally, out);
+    } else {  // a block across meshes of two formulations: one at a time, the same bits
+      for (int l = 0; l < kBlock; ++l) one_element(tets, nodes, dt_s, e + static_cast<std::size_t>(l), lames, tally, out);
     }
-    if (tets.material[e] != lame_material) c = lame(materials[lame_material = tets.material[e]]);
-    const bool damped = tets.stiffness_damping_s > 0.0;
-    const bool needs_rate = damped || tets.formulation[e] == TetFormulation::updated_lagrangian;
-    const Mat3 l = needs_rate ? velocity_gradient(tets, e, nodes, x, dt_s) : Mat3::Zero();
-    const Mat3 stress = element_stress(tets, e, c, x, l, dt_s);
-    // beta C : D, the stiffness-proportional part of C = alpha M + beta K:
-    // it loads the nodes and is not stored (it is no elastic history).
-    Mat3 damped_stress;
-    if (damped) damped_stress = stress + tets.stiffness_damping_s * isotropic_stress(c, 0.5 * (l + l.transpose()));
-    const Mat3& force_stress = damped ? damped_stress : stress;
-    // The forces act on x(n), the linear formulation's on the reference.
-    const bool on_reference = tets.formulation[e] == TetFormulation::linear;
-    const double volume = on_reference ? tets.reference[e].volume : now.volume;
-    const std::array<Vec3, 4>& gradient = on_reference ? tets.reference[e].gradient : now.gradient;
-    bool finite = force_stress.allFinite();
-    for (int a = 0; a < 4; ++a) {
-      loads[a] = -volume * (force_stress * gradient[a]);  // minus the internal force
-      finite = finite && loads[a].allFinite();
-    }
-    if (!finite) {
-      for (Vec3& f : loads) f.setZero();
-      ++tally.non_finite;
-      keep_first(tally.first_failure, non_finite_loads(x, e));
-      continue;
-    }
-    tets.state[e].stress = voigt_of(stress);
   }
+  for (; e < end; ++e) one_element(tets, nodes, dt_s, e, lames, tally, out);
+  return tally;
+}
+
+ElementTally tet_internal_forces_one_at_a_time(TetElements& tets, const std::vector<Material>& materials,
+                                               const NodeStore& nodes, double dt_s, std::size_t begin,
+                                               std::size_t end, TetCornerLoads& out) {
+  ElementTally tally;
+  LameTable lames(materials);
+  for (std::size_t e = begin; e < end; ++e) one_element(tets, nodes, dt_s, e, lames, tally, out);
   return tally;
 }
 
