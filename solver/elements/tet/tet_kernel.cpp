@@ -138,46 +138,47 @@ void load_input(const TetElements& tets, const NodeStore& nodes, const std::size
 // rigid rotation's chord velocities have an exactly skew gradient (Cayley),
 // so it neither strains nor damps; the reference for the linear one, whose
 // forces are K u and K v there.
-template <class T>
-GFEM_ALWAYS_INLINE tet::Mat3Of<T> velocity_gradient(TetFormulation how, const ElementInput<T>& in, double dt_s) {
-  if (how == TetFormulation::linear) return tet::field_gradient(in.v, in.reference_gradient);
-  Vec3Of<T> mid[4];
-  const T half_step(0.5 * dt_s);
-  for (int a = 0; a < 4; ++a) mid[a] = in.x[a] - half_step * in.v[a];
-  return tet::field_gradient(in.v, tet::shape(mid).gradient);
+template <TetFormulation How, class T>
+GFEM_ALWAYS_INLINE tet::Mat3Of<T> velocity_gradient(const ElementInput<T>& in, double dt_s) {
+  if constexpr (How == TetFormulation::linear) {
+    return tet::field_gradient(in.v, in.reference_gradient);
+  } else {
+    Vec3Of<T> mid[4];
+    const T half_step(0.5 * dt_s);
+    for (int a = 0; a < 4; ++a) mid[a] = in.x[a] - half_step * in.v[a];
+    return tet::field_gradient(in.v, tet::shape(mid).gradient);
+  }
 }
 
-// The new stress, the loads and their checks of one element or block, all
-// of formulation `how`. beta: the stiffness damping (s).
-template <class T>
-GFEM_ALWAYS_INLINE ElementOutput<T> element_forces(TetFormulation how, const ElementInput<T>& in, double dt_s,
-                                                   double beta) {
-  ElementOutput<T> out;
+template <TetFormulation How, class T>
+GFEM_ALWAYS_INLINE tet::Sym3<T> new_stress(const ElementInput<T>& in, const tet::Mat3Of<T>& l, double dt_s) {
+  if constexpr (How == TetFormulation::updated_lagrangian) {
+    return tet::hughes_winget(in.stress, l, dt_s, in.lambda, in.mu);
+  } else {
+    Vec3Of<T> u[4];
+    for (int a = 0; a < 4; ++a) u[a] = in.x[a] - in.reference[a];
+    const tet::Mat3Of<T> h = tet::field_gradient(u, in.reference_gradient);
+    if constexpr (How == TetFormulation::almansi) return tet::almansi(h, in.lambda, in.mu);
+    else return tet::isotropic(tet::symmetric_part(h), in.lambda, in.mu);
+  }
+}
+
+// The new stress, the loads and their checks of one element or block of
+// formulation How; Damped: with the stiffness damping beta (s) > 0. Each
+// pair is its own straight-line code (no branches inside the arithmetic).
+template <TetFormulation How, bool Damped, class T>
+GFEM_ALWAYS_INLINE void element_forces(const ElementInput<T>& in, double dt_s, double beta, ElementOutput<T>& out) {
   const tet::Shape<T> now = tet::shape(in.x);
   out.volume = now.volume;
-  const bool damped = beta > 0.0;
-  tet::Mat3Of<T> l{};
-  if (damped || how == TetFormulation::updated_lagrangian) l = velocity_gradient(how, in, dt_s);
-  switch (how) {
-    case TetFormulation::updated_lagrangian:
-      out.stress = tet::hughes_winget(in.stress, l, dt_s, in.lambda, in.mu);
-      break;
-    case TetFormulation::almansi:
-    case TetFormulation::linear: {
-      Vec3Of<T> u[4];
-      for (int a = 0; a < 4; ++a) u[a] = in.x[a] - in.reference[a];
-      const tet::Mat3Of<T> h = tet::field_gradient(u, in.reference_gradient);
-      out.stress = how == TetFormulation::almansi ? tet::almansi(h, in.lambda, in.mu)
-                                                  : tet::isotropic(tet::symmetric_part(h), in.lambda, in.mu);
-      break;
-    }
-  }
+  constexpr bool needs_rate = Damped || How == TetFormulation::updated_lagrangian;
+  const tet::Mat3Of<T> l = needs_rate ? velocity_gradient<How>(in, dt_s) : tet::Mat3Of<T>{};
+  out.stress = new_stress<How>(in, l, dt_s);
   // beta C : D, the stiffness-proportional part of C = alpha M + beta K:
   // it loads the nodes and is not stored (it is no elastic history).
-  const tet::Sym3<T> s =
-      damped ? out.stress + T(beta) * tet::isotropic(tet::symmetric_part(l), in.lambda, in.mu) : out.stress;
+  tet::Sym3<T> s = out.stress;
+  if constexpr (Damped) s = s + T(beta) * tet::isotropic(tet::symmetric_part(l), in.lambda, in.mu);
   // The forces act on x(n), the linear formulation's on the reference.
-  const bool on_reference = how == TetFormulation::linear;
+  constexpr bool on_reference = How == TetFormulation::linear;
   const T& volume = on_reference ? in.reference_volume : now.volume;
   const Vec3Of<T>(&gradient)[4] = on_reference ? in.reference_gradient : now.gradient;
   // x - x is 0 for a finite x and NaN otherwise; a sum of such is 0 only if all are.
@@ -185,7 +186,6 @@ GFEM_ALWAYS_INLINE ElementOutput<T> element_forces(TetFormulation how, const Ele
   tet::corner_loads(s, volume, gradient, out.load);
   for (const Vec3Of<T>& f : out.load) finite = finite + ((f.x - f.x) + (f.y - f.y)) + (f.z - f.z);
   out.finite = finite;
-  return out;
 }
 
 // Stores lane l of `out` as element e's loads and stress, or records why
@@ -213,24 +213,48 @@ void store_output(TetElements& tets, const NodeStore& nodes, const ElementOutput
   s[kTetYZ] = lane(out.stress.yz, l), s[kTetZX] = lane(out.stress.zx, l), s[kTetXY] = lane(out.stress.xy, l);
 }
 
+// Elements element[0..N) (one, or a block of kBlock in lanes), all of
+// formulation How.
+template <TetFormulation How, bool Damped, class T, int N>
+void run_elements(TetElements& tets, const NodeStore& nodes, double dt_s, const std::size_t (&element)[N],
+                  LameTable& lames, ElementTally& tally, TetCornerLoads& out) {
+  ElementInput<T> in;
+  load_input(tets, nodes, element, lames, in);
+  ElementOutput<T> result;
+  element_forces<How, Damped>(in, dt_s, tets.stiffness_damping_s, result);
+  for (int l = 0; l < N; ++l) store_output(tets, nodes, result, l, element[l], tally, out);
+}
+
+// run_elements for elements [first, first + N) of one formulation and the
+// damping of tets: a switch per call, outside the arithmetic.
+template <class T, int N>
+void run_range(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t first, LameTable& lames,
+               ElementTally& tally, TetCornerLoads& out) {
+  std::size_t element[N];
+  for (int l = 0; l < N; ++l) element[l] = first + static_cast<std::size_t>(l);
+  const bool damped = tets.stiffness_damping_s > 0.0;
+  switch (tets.formulation[first]) {
+    case TetFormulation::updated_lagrangian:
+      if (damped) return run_elements<TetFormulation::updated_lagrangian, true, T>(tets, nodes, dt_s, element, lames, tally, out);
+      return run_elements<TetFormulation::updated_lagrangian, false, T>(tets, nodes, dt_s, element, lames, tally, out);
+    case TetFormulation::almansi:
+      if (damped) return run_elements<TetFormulation::almansi, true, T>(tets, nodes, dt_s, element, lames, tally, out);
+      return run_elements<TetFormulation::almansi, false, T>(tets, nodes, dt_s, element, lames, tally, out);
+    case TetFormulation::linear:
+      if (damped) return run_elements<TetFormulation::linear, true, T>(tets, nodes, dt_s, element, lames, tally, out);
+      return run_elements<TetFormulation::linear, false, T>(tets, nodes, dt_s, element, lames, tally, out);
+  }
+}
+
 void one_element(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t e, LameTable& lames,
                  ElementTally& tally, TetCornerLoads& out) {
-  ElementInput<double> in;
-  const std::size_t element[1] = {e};
-  load_input(tets, nodes, element, lames, in);
-  store_output(tets, nodes, element_forces(tets.formulation[e], in, dt_s, tets.stiffness_damping_s), 0, e, tally,
-               out);
+  run_range<double, 1>(tets, nodes, dt_s, e, lames, tally, out);
 }
 
 // Elements [first, first + kBlock), of one formulation, side by side.
 void one_block(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t first, LameTable& lames,
                ElementTally& tally, TetCornerLoads& out) {
-  ElementInput<Block> in;
-  std::size_t element[kBlock];
-  for (int l = 0; l < kBlock; ++l) element[l] = first + static_cast<std::size_t>(l);
-  load_input(tets, nodes, element, lames, in);
-  const ElementOutput<Block> result = element_forces(tets.formulation[first], in, dt_s, tets.stiffness_damping_s);
-  for (int l = 0; l < kBlock; ++l) store_output(tets, nodes, result, l, element[l], tally, out);
+  run_range<Block, kBlock>(tets, nodes, dt_s, first, lames, tally, out);
 }
 
 }  // namespace
