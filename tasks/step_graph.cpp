@@ -116,7 +116,11 @@ void StepGraph::bin_cells() {
         model_.nodes.size(), grains_.nodes, 0.0,
         [&](std::size_t b, std::size_t e) { return max_displacement_squared(model_.nodes, at_build, b, e); },
         [](double a, double b) { return std::max(a, b); });
-    report_.rebuilt = contacts_.rebuild_due || moved_sq > half_skin * half_skin;
+    // A model in which nothing can touch (no spheres, no contact nodes: a
+    // shell or solid structure alone) keeps its first, empty lists: with
+    // its skin of 0 it would rebuild at every step it moves.
+    const bool can_touch = n > 0 || !model_.contact_nodes.empty();
+    report_.rebuilt = contacts_.rebuild_due || (can_touch && moved_sq > half_skin * half_skin);
     if (!report_.rebuilt) return;
 
     const auto& x = model_.nodes.position;

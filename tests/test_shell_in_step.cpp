@@ -105,3 +105,15 @@ TEST_CASE("a run with shells ends with shells.csv, one row per element", "[shell
   CHECK_FALSE(std::filesystem::exists(dir / "shells.csv.tmp"));
   std::filesystem::remove_all(dir);
 }
+
+// Nothing in a plate alone can touch anything: its contact lists, empty,
+// are built once, not at every step it moves (with no spheres its skin is
+// 0, and half of 0 is exceeded by any motion).
+TEST_CASE("a shell plate alone builds its contact lists once", "[shell][detection]") {
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(loaded_plate("pinned", 1000.0, 0.0)));
+  for (int step = 0; step < 200; ++step) sim.step();
+  const auto w = std::abs(sim.model().nodes.position[sim.model().nodes.size() / 2].z());
+  CAPTURE(w);
+  REQUIRE(w > 0.0);  // the plate moved
+  CHECK(sim.contacts().rebuild_count == 1);
+}
