@@ -12,6 +12,7 @@
 #include "scenarios/scenario.hpp"
 #include "solver/contact/facet_contact_selection.hpp"
 #include "solver/contact/pair_list.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 
 namespace gfem {
 
@@ -93,6 +94,18 @@ constexpr double kBytesPerFacetSlot =
     2.0 * (sizeof(std::uint64_t) + sizeof(TangentialHistory) + sizeof(FeatureId)) + sizeof(ForceRecord) +
     sizeof(Vec3) + sizeof(std::array<double, 4>) + 2 * sizeof(std::uint32_t);
 
+// Per contact node of the solids (node-to-surface contact): its own arrays
+// (node, body, material, penalty), the list's start, and a few slots (a
+// boundary node is near the faces of one other body at a time, as a sphere
+// near a wall): in both lists (key, ids, history, weights), the force record
+// and engaged flag, the incidence entry and the kept copy.
+constexpr double kSlotsPerContactNode = 4.0;
+constexpr double kBytesPerContactNode = 2 * sizeof(std::uint32_t) + sizeof(std::uint16_t) + 2 * sizeof(double) +
+                                        sizeof(std::size_t);
+constexpr double kBytesPerNodeContactSlot =
+    2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) + sizeof(std::array<double, 4>)) +
+    sizeof(ForceRecord) + sizeof(std::uint8_t) + sizeof(std::uint32_t) + kBytesPerPairKept;
+
 }  // namespace
 
 std::size_t estimated_memory_bytes(const Scenario& s) {
@@ -114,6 +127,10 @@ std::size_t estimated_memory_bytes(const Scenario& s) {
     bytes += static_cast<double>(m.elements.of<Kind>().size()) * bytes_per_element<Kind>();
   });
   bytes += static_cast<double>(m.facets.size()) * kBytesPerFacet;
+  const auto& tets = m.elements.of<TetKind>();
+  if (!tets.face_pressure.empty()) bytes += static_cast<double>(tets.size()) * sizeof(std::array<double, 4>);
+  bytes += static_cast<double>(m.contact_nodes.size()) *
+           (kBytesPerContactNode + kSlotsPerContactNode * kBytesPerNodeContactSlot);
   if (s.output.wants_frames())
     bytes += kRendererBytes + kBytesPerPixel * static_cast<double>(s.output.frame_width) *
                                   static_cast<double>(s.output.frame_height);

@@ -24,6 +24,7 @@
 #include "scenarios/model_checks.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "solver/elements/sphere_elements.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 #include "solver/integration/stable_time_step.hpp"
 #include "support.hpp"
 #include "support/paths.hpp"
@@ -451,6 +452,61 @@ TEST_CASE("the memory estimate of spheres with a large Verlet skin is within a f
   REQUIRE(m.status == 0);
   CAPTURE(s.model.spheres.size(), estimate / 1048576.0, m.peak_rss_bytes / 1048576.0);
   // The lists must be the bulk of it, or the test would measure the process.
+  REQUIRE(m.peak_rss_bytes > 200.0 * 1048576.0);
+  CHECK(estimate >= 0.5 * m.peak_rss_bytes);
+  CHECK(estimate <= 2.0 * m.peak_rss_bytes);
+}
+
+// A rubber block of cells^3 cubes (six tetrahedra each) resting on a plane
+// under a face pressure, a few steps: its elements, nodes, facets and
+// contact nodes are the run's memory.
+TEST_CASE("the memory estimate of a large solid on a plane is within a factor 2 of the run's peak",
+          "[reliability][input][memory][solid]") {
+  const TempDir dir("reliability_memory_solid");
+  const int cells = 40;
+  const std::string toml = fmt::format(R"([run]
+dt = 1e-6
+end_time = 3e-6
+
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.3
+density = 1000.0
+
+[[interaction]]
+materials = ["rubber", "rubber"]
+normal = "hooke"
+stiffness = 1e5
+restitution = 0.5
+friction = 0.5
+
+[[plane]]
+material = "rubber"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+
+[[solid_mesh]]
+name = "block"
+shape = "box"
+material = "rubber"
+corner = [0.0, 0.0, 0.0]
+size = [{0}, {0}, {0}]
+element_size = 0.01
+
+[[solid_mesh.load]]
+node_set = "z1"
+pressure = 1000.0
+)", 0.01 * cells);
+  gfem_test::write_file(dir / "block.toml", toml);
+  const gfem::Scenario s = gfem::parse_scenario(toml, "block.toml");
+  const double estimate = static_cast<double>(gfem::estimated_memory_bytes(s));
+  const Measured m = measured_gfem(dir, "", "run block.toml --force --threads 2 --out out");
+  INFO(m.err);
+  REQUIRE(m.status == 0);
+  CAPTURE(s.model.elements.of<gfem::TetKind>().size(), s.model.contact_nodes.size(), estimate / 1048576.0,
+          m.peak_rss_bytes / 1048576.0);
+  // The solid must be the bulk of it, or the test would measure the process.
   REQUIRE(m.peak_rss_bytes > 200.0 * 1048576.0);
   CHECK(estimate >= 0.5 * m.peak_rss_bytes);
   CHECK(estimate <= 2.0 * m.peak_rss_bytes);
