@@ -4,6 +4,8 @@
 // momentum and contact force of one body, by its range of nodes.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "scenarios/scenario.hpp"
@@ -76,5 +78,63 @@ inline Vec3 contact_force_on(const NodeStore& nodes, Body b) {
   for (std::uint32_t v = b.first; v < b.first + b.count; ++v) f += nodes.contact_force[v];
   return f;
 }
+
+// Hertz's elastic sphere (radius R, E, nu) pressed on a rigid plane by a
+// force F (Johnson, Contact Mechanics, sec. 4.2 and 3.4): E* = E / (1 - nu^2),
+// contact radius a = (3 F R / (4 E*))^(1/3), approach delta = a^2 / R of the
+// parts remote from the contact, pressure p0 sqrt(1 - r^2 / a^2) with
+// p0 = 3 F / (2 pi a^2).
+namespace hertz {
+
+struct SphereOnPlane {
+  double radius = 0.0, young = 0.0, poisson = 0.0;  // m, Pa, -
+  double force = 0.0;                               // N
+  double contact_radius = 0.0;                      // m, a
+  double approach = 0.0;                            // m, delta
+  double peak_pressure = 0.0;                       // Pa, p0
+};
+
+inline SphereOnPlane sphere_on_plane(double radius_m, double young_pa, double poisson, double force_n) {
+  SphereOnPlane h{radius_m, young_pa, poisson, force_n};
+  const double effective = young_pa / (1.0 - poisson * poisson);
+  h.contact_radius = std::cbrt(3.0 * force_n * radius_m / (4.0 * effective));
+  h.approach = h.contact_radius * h.contact_radius / radius_m;
+  h.peak_pressure = 3.0 * force_n / (2.0 * std::numbers::pi * h.contact_radius * h.contact_radius);
+  return h;
+}
+
+// The force that gives the contact radius a = ratio R: F = 4 E* a^3 / (3 R).
+inline SphereOnPlane for_contact_ratio(double radius_m, double young_pa, double poisson, double ratio) {
+  const double a = ratio * radius_m;
+  return sphere_on_plane(radius_m, young_pa, poisson, 4.0 * young_pa / (1.0 - poisson * poisson) * a * a * a / (3.0 * radius_m));
+}
+
+// The same force with Hertz's elliptic pressure spread over another radius
+// (what a mesh that spreads the contact does near it): p0 = 3 F / (2 pi a^2).
+inline SphereOnPlane spread_over(SphereOnPlane h, double contact_radius_m) {
+  h.contact_radius = contact_radius_m;
+  h.peak_pressure = 3.0 * h.force / (2.0 * std::numbers::pi * contact_radius_m * contact_radius_m);
+  return h;
+}
+
+// m: how much nearer the surface's centre the point at depth z on the axis
+// comes, -integral_0^z eps_z dz, of the half-space under Hertz's pressure.
+// On the axis (Johnson eq. 3.45), with s = z / a:
+//   sigma_z = -p0 / (1 + s^2),
+//   sigma_r = sigma_theta = p0 (-(1 + nu) (1 - s atan(1/s)) + 1 / (2 (1 + s^2))),
+// eps_z = (sigma_z - 2 nu sigma_r) / E, and with the antiderivative
+// d/ds [(1 + s^2) atan(1/s) / 2] = s atan(1/s) - 1/2:
+//   integral_0^Z (1 - s atan(1/s)) ds = Z / 2 - (1 + Z^2) atan(1/Z) / 2 + pi / 4,
+// so compression(z) = (a p0 / E) (atan Z - 2 nu ((1 + nu) (that) - atan(Z) / 2)).
+// As z -> infinity it tends to (pi a p0 / (2 E)) (1 - nu^2) = delta: the
+// approach of the remote parts.
+inline double axial_compression(const SphereOnPlane& h, double depth_m) {
+  const double s = depth_m / h.contact_radius, nu = h.poisson;
+  const double radial_integral = s / 2.0 - (1.0 + s * s) * std::atan2(1.0, s) / 2.0 + std::numbers::pi / 4.0;
+  return h.contact_radius * h.peak_pressure / h.young *
+         (std::atan(s) - 2.0 * nu * ((1.0 + nu) * radial_integral - std::atan(s) / 2.0));
+}
+
+}  // namespace hertz
 
 }  // namespace gfem::test::solid_contact
