@@ -2,8 +2,8 @@
 // section 6, docs/solids.md "Validation"): a Gmsh sphere of tetrahedra rests
 // on a plane under a scaled-up gravity (the load F = m g, no point load that
 // would make a second contact of its own), brought to rest by dynamic
-// relaxation (mass and stiffness damping, run until the kinetic energy is
-// small), through the real step: node-to-surface penalty contact, the
+// relaxation (mass damping, run until the kinetic energy is small), through
+// the real step: node-to-surface penalty contact, the
 // explicit update. Its contact radius and the approach of a point on the
 // axis are compared with the closed forms derived in
 // tests/solid_contact_support.hpp (namespace hertz).
@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -264,8 +265,9 @@ TEST_CASE("a meshed elastic sphere pressed on a rigid plane approaches it as Her
 
 // bench/hertz.sh: the same on finer meshes, printed as measured / closed form.
 TEST_CASE("Hertz sphere on a plane, fine meshes", "[.][hertz_bench]") {
-  const double h_over_r = GENERATE(0.2, 0.15, 0.1, 0.075);
-  const double ratio = GENERATE(0.2, 0.15);
+  // (h / R, a / R): refinement at a / R = 0.2, then a / R = 0.15.
+  const auto [h_over_r, ratio] = GENERATE(table<double, double>({{0.2, 0.2}, {0.15, 0.2}, {0.1, 0.2}, {0.075, 0.2},
+                                                                 {0.1, 0.15}, {0.075, 0.15}}));
   const Setup setup{.element_size = h_over_r * kRadius, .contact_ratio = ratio};
   const Pressed p = press(setup);
   const double a = p.expected.contact_radius, delta = p.expected.approach;
@@ -282,5 +284,6 @@ TEST_CASE("Hertz sphere on a plane, fine meshes", "[.][hertz_bench]") {
       delta, p.penalty_compliance, p.penalty_compliance / delta, p.probe_depth / a, p.probe_offset / a,
       body_approach(p) / expected, p.probe_approach / expected, body_approach(p) / spread, (p.centre_approach - p.penalty_compliance) / delta, boussinesq,
       1.0 - boussinesq);
+  std::fflush(stdout);
   CHECK(std::abs(p.contact_force / p.weight - 1.0) < 1e-4);
 }
