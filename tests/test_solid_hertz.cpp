@@ -204,9 +204,9 @@ Pressed press(const Setup& setup) {
 // contact's centre and the probe.
 double body_approach(const Pressed& p) { return p.probe_approach - p.penalty_compliance; }
 
-// The suite's case, a / R = 0.2 on elements of 0.2 R (2 700 tetrahedra, 6
+// The suite's case, a / R = 0.2 on elements of 0.2 R (2594 tetrahedra, 7
 // touching nodes; the fine meshes are in bench/hertz.sh), run once for the
-// two test cases below (2 s).
+// two test cases below (2.4 s in Release).
 const Setup kSuite{.element_size = 0.2 * kRadius, .contact_ratio = 0.2};
 const Pressed& suite_case() {
   static const Pressed p = press(kSuite);
