@@ -436,6 +436,24 @@ max = [{}, {}, {}]
 )", r, per_side * 2 * r, per_side * 2 * r, per_side * 2 * r);
 }
 
+// Runs `toml` as block.toml in `dir` and holds gfem's estimate of its memory
+// within a factor 2 of the run's peak resident set size, which must be over
+// 200 MB: the model must be the bulk of it, or the test would measure the
+// process.
+void check_memory_estimate(const TempDir& dir, const std::string& toml) {
+  gfem_test::write_file(dir / "block.toml", toml);
+  const gfem::Scenario s = gfem::parse_scenario(toml, "block.toml");
+  const double estimate = static_cast<double>(gfem::estimated_memory_bytes(s));
+  const Measured m = measured_gfem(dir, "", "run block.toml --force --threads 2 --out out");
+  INFO(m.err);
+  REQUIRE(m.status == 0);
+  CAPTURE(s.model.spheres.size(), s.model.elements.of<gfem::TetKind>().size(), s.model.contact_nodes.size(),
+          estimate / 1048576.0, m.peak_rss_bytes / 1048576.0);
+  REQUIRE(m.peak_rss_bytes > 200.0 * 1048576.0);
+  CHECK(estimate >= 0.5 * m.peak_rss_bytes);
+  CHECK(estimate <= 2.0 * m.peak_rss_bytes);
+}
+
 }  // namespace
 
 TEST_CASE("the memory estimate of spheres with a large Verlet skin is within a factor 2 of the run's peak",
@@ -443,18 +461,7 @@ TEST_CASE("the memory estimate of spheres with a large Verlet skin is within a f
   const TempDir dir("reliability_memory");
   const double skin_radii = GENERATE(3.0, 5.0);
   CAPTURE(skin_radii);
-  const std::string toml = resting_block(26, skin_radii);
-  gfem_test::write_file(dir / "block.toml", toml);
-  const gfem::Scenario s = gfem::parse_scenario(toml, "block.toml");
-  const double estimate = static_cast<double>(gfem::estimated_memory_bytes(s));
-  const Measured m = measured_gfem(dir, "", "run block.toml --force --threads 2 --out out");
-  INFO(m.err);
-  REQUIRE(m.status == 0);
-  CAPTURE(s.model.spheres.size(), estimate / 1048576.0, m.peak_rss_bytes / 1048576.0);
-  // The lists must be the bulk of it, or the test would measure the process.
-  REQUIRE(m.peak_rss_bytes > 200.0 * 1048576.0);
-  CHECK(estimate >= 0.5 * m.peak_rss_bytes);
-  CHECK(estimate <= 2.0 * m.peak_rss_bytes);
+  check_memory_estimate(dir, resting_block(26, skin_radii));
 }
 
 // A rubber block of cells^3 cubes (six tetrahedra each) resting on a plane
@@ -498,18 +505,7 @@ element_size = 0.01
 node_set = "z1"
 pressure = 1000.0
 )", 0.01 * cells);
-  gfem_test::write_file(dir / "block.toml", toml);
-  const gfem::Scenario s = gfem::parse_scenario(toml, "block.toml");
-  const double estimate = static_cast<double>(gfem::estimated_memory_bytes(s));
-  const Measured m = measured_gfem(dir, "", "run block.toml --force --threads 2 --out out");
-  INFO(m.err);
-  REQUIRE(m.status == 0);
-  CAPTURE(s.model.elements.of<gfem::TetKind>().size(), s.model.contact_nodes.size(), estimate / 1048576.0,
-          m.peak_rss_bytes / 1048576.0);
-  // The solid must be the bulk of it, or the test would measure the process.
-  REQUIRE(m.peak_rss_bytes > 200.0 * 1048576.0);
-  CHECK(estimate >= 0.5 * m.peak_rss_bytes);
-  CHECK(estimate <= 2.0 * m.peak_rss_bytes);
+  check_memory_estimate(dir, toml);
 }
 
 TEST_CASE("running out of memory while loading a scenario is exit 1, naming the stage, not a numerical failure",
