@@ -244,19 +244,26 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
                                Kind::stable_step_fraction, Kind::stable_step_basis));
   });
   // Node-to-surface penalty springs add their largest eigenvalue to the
-  // mesh's (Weyl): the solids' step with contact is 2 / sqrt(lambda_mesh +
-  // lambda_contact), of which dt may take the tetrahedra's fraction.
+  // mesh's (Weyl): the step with contact is 2 / sqrt(lambda_mesh +
+  // lambda_contact), lambda_mesh the largest of every kind's (a shell node's
+  // penalty comes from its shell elements' step, a solid node's from its
+  // tetrahedra's), of which dt may take the smallest fraction among the
+  // kinds present (the tetrahedra's 0.9; the shells' 0.85 beside them).
   if (!model.contact_nodes.empty()) {
     const double lambda_contact = contact_penalty_eigenvalue(model.contact_nodes);
     double lambda_mesh = 0.0;
     for (const double step : est.element_step)
       if (step > 0.0) lambda_mesh = std::max(lambda_mesh, 4.0 / (step * step));
+    double fraction = TetKind::stable_step_fraction;
+    for_each_element_kind([&]<class Kind>() {
+      if (model.elements.of<Kind>().size() > 0) fraction = std::min(fraction, Kind::stable_step_fraction);
+    });
     if (lambda_contact > 0.0) {
       est.contact_penalty_step = 2.0 / std::sqrt(lambda_contact);
-      const double allowed = TetKind::stable_step_fraction * 2.0 / std::sqrt(lambda_mesh + lambda_contact);
-      check(allowed, fmt::format("the stable step {:.4g} s of the solids with their contact penalty ({:.2g} of "
+      const double allowed = fraction * 2.0 / std::sqrt(lambda_mesh + lambda_contact);
+      check(allowed, fmt::format("the stable step {:.4g} s of the elements with their contact penalty ({:.2g} of "
                                  "2 / sqrt(lambda_elements + lambda_penalty)); lower contact_penalty or dt",
-                                 allowed, TetKind::stable_step_fraction));
+                                 allowed, fraction));
     }
   }
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)

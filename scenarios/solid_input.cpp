@@ -227,6 +227,12 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
       out.warnings.push_back(warning);
     out.walls.push_back(std::move(wall));
   }
+  // The second pass of solid-shell contact: the shells' nodes against the
+  // solids' faces (the shells' materials have their interactions with every
+  // solid's, required above), with the default penalty factor.
+  if (solid_elements(model).size() > 0)
+    add_shell_contact_nodes(model.contact_nodes, shell_elements(model), model.materials, kDefaultContactPenaltyFactor,
+                            model.nodes);
 }
 
 }  // namespace gfem

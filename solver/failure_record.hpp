@@ -23,6 +23,8 @@ enum class FailureKind : std::uint8_t {
   element_inverted,     // index: element, other: its corner with the smallest measure;
                         // value: its size, limit: that corner's measure (Kind::failure_words)
   element_non_finite,   // index: element; its internal forces came out NaN or infinite
+  node_through_face,    // index: node (NodeStore), other: a solid's facet; value: depth behind the face,
+                        // limit: half the face's longest edge (docs/solids.md, "Contact between bodies")
 };
 
 inline constexpr std::uint32_t kNoFailureIndex = std::numeric_limits<std::uint32_t>::max();
@@ -30,7 +32,7 @@ inline constexpr std::uint32_t kNoFailureIndex = std::numeric_limits<std::uint32
 struct FailureRecord {
   FailureKind kind = FailureKind::none;
   std::uint64_t order = 0;                  // the kernel's loop index: the lowest is kept
-  std::uint32_t index = 0;                  // the element (sphere, shell element) that failed
+  std::uint32_t index = 0;                  // the element (sphere, shell element) or node that failed
   std::uint32_t other = kNoFailureIndex;    // what it failed against (sphere, plane, facet, corner)
   Vec3 position = Vec3::Zero();             // m: the element's centre when it failed
   Vec3 other_position = Vec3::Zero();       // m: the other sphere's centre, the closest point on a facet

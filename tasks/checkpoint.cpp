@@ -183,6 +183,14 @@ PairList get_node_contacts(Reader& r, const Model& model, const std::string& fil
   return pairs;
 }
 
+// Whether the model's contact nodes include shell nodes (a model with shells
+// and solids), which format 6 did not count.
+bool has_shell_contact_nodes(const Model& model) {
+  for (std::size_t k = 0; k < model.contact_nodes.size(); ++k)
+    if (is_shell_contact_node(model.contact_nodes, k)) return true;
+  return false;
+}
+
 bool node_keys_match_ids(const PairList& pairs, const Model& model, const std::vector<GlobalId>& node_id) {
   for (std::size_t p = 0; p < pairs.size(); ++p)
     if (pairs.key[p] != pair_key(node_id[model.contact_nodes.node[pairs.first[p]]], pairs.second[p])) return false;
@@ -474,6 +482,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
     throw CheckpointError(fmt::format("{}: inconsistent contact history in the checkpoint", file));
   if (!keys_match_ids(c.facet_contacts.pairs, c.sphere_id, false))
     throw CheckpointError(fmt::format("{}: inconsistent facet contact history in the checkpoint", file));
+  if (format == 6 && has_shell_contact_nodes(model))
+    throw CheckpointError(fmt::format("{}: checkpoint format 6 numbers the node contacts without the shells' nodes, "
+                                      "which this gfem (format 7) counts beside the solids' in a model with both: "
+                                      "resume it with the gfem that wrote it", file));
   if (format >= 6) c.node_contacts = get_node_contacts(r, model, file);
   if (!node_keys_match_ids(c.node_contacts, model, c.node_id))
     throw CheckpointError(fmt::format("{}: inconsistent node contact history in the checkpoint", file));

@@ -42,10 +42,13 @@ namespace gfem {
 //    (format 5 files are read with none: they were written before it), and
 //    a shell's state has 15 resultants (the drilling moment added): a
 //    checkpoint of an older format is read only for a model without shells.
+// 7: the same layout; the node contacts also hold the shells' nodes against
+//    the solids' faces (contact-node ranks count them, in node-id order), so
+//    a format 6 file is refused for a model with shells and solids.
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 7;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,

@@ -51,6 +51,21 @@ std::string facet_line(const Model& model, const FailureRecord& f) {
                      f.limit);
 }
 
+// A solid's node or a shell's mid-surface node through a solid's face.
+std::string node_line(const Model& model, const FailureRecord& f) {
+  const auto& cn = model.contact_nodes;
+  const auto rank = std::find(cn.node.begin(), cn.node.end(), f.index) - cn.node.begin();
+  const std::string owner = rank < static_cast<std::ptrdiff_t>(cn.size()) && cn.body[rank] != kNoBody
+                                ? fmt::format("of [[solid_mesh]] #{}", cn.body[rank] + 1)
+                                : std::string("of a shell");
+  return fmt::format("node {} (id {}, {}) at {} has gone {:.3g} m through face {} (corner nodes {}) of "
+                     "[[solid_mesh]] #{} at {}, more than half the face's longest edge ({:.3g} m): the contact "
+                     "penalty cannot stop it; lower dt or the impact speed, or refine the meshes",
+                     f.index, model.nodes.id[f.index], owner, at(f.position), f.value, f.other,
+                     corners_of(model.facets.nodes[f.other]), model.facets.body[f.other] + 1, at(f.other_position),
+                     f.limit);
+}
+
 }  // namespace
 
 std::string describe_failure_record(const Model& model, const FailureRecord& f) {
@@ -69,6 +84,7 @@ std::string describe_failure_record(const Model& model, const FailureRecord& f) 
     case FailureKind::facet_centre_on_wall: return facet_line(model, f);
     case FailureKind::element_inverted:
     case FailureKind::element_non_finite: return element_line(model, f);
+    case FailureKind::node_through_face: return node_line(model, f);
     case FailureKind::none: break;
   }
   return "no failure recorded";
@@ -121,6 +137,7 @@ std::vector<std::string> failure_lines(const Model& model, const StepReport& rep
   add(report.facet_contacts.first_failure, report.facet_contacts.excessive_overlaps, "spheres too deep in a wall");
   add(report.sphere_contacts.first_failure, report.sphere_contacts.excessive_overlaps, "sphere pairs too deep");
   add(report.plane_contacts.first_failure, report.plane_contacts.excessive_overlaps, "spheres too deep in a plane");
+  add(report.node_contacts.first_failure, report.node_contacts.excessive_overlaps, "nodes through a face");
   if (!report.finite) lines.push_back(describe_non_finite_node(model, report.first_non_finite_node));
   return lines;
 }

@@ -40,7 +40,7 @@ class Simulation {
   void synchronised(SynchronisedState& out) const { synchronise(model_.nodes, update_, out); }
   Energies energies(const SynchronisedState& state) const {
     return compute_energies(model_, state, contacts_.sphere_pairs, contacts_.plane_pairs,
-                            contacts_.facet_contacts.pairs);
+                            contacts_.facet_contacts.pairs, contacts_.node_contacts.pairs);
   }
 
   // Continues from a saved state (tasks/checkpoint.hpp): the step counter,

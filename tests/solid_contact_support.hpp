@@ -1,7 +1,8 @@
 #pragma once
 // Scenarios and measures for the node-to-surface contact tests of solids
-// (tests/test_solid_contact.cpp): solid bodies as [[solid_mesh]] boxes, the
-// momentum and contact force of one body, by its range of nodes.
+// (tests/test_solid_contact.cpp, test_shell_node_contact.cpp,
+// test_node_contact_limits.cpp): solid bodies as [[solid_mesh]] boxes, shell
+// plates, the momentum and contact force of one body, by its range of nodes.
 #include <fmt/format.h>
 
 #include <string>
@@ -46,6 +47,25 @@ velocity = [{}, {}, {}]
 {})",
                      name, corner.x(), corner.y(), corner.z(), size.x(), size.y(), size.z(), element_size,
                      velocity.x(), velocity.y(), velocity.z(), extra);
+}
+
+// A [[shell_mesh]] plate of rubber: name, corner, edges, thickness and
+// element size (m).
+inline std::string plate_toml(const std::string& name, const Vec3& corner, const Vec3& edge_a, const Vec3& edge_b,
+                              double thickness, double element_size) {
+  return fmt::format(R"(
+[[shell_mesh]]
+name = "{}"
+shape = "plate"
+material = "rubber"
+thickness = {}
+element_size = {}
+corner = [{}, {}, {}]
+edge_a = [{}, {}, {}]
+edge_b = [{}, {}, {}]
+)",
+                     name, thickness, element_size, corner.x(), corner.y(), corner.z(), edge_a.x(), edge_a.y(),
+                     edge_a.z(), edge_b.x(), edge_b.y(), edge_b.z());
 }
 
 // The nodes of one wall or solid of a scenario (its WallSource range).

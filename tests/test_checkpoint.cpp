@@ -12,6 +12,7 @@
 #include <numeric>
 #include <random>
 
+#include "solid_contact_support.hpp"
 #include "solver/state_hash.hpp"
 #include "support.hpp"
 #include "tasks/checkpoint.hpp"
@@ -413,4 +414,30 @@ TEST_CASE("a checkpoint whose ids are not the scenario's is refused", "[checkpoi
   CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
                     Contains(fmt::format("format version 2, this gfem reads versions 3 to {}",
                                          gfem::kCheckpointFormatVersion)));
+}
+
+TEST_CASE("a format 6 checkpoint is refused for a model with shells and solids, read for solids alone",
+          "[checkpoint][solid][shell]") {
+  // Format 7 counts the shells' nodes among the contact nodes (docs/solids.md,
+  // "Contact between bodies"): format 6 ranks meant the solids' alone.
+  namespace sc = gfem::test::solid_contact;
+  const bool with_shell = GENERATE(true, false);
+  CAPTURE(with_shell);
+  const TempDir dir("format6_shells");
+  const std::string toml =
+      "[run]\ndt = 5e-6\nend_time = 1e-4\n" + sc::rubber_toml(1e7, 1000.0, 0.0, 1.0) +
+      sc::box_toml("block", gfem::Vec3::Zero(), {0.02, 0.02, 0.01}, 0.01, gfem::Vec3::Zero()) +
+      (with_shell ? sc::plate_toml("strip", {0.0, 0.0, 0.02}, {0.02, 0.0, 0.0}, {0.0, 0.02, 0.0}, 0.002, 0.01) : "");
+  const gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  run_steps(sim, 3);
+  const fs::path file = dir.path / "checkpoint.gfem";
+  gfem::write_checkpoint(file, sim, of_scenario(scenario.source_crc), {});
+  const std::string bytes = read_bytes(file);
+  write_bytes(file, with_payload(bytes, bytes.substr(60), 6));
+  if (with_shell)
+    CHECK_THROWS_WITH(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model),
+                      Contains("checkpoint format 6 numbers the node contacts without the shells' nodes"));
+  else
+    CHECK_NOTHROW(gfem::read_checkpoint(file, of_scenario(scenario.source_crc), scenario.model));
 }

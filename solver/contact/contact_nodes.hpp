@@ -1,13 +1,15 @@
 #pragma once
 // The nodes of deformable bodies that touch other bodies' surfaces (node-to-
 // surface penalty contact, docs/solids.md "Contact between bodies"): every
-// boundary node of each tetrahedral mesh, with its body, material and
-// penalty stiffness. Set up once with the meshes; the detection lists their
+// boundary node of each tetrahedral mesh and, in a model with solids, every
+// shell node (the second pass of solid-shell contact), with its body,
+// material, penalty stiffness and offset of its contact surface. Set up once with the meshes; the detection lists their
 // candidate facets and planes (solver/detection/node_detection.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "solver/elements/shell_elements.hpp"
 #include "solver/elements/tet/tet_elements.hpp"
 #include "solver/facets.hpp"
 #include "solver/material.hpp"
@@ -29,7 +31,11 @@ struct ContactNodes {
   // Sorted by the nodes' global ids, so that the lists laid out in this
   // order are sorted by key (node id, target).
   std::vector<std::uint32_t> node;      // NodeStore index
-  std::vector<std::uint32_t> body;      // the body (solid mesh) it belongs to; its own facets carry the same index
+  // The body (solid mesh) it belongs to, whose own facets carry the same
+  // index; kNoBody for a shell node, which so touches every solid's faces
+  // and no shell's or rigid wall's facet (kNoBody too: shell-shell contact
+  // is not node-to-surface).
+  std::vector<std::uint32_t> body;
   std::vector<std::uint16_t> material;  // of the body
   // 1/s^2: lambda = f (2 / dt_e)^2, dt_e the smallest stable step of the
   // tetrahedra at the node. A contact's penalty is k = m* lambda (N/m), m*
@@ -37,6 +43,10 @@ struct ContactNodes {
   // contact's own frequency is sqrt(lambda) whatever the masses: f times
   // the highest eigenvalue the node's elements may have.
   std::vector<double> penalty_eigenvalue;
+  // m: the node's contact surface lies this far off it on the side of the
+  // surface it touches: 0 for a solid's node, half the thickness for a
+  // shell's mid-surface node (the lever of its tangential force's moment).
+  std::vector<double> half_thickness;
 
   std::size_t size() const { return node.size(); }
   bool empty() const { return node.empty(); }
@@ -56,6 +66,17 @@ void add_contact_nodes(ContactNodes& contact_nodes, const Facets& facets, std::s
                        std::size_t facet_count, const TetElements& tets, std::size_t first_tet, std::size_t tet_count,
                        std::uint32_t body, std::uint16_t material, const std::vector<Material>& materials,
                        double penalty_factor, const NodeStore& nodes);
+
+// Adds every node of the shell elements as a contact node (body kNoBody),
+// each with f (2 / dt_e)^2 from the smallest stable step of its shell
+// elements (shell_element_stable_step, the same rule as a solid node's) and
+// half the largest thickness among them. Called once all meshes are read,
+// and only for a model with solids: shell nodes touch solids' faces only.
+void add_shell_contact_nodes(ContactNodes& contact_nodes, const ShellElements& shells,
+                             const std::vector<Material>& materials, double penalty_factor, const NodeStore& nodes);
+
+// A shell's node (the second pass of solid-shell contact), not a solid's.
+inline bool is_shell_contact_node(const ContactNodes& c, std::size_t rank) { return c.body[rank] == kNoBody; }
 
 // Whether the contact node `rank` may touch facet f: another body's (or a
 // shell's, a rigid wall's). Self-contact is out of scope.

@@ -22,6 +22,8 @@ namespace {
 // One candidate of a node: where the node is against the target's surface.
 struct NodeTarget {
   bool penetrated = false;   // behind the surface, over it, not deeper than the depth limit
+  bool over = false;         // the node's offset from the closest point is along the normal (see kOverTolerance)
+  double longest_edge = std::numeric_limits<double>::infinity();  // m, of a facet: its depth limit
   double gap = 0.0;          // m, signed: < 0 behind the contact surface
   Vec3 normal = Vec3::Zero();  // unit, from the surface towards the node's side
   FacetPoint closest;        // on the facet (weights); a plane: the node's foot
@@ -44,6 +46,7 @@ NodeTarget plane_target(const Model& model, std::uint32_t plane, const Vec3& x) 
   t.normal = p.normal;
   t.closest.point = x - t.gap * p.normal;
   t.penetrated = t.gap < 0.0;
+  t.over = true;
   t.group = kPlaneTarget | plane;
   return t;
 }
@@ -52,8 +55,9 @@ NodeTarget plane_target(const Model& model, std::uint32_t plane, const Vec3& x) 
 // shell's or rigid wall's facet is two-sided, its contact surface half a
 // thickness off the mid-surface on the node's side. Deeper than the facet's
 // longest edge a node is not taken as behind it: it is behind the far side
-// of a body, or through it.
-NodeTarget facet_target(const Model& model, std::uint32_t f, const Vec3& x) {
+// of a body, or through it. A shell node's own contact surface lies
+// node_half_thickness off it towards the facet (its mid-surface to its face).
+NodeTarget facet_target(const Model& model, std::uint32_t f, const Vec3& x, double node_half_thickness) {
   const auto& corners = model.facets.nodes[f];
   const auto& pos = model.nodes.position;
   NodeTarget t;
@@ -83,9 +87,10 @@ NodeTarget facet_target(const Model& model, std::uint32_t f, const Vec3& x) {
     along = -along;
   }
   t.normal = normal;
-  t.gap = along - model.facets.half_thickness[f];
-  const bool over = (offset - along * normal).norm() <= kOverTolerance * longest;
-  t.penetrated = over && t.gap < 0.0 && -t.gap < longest;
+  t.gap = along - model.facets.half_thickness[f] - node_half_thickness;
+  t.over = (offset - along * normal).norm() <= kOverTolerance * longest;
+  t.longest_edge = longest;
+  t.penetrated = t.over && t.gap < 0.0 && -t.gap < longest;
   for (std::size_t k = 0; k < model.facets.corner_count(f); ++k)
     t.velocity += t.closest.weight[k] * model.nodes.velocity[corners[k]];
   return t;
@@ -118,6 +123,12 @@ struct NodeScratch {
   std::vector<TangentialHistory> history;  // each slot's at entry
   std::vector<std::uint8_t> engaged;       // each slot's at entry
 };
+
+// Whether the node crossed the target's surface during the last step: it
+// was in front of it a step ago, g - dt (v_node - v_surface) . n >= 0.
+bool crossed_last_step(const NodeTarget& t, const Vec3& node_velocity, double dt) {
+  return t.gap - dt * (node_velocity - t.velocity).dot(t.normal) >= 0.0;
+}
 
 // The slot (offset from the node's first) that is the node's contact with
 // `group` this step, or -1. In order: the last step's contact while the node
@@ -156,12 +167,40 @@ int choose(const Model& model, const NodeContactList& list, std::size_t a, const
     });
     if (next >= 0) return next;
   }
-  const int crossed = least([&](std::size_t s) {
-    const NodeTarget& t = w.targets[s];
-    return t.gap - dt * (node_velocity - t.velocity).dot(t.normal) >= 0.0;
-  });
+  const int crossed = least([&](std::size_t s) { return crossed_last_step(w.targets[s], node_velocity, dt); });
   if (crossed >= 0) return crossed;
-  return least([](std::size_t) { return true; });
+  return least([&](std::size_t s) { return list.deep[a + s] == 0; });
+}
+
+// A node deeper behind a solid's face than half the face's longest edge,
+// which it touched last step or crossed during it, has gone through the face
+// (or is about to): no penalty within the stable step can push it back, and
+// beyond the longest edge the face no longer takes it at all. The run has
+// gone wrong; the failure record names the node, the face and the depth.
+// Deeper nodes that neither touched nor crossed the face are behind the far
+// side of a thin body, not through it.
+void check_through_face(const Model& model, const NodeContactList& list, std::size_t rank, std::size_t a,
+                        const NodeScratch& w, double dt, ContactTally& tally) {
+  const std::uint32_t node = model.contact_nodes.node[rank];
+  for (std::size_t s = 0; s < w.targets.size(); ++s) {
+    const std::uint32_t target = list.pairs.second[a + s];
+    const NodeTarget& t = w.targets[s];
+    if (is_plane_target(target) || model.facets.body[target] == kNoBody || !t.over) continue;
+    const double limit = 0.5 * t.longest_edge;
+    if (!(-t.gap > limit) || !(w.engaged[s] || crossed_last_step(t, model.nodes.velocity[node], dt))) continue;
+    FailureRecord f;
+    f.kind = FailureKind::node_through_face;
+    f.order = rank;
+    f.index = node;
+    f.other = target;
+    f.position = model.nodes.position[node];
+    f.other_position = t.closest.point;
+    f.value = -t.gap;
+    f.limit = limit;
+    ++tally.excessive_overlaps;
+    keep_first(tally.first_failure, f);
+    return;
+  }
 }
 
 // The penalty law of one contact: the interaction's hooke spring-dashpot
@@ -192,13 +231,14 @@ ContactTally compute_node_contacts(const Model& model, NodeContactList& list, do
     if (a == b) continue;
     const std::uint32_t node = cn.node[rank];
     const Vec3& x = nodes.position[node];
+    const double h = cn.half_thickness[rank];
     w.targets.clear();
     w.history.clear();
     w.engaged.clear();
     for (std::size_t p = a; p < b; ++p) {
       const std::uint32_t target = pairs.second[p];
       w.targets.push_back(is_plane_target(target) ? plane_target(model, target & ~kPlaneTarget, x)
-                                                  : facet_target(model, target, x));
+                                                  : facet_target(model, target, x, h));
       w.history.push_back(pairs.history[p]);
       w.engaged.push_back(pairs.engaged[p]);
       pairs.history[p] = TangentialHistory{};
@@ -206,6 +246,7 @@ ContactTally compute_node_contacts(const Model& model, NodeContactList& list, do
       pairs.engaged[p] = 0;
       list.weight[p] = {};
     }
+    check_through_face(model, list, rank, a, w, dt, tally);
     for (std::size_t s = 0; s < w.targets.size(); ++s) {
       const NodeTarget& t = w.targets[s];
       if (!t.penetrated) continue;
@@ -230,9 +271,13 @@ ContactTally compute_node_contacts(const Model& model, NodeContactList& list, do
       ContactKinematics k;
       k.normal = -hit.normal;  // from the node towards the surface
       k.overlap = -hit.gap;
-      k.lever_first = 0.0;
+      // A shell node touches with its face, h off the mid-surface: the
+      // tangential force has the lever h (the normal force none).
+      k.lever_first = h;
       k.lever_second = 0.0;
-      k.relative_velocity = nodes.velocity[node] - hit.velocity;
+      const Vec3 contact_velocity =
+          h > 0.0 ? Vec3(nodes.velocity[node] + nodes.angular_velocity[node].cross(h * k.normal)) : nodes.velocity[node];
+      k.relative_velocity = contact_velocity - hit.velocity;
       k.twist_rate = 0.0;
       k.r_eff = 0.0;
       k.m_eff = effective_mass(model, target, hit, nodes.mass[node]);
@@ -267,21 +312,24 @@ void add_node_contact_forces(NodeStore& nodes, const NodeContactIncidence& incid
                              std::size_t begin, std::size_t end) {
   if (incidence.start.empty()) return;
   for (std::size_t v = begin; v < end; ++v) {
-    Vec3 force = Vec3::Zero();
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     bool any = false;
     for (std::uint32_t e = incidence.start[v]; e < incidence.start[v + 1]; ++e) {
       const std::uint32_t slot = incidence.entry[e] >> 3, role = incidence.entry[e] & 7u;
       if (!list.pairs.engaged[slot]) continue;
-      const Vec3& f = list.pairs.record[slot].force;
-      if (role == 0)
-        force += f;
-      else
-        force -= list.weight[slot][role - 1] * f;
+      const ForceRecord& r = list.pairs.record[slot];
+      if (role == 0) {
+        force += r.force;
+        torque += r.torque_first;  // a shell node's: its face is off the mid-surface (0 for a solid's node)
+      } else {
+        force -= list.weight[slot][role - 1] * r.force;
+      }
       any = true;
     }
     if (!any) continue;
     nodes.contact_force[v] += force;
     nodes.force[v] += force;
+    nodes.torque[v] += torque;
   }
 }
 

@@ -26,6 +26,12 @@ struct NodeContactList {
   // stage (after a rebuild: where its carried history is not empty).
   PairList pairs;
   std::vector<std::array<double, 4>> weight;
+  // 1 where the slot's target is a solid's face that the node was behind,
+  // deeper than the skin, at the last rebuild: kept so that a node sinking
+  // through a face is still seen (a failure past half its longest edge), but
+  // never taken as a node that starts behind the face (thin bodies put the
+  // nodes above them behind their far faces).
+  std::vector<std::uint8_t> deep;
   // Per contact node + 1: rank k has the slots [start[k], start[k + 1]).
   std::vector<std::size_t> node_start;
 
@@ -33,6 +39,7 @@ struct NodeContactList {
   void resize(std::size_t n) {
     pairs.resize(n);
     weight.resize(n);
+    deep.resize(n);
   }
 };
 

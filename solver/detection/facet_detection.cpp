@@ -65,6 +65,17 @@ void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, doubl
   });
 }
 
+void bin_facets_by_reach(FacetBins& bins, const CellGrid& grid, const Model& model, const std::vector<double>& reach_m) {
+  build_csr(bins.cell_start, bins.facet_in_cell, grid.cell_count(), [&](auto&& emit) {
+    for (std::uint32_t f = 0; f < model.facets.size(); ++f) {
+      Bounds box = facet_bounds(model, f);
+      box.lower -= Vec3::Constant(reach_m[f]);
+      box.upper += Vec3::Constant(reach_m[f]);
+      for_each_cell(grid, box, [&](std::size_t c) { emit(c, f); });
+    }
+  });
+}
+
 std::uint32_t count_facet_candidates(const DetectionInput& in, const FacetBins& bins, std::uint32_t i) {
   std::uint32_t count = 0;
   for_each_facet(in, bins, i, [&](std::uint32_t) { ++count; });

@@ -21,6 +21,9 @@ struct FacetBins {
 // Bins every facet whose grown box meets the grid (reach_m: largest
 // ordinary radius plus the skin). Facets ascending within each cell.
 void bin_facets(FacetBins& bins, const CellGrid& grid, const Model& model, double reach_m);
+// The same with a reach of each facet's own (m, the half thickness not
+// added): facet f lands in the cells its box grown by reach_m[f] meets.
+void bin_facets_by_reach(FacetBins& bins, const CellGrid& grid, const Model& model, const std::vector<double>& reach_m);
 
 // Number of facets within the skin of sphere i, and the same facets,
 // ascending, with their keys (sphere id, facet index), into pairs at [offset, ...).

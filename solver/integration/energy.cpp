@@ -4,7 +4,7 @@ namespace gfem {
 
 Energies compute_energies(const Model& model, const SynchronisedState& state,
                           const PairList& sphere_pairs, const PairList& plane_pairs,
-                          const PairList& facet_pairs) {
+                          const PairList& facet_pairs, const PairList& node_pairs) {
   Energies e;
   const NodeStore& n = model.nodes;
   for (std::size_t v = 0; v < n.size(); ++v) {
@@ -12,7 +12,7 @@ Energies compute_energies(const Model& model, const SynchronisedState& state,
     e.kinetic_rotational += 0.5 * n.rotary_inertia[v] * state.angular_velocity[v].squaredNorm();
     e.potential -= n.mass[v] * model.gravity.dot(state.position[v]);
   }
-  for (const auto* pairs : {&sphere_pairs, &plane_pairs, &facet_pairs})
+  for (const auto* pairs : {&sphere_pairs, &plane_pairs, &facet_pairs, &node_pairs})
     for (const ForceRecord& r : pairs->record)
       if (r.touching) e.contact_elastic += r.elastic_energy;
   return e;

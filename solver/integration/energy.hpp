@@ -11,7 +11,7 @@ struct Energies {
   double kinetic_translational = 0.0;  // J, sum 1/2 m v^2
   double kinetic_rotational = 0.0;     // J, sum 1/2 I w^2
   double potential = 0.0;              // J, gravity: -sum m g . x
-  double contact_elastic = 0.0;        // J, energy stored in contact springs
+  double contact_elastic = 0.0;        // J, energy stored in contact springs (sphere, plane, facet and node contacts)
   double total() const { return kinetic_translational + kinetic_rotational + potential + contact_elastic; }
 };
 
@@ -20,6 +20,6 @@ struct Energies {
 // hold (central_difference.hpp).
 Energies compute_energies(const Model& model, const SynchronisedState& state,
                           const PairList& sphere_pairs, const PairList& plane_pairs,
-                          const PairList& facet_pairs);
+                          const PairList& facet_pairs, const PairList& node_pairs);
 
 }  // namespace gfem
