@@ -2,16 +2,24 @@
 // bodies"): a shell's mid-surface nodes against the solids' faces, their
 // contact surface half a thickness off. A strip falling edge-on onto a block
 // is stopped (and passes through with the pass removed), action equals
-// reaction at every step, and a strip lying on a block carries its weight.
+// reaction at every step, a strip lying on a block carries its weight, and
+// a plate sliding on a block gives the same bits on any thread count and
+// after a restart.
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "solid_contact_support.hpp"
+#include "solver/state_hash.hpp"
 #include "support.hpp"
+#include "tasks/checkpoint.hpp"
+#include "tasks/thread_limit.hpp"
 
 namespace {
 
@@ -185,4 +193,81 @@ TEST_CASE("a shell strip lying on a block under gravity rests with the reaction 
   CHECK(std::abs(reaction.z() - weight) < allowed);
   CHECK(std::abs(reaction.x()) < allowed);
   CHECK(std::abs(reaction.y()) < allowed);
+}
+
+namespace {
+
+// A 6 x 6 cm plate of 2 mm elements (961 nodes) falling flat at 0.5 m/s and
+// sliding at 0.1 m/s, with friction, onto an 8 x 8 x 2 cm block pinned at
+// its base, off its nodes: both passes, tangential history on the shell
+// nodes, and enough nodes and contacts that 2 and 4 threads split the
+// stages.
+gfem::Scenario sliding_plate() {
+  gfem::Scenario s = gfem::test::scenario_from(
+      "[run]\ndt = 5e-6\nend_time = 1e-3\n" + rubber_toml(kYoung, kDensity, 0.3, 0.5) +
+      box_toml("block", Vec3::Zero(), {0.08, 0.08, kTop}, 0.01, Vec3::Zero(),
+               "\n[[solid_mesh.support]]\nnode_set = \"z0\"\nfix = \"pinned\"\n") +
+      plate_toml("plate", {0.0105, 0.0115, kTop + 0.5 * kThickness + 5e-5}, {0.06, 0.0, 0.0}, {0.0, 0.06, 0.0},
+                 kThickness, 0.002));
+  const Body plate = body_of(s, 0);
+  for (std::uint32_t v = plate.first; v < plate.first + plate.count; ++v) s.model.nodes.velocity[v] = {0.1, 0.0, -0.5};
+  return s;
+}
+
+std::uint64_t hash_after(gfem::Simulation& sim, std::uint64_t steps, std::uint64_t* shell_contacts = nullptr) {
+  std::uint64_t touching = 0;
+  while (sim.steps() < steps) {
+    sim.step();
+    const auto& list = sim.contacts().node_contacts;
+    for (std::size_t p = 0; p < list.size(); ++p)
+      touching += list.pairs.engaged[p] && gfem::is_shell_contact_node(sim.model().contact_nodes, list.pairs.first[p]);
+  }
+  if (shell_contacts) *shell_contacts = touching;
+  return gfem::state_hash(sim.model().nodes);
+}
+
+}  // namespace
+
+TEST_CASE("shell nodes on solid faces give the same state hash on 1, 2 and 4 threads",
+          "[solid][shell][contact][determinism]") {
+  constexpr std::uint64_t kSteps = 100;  // contact from about step 10
+  const gfem::Scenario s = sliding_plate();
+  REQUIRE(s.model.nodes.size() > 1024);
+  std::uint64_t serial = 0, shell_contacts = 0;
+  {
+    const gfem::ThreadLimit limit(1);
+    gfem::Simulation sim = gfem::test::simulation_from(s);
+    serial = hash_after(sim, kSteps, &shell_contacts);
+  }
+  CAPTURE(shell_contacts);
+  REQUIRE(shell_contacts > 1000);
+  const int threads = GENERATE(2, 4);
+  CAPTURE(threads);
+  const gfem::ThreadLimit limit(threads);
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  CHECK(fmt::format("{:016x}", hash_after(sim, kSteps)) == fmt::format("{:016x}", serial));
+}
+
+TEST_CASE("shell nodes on solid faces resume from a checkpoint to the same bits", "[solid][shell][contact][checkpoint]") {
+  constexpr std::uint64_t kRestart = 40, kLast = 100;
+  const gfem::Scenario s = sliding_plate();
+  gfem::Simulation whole = gfem::test::simulation_from(s);
+  const std::uint64_t expected = hash_after(whole, kLast);
+  gfem::Simulation first_part = gfem::test::simulation_from(s);
+  hash_after(first_part, kRestart);
+  std::size_t shell_histories = 0;
+  const auto& list = first_part.contacts().node_contacts;
+  for (std::size_t p = 0; p < list.size(); ++p)
+    shell_histories += list.pairs.engaged[p] && gfem::is_shell_contact_node(s.model.contact_nodes, list.pairs.first[p]) &&
+                       list.pairs.history[p].force.squaredNorm() > 0.0;
+  CAPTURE(shell_histories);
+  REQUIRE(shell_histories > 0);  // sticking or sliding shell nodes carry tangential history
+  const auto file = std::filesystem::temp_directory_path() / fmt::format("gfem_test_shell_nodes_{}.gfem", ::getpid());
+  gfem::CheckpointIdentity identity;
+  identity.scenario_crc = s.source_crc;
+  gfem::write_checkpoint(file, first_part, identity, {});
+  gfem::Simulation resumed = gfem::test::simulation_from(s);
+  gfem::restore(resumed, gfem::read_checkpoint(file, identity, s.model));
+  std::filesystem::remove(file);
+  CHECK(fmt::format("{:016x}", hash_after(resumed, kLast)) == fmt::format("{:016x}", expected));
 }
