@@ -249,7 +249,7 @@ TEST_CASE("shell nodes on solid faces give the same state hash on 1, 2 and 4 thr
 }
 
 TEST_CASE("shell nodes on solid faces resume from a checkpoint to the same bits", "[solid][shell][contact][checkpoint]") {
-  constexpr std::uint64_t kRestart = 40, kLast = 100;
+  constexpr std::uint64_t kRestart = 30, kLast = 100;  // at step 30 the plate presses on the block
   const gfem::Scenario s = sliding_plate();
   gfem::Simulation whole = gfem::test::simulation_from(s);
   const std::uint64_t expected = hash_after(whole, kLast);
@@ -261,7 +261,7 @@ TEST_CASE("shell nodes on solid faces resume from a checkpoint to the same bits"
     shell_histories += list.pairs.engaged[p] && gfem::is_shell_contact_node(s.model.contact_nodes, list.pairs.first[p]) &&
                        list.pairs.history[p].force.squaredNorm() > 0.0;
   CAPTURE(shell_histories);
-  REQUIRE(shell_histories > 0);  // sticking or sliding shell nodes carry tangential history
+  REQUIRE(shell_histories > 500);  // sliding shell nodes carry tangential history
   const auto file = std::filesystem::temp_directory_path() / fmt::format("gfem_test_shell_nodes_{}.gfem", ::getpid());
   gfem::CheckpointIdentity identity;
   identity.scenario_crc = s.source_crc;
