@@ -271,3 +271,31 @@ TEST_CASE("shell nodes on solid faces resume from a checkpoint to the same bits"
   std::filesystem::remove(file);
   CHECK(fmt::format("{:016x}", hash_after(resumed, kLast)) == fmt::format("{:016x}", expected));
 }
+
+TEST_CASE("a shell node's friction on a solid face has the moment of its face's offset", "[solid][shell][contact]") {
+  // The node touches with its face, h = t/2 off the mid-surface along the
+  // contact normal n (node towards the face): the force F on it has the
+  // moment (h n) x F, zero for the normal part, h |F_t| for the friction.
+  const gfem::Scenario s = sliding_plate();
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  hash_after(sim, 30);  // pressing and sliding
+  const auto& cn = sim.model().contact_nodes;
+  const auto& list = sim.contacts().node_contacts;
+  std::size_t checked = 0;
+  double worst = 0.0;
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    const std::uint32_t rank = list.pairs.first[p];
+    if (!list.pairs.engaged[p] || !gfem::is_shell_contact_node(cn, rank)) continue;
+    const gfem::ForceRecord& r = list.pairs.record[p];
+    const Vec3 n = list.pairs.history[p].normal;
+    const Vec3 tangential = r.force - r.force.dot(n) * n;
+    const double h = cn.half_thickness[rank];
+    REQUIRE(h == Approx(0.5 * kThickness));
+    const Vec3 expected = (h * n).cross(tangential);
+    if (tangential.norm() > 0.0) ++checked;
+    worst = std::max(worst, (r.torque_first - expected).norm() / (h * r.force.norm()));
+  }
+  CAPTURE(checked, worst);
+  REQUIRE(checked > 500);
+  CHECK(worst < 1e-12);
+}
