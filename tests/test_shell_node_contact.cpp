@@ -150,7 +150,7 @@ namespace {
 // under gravity with mass damping. Its weight M g must come to rest on the
 // block.
 std::string lying_toml() {
-  return "[run]\ndt = 5e-6\nend_time = 0.06\ngravity = [0.0, 0.0, -9.81]\nmass_damping = 200.0\n" +
+  return "[run]\ndt = 1e-5\nend_time = 0.06\ngravity = [0.0, 0.0, -9.81]\nmass_damping = 200.0\n" +
          rubber_toml(kYoung, kDensity, 0.3, 0.5) + block_toml() +
          plate_toml("strip", {0.0075, 0.0125, kTop + 0.5 * kThickness + 1e-4}, {0.03, 0.0, 0.0},
                     {0.0, 0.01, 0.0}, kThickness, 0.005);
