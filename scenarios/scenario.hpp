@@ -63,6 +63,13 @@ struct TimeStepEstimate {
   // s, 2 / sqrt(lambda) of the stiffest node-to-surface penalty spring
   // (solver/contact/contact_nodes.hpp contact_penalty_eigenvalue); 0: none.
   double contact_penalty_step = 0.0;
+  // s, the smallest stable step of a stuck contact's tangential spring with
+  // the spheres' rotation (solver/contact/tangential_step.hpp); 0: none
+  // known. exact: its k_t does not depend on the overlap (else it is taken
+  // at the Hertz or Hooke impact at twice the fastest initial speed).
+  double tangential_step = 0.0;
+  std::string tangential_step_source;
+  bool tangential_step_exact = false;
 };
 
 // A file the scenario reads besides itself (an imported mesh): a checkpoint

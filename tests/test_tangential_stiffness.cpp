@@ -7,8 +7,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "scenarios/scenario_error.hpp"
 #include "support.hpp"
 
 TEST_CASE("with k_t = 2/7 k_n a stuck sphere's tangential oscillation has the normal period", "[contact][validation]") {
@@ -64,4 +67,175 @@ normal = [0.0, 0.0, 1.0]
   const double normal_period = 2.0 * M_PI * std::sqrt(mass / k);
   CAPTURE(period, normal_period, crossings.size());
   CHECK(period == Approx(normal_period).epsilon(2e-3));
+}
+
+namespace {
+
+// The stuck sphere above, its spring k_t = `ratio` k_n (Hooke), at `dt`, on
+// a soft steel-like material (E = 2e7 Pa) whose Rayleigh step (1.1e-3 s)
+// stays above the steps tried; `speed` m/s along x at the start.
+std::string stuck_sphere(double ratio, double dt, bool allow_unstable, double speed = 1e-3) {
+  const double k = 1e5, r = 0.01, rho = 7800.0, g = 9.81;
+  const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const double overlap = mass * g / k;
+  return fmt::format(R"(
+[run]
+dt = {:.17g}
+end_time = 1.0
+gravity = [0.0, 0.0, -9.81]
+initial_overlap_tolerance = 0.01
+allow_unstable_dt = {}
+
+[[material]]
+name = "ball"
+young = 2e7
+poisson = 0.3
+density = {}
+
+[[material]]
+name = "floor"
+young = 2e7
+poisson = 0.3
+density = 7800.0
+
+[[interaction]]  # frictionless: no stick mode, so the estimate is the wall's
+materials = ["ball", "ball"]
+normal = "hooke"
+stiffness = {}
+restitution = 1.0
+
+[[interaction]]
+materials = ["ball", "floor"]
+normal = "hooke"
+stiffness = {}
+restitution = 1.0
+friction = 10.0
+tangential_stiffness_ratio = {}
+
+[[sphere]]
+material = "ball"
+radius = {}
+position = [0.0, 0.0, {:.17g}]
+velocity = [{}, 0.0, 0.0]
+
+[[plane]]
+material = "floor"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+)",
+                     dt, allow_unstable ? "true" : "false", rho, k, k, ratio, r, r - overlap, speed);
+}
+
+// The largest slip speed of the contact point, v_x - w_y (r - delta/2), over
+// steps [from, to) of a run of `steps`.
+struct SlipAmplitudes {
+  double first_half = 0.0, second_half = 0.0;  // m/s
+};
+SlipAmplitudes slip_amplitudes(const std::string& toml, std::size_t steps) {
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  const auto track = gfem::test::track_sphere(sim, 0, static_cast<double>(steps) * sim.dt());
+  const double lever = 0.01;  // r; the overlap (3e-4 r) changes the amplitudes by less than the test asks
+  SlipAmplitudes a;
+  for (std::size_t n = 0; n < track.t.size(); ++n) {
+    const double slip = std::abs(track.v[n].x() - track.w[n].y() * lever);
+    (n < track.t.size() / 2 ? a.first_half : a.second_half) =
+        std::max(n < track.t.size() / 2 ? a.first_half : a.second_half, slip);
+  }
+  return a;
+}
+
+}  // namespace
+
+// The stuck contact's tangential spring with the sphere's rotation has
+// omega_t^2 = 3.5 k_t / m (solver/contact/tangential_step.hpp); with k_t = k_n
+// its step 2 / omega_t is 0.53 of the normal spring's, and gfem check knows it.
+TEST_CASE("gfem check's tangential-rotational step is where a stuck sphere's stick mode goes unstable",
+          "[contact][validation][input]") {
+  const double k = 1e5, mass = 7800.0 * 4.0 / 3.0 * M_PI * 1e-6;
+  const double step = 2.0 * std::sqrt(mass / (3.5 * k));  // k_t = k
+  const gfem::Scenario below = gfem::test::scenario_from(stuck_sphere(1.0, 0.95 * step, false));
+  CHECK(below.time_step.tangential_step == Approx(step).epsilon(1e-12));
+  CHECK(below.time_step.tangential_step_exact);
+  CHECK(below.time_step.tangential_step < below.time_step.critical_contact_step);  // the normal spring's is longer
+  // Above it the scenario is refused, as above the normal spring's step.
+  CHECK_THROWS_WITH(gfem::test::scenario_from(stuck_sphere(1.0, 1.05 * step, false)),
+                    Catch::Contains("tangential-rotational step") && Catch::Contains("allow_unstable_dt"));
+  // The run: at 0.95 of it the stick mode keeps its amplitude; at 1.05 (the
+  // normal mode still stable: omega_n dt = 2.1 / sqrt(3.5) = 1.12) it grows
+  // by about 1.9 a step: |lambda| of lambda^2 - (2 - (omega dt)^2) lambda + 1 = 0, (omega dt)^2 = 4.41.
+  const SlipAmplitudes stable = slip_amplitudes(stuck_sphere(1.0, 0.95 * step, false), 400);
+  const SlipAmplitudes unstable = slip_amplitudes(stuck_sphere(1.0, 1.05 * step, true), 400);
+  CAPTURE(stable.first_half, stable.second_half, unstable.first_half, unstable.second_half);
+  CHECK(stable.second_half <= 1.01 * stable.first_half);
+  // Unstable, the slip grows until the Coulomb bound (10 m g over k_t: a
+  // slip of 3e-5 m, at omega_t about 0.1 m/s) lets the contact slide.
+  CHECK(std::max(unstable.first_half, unstable.second_half) > 10.0 * stable.first_half);
+}
+
+TEST_CASE("with Mindlin's spring the tangential-rotational step is estimated at the fastest impact's overlap, and warned of",
+          "[contact][input]") {
+  const double r = 0.01, rho = 7800.0, young = 2e8, nu = 0.3, speed = 1.0;
+  const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const std::string toml = fmt::format(R"(
+[run]
+dt = {{}}
+end_time = 1e-3
+
+[[material]]
+name = "ball"
+young = {}
+poisson = {}
+density = {}
+
+[[material]]
+name = "floor"
+young = {}
+poisson = {}
+density = {}
+
+[[interaction]]  # frictionless: no stick mode, so the estimate is the wall's
+materials = ["ball", "ball"]
+normal = "hertz"
+restitution = 0.9
+
+[[interaction]]
+materials = ["ball", "floor"]
+normal = "hertz"
+restitution = 0.9
+friction = 0.5
+
+[[sphere]]
+material = "ball"
+radius = {}
+position = [0.0, 0.0, 0.02]
+velocity = [0.0, 0.0, {}]
+
+[[plane]]
+material = "floor"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+)",
+                                       young, nu, rho, young, nu, rho, r, -speed);
+  // Against a wall of the same material (E = 2e8 Pa: the Rayleigh step,
+  // 3.4e-4 s, stays above the steps tried): E* = E / (2 (1 - nu^2)),
+  // G* = G / (2 (2 - nu)) (the law's, Mindlin's), R* = r, m* = m (the balls'
+  // law is frictionless: the wall's pair alone); the impact at twice the speed
+  // (Johnson eq. 11.24): delta = (15 m v^2 / (16 E* sqrt(R)))^(2/5).
+  const double e_star = young / (2.0 * (1.0 - nu * nu));
+  const double g_star = young / (2.0 * (1.0 + nu)) / (2.0 * (2.0 - nu));
+  const double delta = std::pow(15.0 * mass * 4.0 * speed * speed / (16.0 * e_star * std::sqrt(r)), 0.4);
+  const double kt = 8.0 * g_star * std::sqrt(r * delta);
+  const double step = 2.0 * std::sqrt(mass / (3.5 * kt));
+  const gfem::Scenario quiet = gfem::test::scenario_from(fmt::format(fmt::runtime(toml), 0.5 * step));
+  CAPTURE(step, delta, kt);
+  CHECK(quiet.time_step.tangential_step == Approx(step).epsilon(1e-9));
+  CHECK_FALSE(quiet.time_step.tangential_step_exact);
+  const auto warned = [](const gfem::Scenario& s) {
+    return std::any_of(s.warnings.begin(), s.warnings.end(),
+                       [](const std::string& w) { return w.find("tangential-rotational step") != std::string::npos; });
+  };
+  CHECK_FALSE(warned(quiet));
+  // Above it: a warning, not a refusal (the overlap was a guess).
+  const gfem::Scenario loud = gfem::test::scenario_from(fmt::format(fmt::runtime(toml), 1.2 * step));
+  CHECK(warned(loud));
 }

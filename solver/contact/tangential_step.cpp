@@ -1,0 +1,40 @@
+#include "solver/contact/tangential_step.hpp"
+
+#include <cmath>
+
+#include "solver/integration/stable_time_step.hpp"
+
+namespace gfem {
+
+namespace {
+
+// The largest overlap of an undamped elastic impact at `speed`, where the
+// law has a closed form for it; 0 otherwise.
+double impact_overlap(const ContactLaw& law, double m_eff, double r_eff, double speed) {
+  if (speed <= 0.0) return 0.0;
+  switch (law.normal) {
+    case NormalModel::hooke: return speed * std::sqrt(m_eff / law.stiffness);  // v / omega_n
+    case NormalModel::hertz: return hertz_impact(m_eff, r_eff, law.effective_young, speed).max_overlap;
+    case NormalModel::winkler: return 0.0;  // no closed form
+  }
+  return 0.0;  // not an enumerator
+}
+
+}  // namespace
+
+TangentialStep tangential_rotational_step(const ContactLaw& law, double m_eff, double r_eff, double impact_speed) {
+  TangentialStep t;
+  if (law.friction <= 0.0) return t;
+  t.exact = law.tangential_stiffness.has_value() ||
+            (law.tangential_stiffness_ratio.has_value() && law.normal == NormalModel::hooke);
+  if (!t.exact) {
+    t.overlap = impact_overlap(law, m_eff, r_eff, impact_speed);
+    if (t.overlap <= 0.0) return t;
+  }
+  t.stiffness = tangential_stiffness(law, r_eff, t.exact ? 1.0 : t.overlap);  // exact: the overlap is not read
+  if (t.stiffness <= 0.0) return t;
+  t.step = 2.0 * std::sqrt(m_eff / (3.5 * t.stiffness));
+  return t;
+}
+
+}  // namespace gfem
