@@ -58,6 +58,77 @@ std::optional<double> law_key(const TableReader& t, std::string_view key, KeyUse
   __builtin_unreachable();  // not an enumerator
 }
 
+// A number >= 0 under `key`, or nothing; `what` names it in the refusal.
+std::optional<double> optional_non_negative(const TableReader& t, std::string_view key, std::string_view what) {
+  const std::optional<double> v = t.optional_number(key);
+  if (v && !(*v >= 0.0)) t.fail(key, fmt::format("expected {} >= 0, found {}", what, *v));
+  return v;
+}
+
+// The normal dashpot: from the restitution e, or the seed's C_n; exactly one.
+void read_normal_dashpot(const TableReader& t, const NormalLawDescriptor& d, ContactLaw& law,
+                         std::vector<std::string>& warnings) {
+  if (d.normal_damping == KeyUse::refused) {
+    (void)law_key(t, "normal_damping", KeyUse::refused,
+                  fmt::format("the {} law's dashpot follows from its restitution only; give restitution", d.name),
+                  warnings);
+  } else {
+    law.normal_damping = optional_non_negative(t, "normal_damping", "a normal dashpot C_n in N s/m");
+  }
+  if (law.normal_damping && t.has("restitution"))
+    t.fail("normal_damping", "give restitution or normal_damping (the dashpot it calibrates), not both");
+  if (law.normal_damping) return;
+  if (!t.has("restitution"))
+    throw ScenarioError(t.where(), fmt::format("{} needs 'restitution' (e in [0, 1]){}", t.name(),
+                                               d.normal_damping == KeyUse::refused
+                                                   ? std::string()
+                                                   : std::string(" or 'normal_damping' (C_n in N s/m)")));
+  law.restitution = t.number_in("restitution", 0.0, 1.0);
+}
+
+// The tangential dashpot, C_s or its ratio of critical; none by default.
+void read_tangential_dashpot(const TableReader& t, ContactLaw& law) {
+  const auto cs = optional_non_negative(t, "tangential_damping", "a tangential dashpot C_s in N s/m");
+  const auto ratio = optional_non_negative(t, "tangential_damping_ratio", "a ratio of critical damping");
+  if (cs && ratio) t.fail("tangential_damping_ratio", "give tangential_damping or its ratio, not both");
+  const std::string_view key = cs ? "tangential_damping" : "tangential_damping_ratio";
+  if ((cs || ratio) && law.friction == 0.0)
+    t.fail(key, "has no effect without friction: the tangential force, dashpot included, is bounded by mu F_n; "
+                "give friction > 0");
+  law.tangential_damping = cs.value_or(0.0);
+  law.tangential_damping_ratio = ratio;
+}
+
+std::string rolling_model_names() {
+  std::string text;
+  for (std::size_t i = 0; i < kRollingModels.size(); ++i)
+    text += fmt::format("{}\"{}\"", i == 0 ? "" : i + 1 == kRollingModels.size() ? " or " : ", ",
+                        kRollingModels[i].name);
+  return text;
+}
+
+// Rolling resistance (solver/contact/rolling_resistance.hpp): none by default.
+void read_rolling(const TableReader& t, RollingLaw& rolling) {
+  const RollingModelDescriptor* d = &describe(RollingModel::none);
+  if (t.has("rolling_model")) {
+    const std::string name = t.string("rolling_model");
+    d = rolling_model_named(name);
+    if (!d) t.fail("rolling_model", fmt::format("unknown model '{}'; expected {}", name, rolling_model_names()));
+  }
+  rolling.model = d->model;
+  if (d->needs_friction) {
+    if (!t.has("rolling_friction"))
+      throw ScenarioError(t.where("rolling_model"),
+                          fmt::format("{}.rolling_model = \"{}\" needs rolling_friction (mu_r > 0)", t.name(), d->name));
+    rolling.friction = t.positive("rolling_friction");
+  } else if (t.has("rolling_friction")) {
+    t.fail("rolling_friction", "is read by rolling_model = \"constant_torque\" or \"epsd\" only; name the model");
+  }
+  if (t.has("rolling_damping_ratio") && !d->takes_damping)
+    t.fail("rolling_damping_ratio", "is read by rolling_model = \"epsd\" only (a dashpot on its rolling spring)");
+  rolling.damping_ratio = optional_non_negative(t, "rolling_damping_ratio", "a ratio of critical damping").value_or(0.0);
+}
+
 }  // namespace
 
 std::string normal_law_names() {
@@ -70,9 +141,11 @@ ContactLaw read_contact_law(const TableReader& t, std::vector<std::string>& warn
   const std::string from_materials =
       fmt::format("{} takes its stiffness from the materials' young and poisson", d.name);
   law.stiffness = law_key(t, "stiffness", d.stiffness, from_materials, warnings).value_or(0.0);
-  law.restitution = t.number_in("restitution", 0.0, 1.0);
+  read_normal_dashpot(t, d, law, warnings);
   law.friction = t.optional_number("friction").value_or(0.0);
   if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
+  read_tangential_dashpot(t, law);
+  read_rolling(t, law.rolling);
   if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
   const std::string ratio_laws = law_names(
       [](const NormalLawDescriptor& l) { return l.tangential_stiffness_ratio != KeyUse::refused; }, "and", false);

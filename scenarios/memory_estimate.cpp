@@ -48,19 +48,20 @@ double pairs_per_sphere(double radius, double skin) {
 }
 
 // Per pair at a rebuild's peak (tasks/step_graph.cpp, rebuild_list): the new
-// list's six arrays, the old list's keys, ids and histories (its records and
+// list's seven arrays, the old list's keys, ids and histories with their
+// rolling springs (its records and
 // flags are freed first, for the history merge) and the node incidence (an
 // entry on each of the two spheres).
 constexpr double kBytesPerSpherePair =
-    2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory)) + sizeof(ForceRecord) +
-    sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
+    2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) + sizeof(Vec3)) +
+    sizeof(ForceRecord) + sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
 
 // The run's last good state (tasks/last_good_state.hpp), a copy kept at each
 // output row so that a failed step can be saved: per pair its list entry
-// (key, ids, history, record, engaged flag) and incidence entries, per node
-// its state and loads.
+// (key, ids, history, rolling spring, record, engaged flag) and incidence
+// entries, per node its state and loads.
 constexpr double kBytesPerPairKept = sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) +
-                                     sizeof(ForceRecord) + sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
+                                     sizeof(Vec3) + sizeof(ForceRecord) + sizeof(std::uint8_t) + 2 * sizeof(std::uint32_t);
 constexpr double kBytesPerNodeKept = 6 * sizeof(Vec3);
 
 // Per node: the node store (six vectors of state, mass, inertia, fixity),
@@ -90,7 +91,7 @@ constexpr double kBytesPerFacet =
     sizeof(std::array<std::uint32_t, 4>) + sizeof(double) + sizeof(std::uint16_t) + 27 * sizeof(std::uint32_t);
 // Per sphere-facet contact slot (a few per sphere near a wall), both lists.
 constexpr double kBytesPerFacetSlot =
-    2.0 * (sizeof(std::uint64_t) + sizeof(TangentialHistory) + sizeof(FeatureId)) + sizeof(ForceRecord) +
+    2.0 * (sizeof(std::uint64_t) + sizeof(TangentialHistory) + sizeof(Vec3) + sizeof(FeatureId)) + sizeof(ForceRecord) +
     sizeof(Vec3) + sizeof(std::array<double, 4>) + 2 * sizeof(std::uint32_t);
 
 }  // namespace

@@ -190,7 +190,9 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
     double t = 0.0;
     switch (d.contact_time) {
       case ContactTimeEstimate::damped_spring: {
-        const double zeta = linear_damping_ratio(law.restitution);
+        // The dashpot's ratio of critical: given as C_n, or calibrated from e.
+        const double zeta = law.normal_damping ? *law.normal_damping / (2.0 * std::sqrt(m_eff * law.stiffness))
+                                               : linear_damping_ratio(law.restitution);
         t = linear_contact_time(m_eff, law.stiffness, zeta);
         const double step = 2.0 * std::sqrt(m_eff / law.stiffness) * (std::sqrt(1.0 + zeta * zeta) - zeta);
         if (step < critical_step) {

@@ -133,6 +133,32 @@ PairList get_pairs(Reader& r, std::size_t first_limit, std::size_t second_limit,
   return pairs;
 }
 
+// The epsd rolling springs (format 7, only for a model with an epsd law) of
+// the pairs put_pairs wrote, in its order: a count, then one torque per pair.
+void put_rolling_springs(Writer& w, const PairList& pairs) {
+  std::uint64_t touching = 0;
+  for (std::size_t p = 0; p < pairs.size(); ++p) touching += !pairs.history[p].normal.isZero();
+  w.put(touching);
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    if (!pairs.history[p].normal.isZero()) w.put(pairs.rolling[p]);
+}
+
+void get_rolling_springs(Reader& r, PairList& pairs, const std::string& file) {
+  if (r.count(3 * sizeof(double)) != pairs.size())
+    throw CheckpointError(fmt::format("{}: inconsistent rolling resistance history in the checkpoint", file));
+  for (std::size_t p = 0; p < pairs.size(); ++p) pairs.rolling[p] = r.vec();
+}
+
+// Whether a law of the model keeps a rolling spring (epsd), which formats
+// before 7 cannot hold.
+bool has_rolling_history(const Model& model) {
+  const InteractionTable& t = model.interactions;
+  for (std::size_t a = 0; a < t.material_count(); ++a)
+    for (std::size_t b = 0; b < t.material_count(); ++b)
+      if (t.has(a, b) && t.get(a, b).rolling.model == RollingModel::epsd) return true;
+  return false;
+}
+
 constexpr std::size_t kFacetContactBytes = kPairBytes + 1 + 4 * 4 + 3 * 8;
 
 void put_facet_contacts(Writer& w, const FacetContactList& list) {
@@ -374,7 +400,9 @@ std::uint64_t checkpoint_size_limit(const Model& model) {
                        // node contacts: at most one per node and target body or plane
                        8.0 + static_cast<double>(kPairBytes) * static_cast<double>(model.contact_nodes.size()) *
                                  (static_cast<double>(model.planes.size() + model.facets.size()) + 1.0) +
-                       2.0 * (8.0 + 4.0) + 4.0 * (static_cast<double>(model.nodes.size()) + spheres);  // the ids
+                       2.0 * (8.0 + 4.0) + 4.0 * (static_cast<double>(model.nodes.size()) + spheres) +  // the ids
+                       // the rolling springs of the sphere and plane pairs
+                       2.0 * 8.0 + 24.0 * (sphere_pairs + spheres * static_cast<double>(model.planes.size()));
   return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
 }
 
@@ -404,6 +432,10 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   put_ids(payload, nodes.id, nodes.next_id);
   put_ids(payload, sim.model().spheres.id, sim.model().spheres.next_id);
   put_pairs(payload, sim.contacts().node_contacts.pairs);
+  if (has_rolling_history(sim.model())) {
+    put_rolling_springs(payload, sim.contacts().sphere_pairs);
+    put_rolling_springs(payload, sim.contacts().plane_pairs);
+  }
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -477,6 +509,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   if (format >= 6) c.node_contacts = get_node_contacts(r, model, file);
   if (!node_keys_match_ids(c.node_contacts, model, c.node_id))
     throw CheckpointError(fmt::format("{}: inconsistent node contact history in the checkpoint", file));
+  if (has_rolling_history(model) && format >= 7) {
+    get_rolling_springs(r, c.sphere_pairs, file);
+    get_rolling_springs(r, c.plane_pairs, file);
+  } else if (has_rolling_history(model)) {
+    throw CheckpointError(fmt::format("{}: checkpoint format {} holds no rolling resistance history (format 7 adds "
+                                      "it), and this scenario has an epsd rolling model: resume it with the gfem "
+                                      "that wrote it", file, format));
+  }
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
 }

@@ -42,10 +42,13 @@ namespace gfem {
 //    (format 5 files are read with none: they were written before it), and
 //    a shell's state has 15 resultants (the drilling moment added): a
 //    checkpoint of an older format is read only for a model without shells.
+// 7: a model with an epsd rolling law appends the rolling springs of the
+//    sphere and plane pairs with history (other models' files are as in
+//    format 6; an older file is refused for a model with an epsd law).
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 7;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,

@@ -11,10 +11,23 @@
 
 namespace {
 
+// What the laws of two_blocks add: nothing, seed 001's dashpots
+// (contact_dashpots.hpp, which the lanes run), or rolling resistance (which
+// sends its law's pairs down the one-contact path).
+enum class Extras { none, dashpots, rolling };
+
 // Two hcp blocks of different materials side by side (squeezed by 1 % in
 // the test, so that neighbours overlap): ore-ore (Hertz, Mindlin friction), ore-steel
 // (Hooke, fixed k_t) and steel-steel (Winkler) pairs interleave in the list.
-gfem::Scenario two_blocks() {
+gfem::Scenario two_blocks(Extras extras) {
+  std::string ore_ore, ore_steel = "restitution = 0.7\n";
+  if (extras == Extras::dashpots) {
+    ore_ore = "tangential_damping_ratio = 0.2\n";
+    ore_steel = "normal_damping = 5.0\ntangential_damping = 0.5\n";
+  } else if (extras == Extras::rolling) {
+    ore_ore = "rolling_model = \"epsd\"\nrolling_friction = 0.3\nrolling_damping_ratio = 0.2\n";
+    ore_steel += "rolling_model = \"constant_torque\"\nrolling_friction = 0.1\n";
+  }
   return gfem::test::scenario_from(R"(
 [run]
 dt = 1e-6
@@ -27,14 +40,13 @@ materials = ["ore", "ore"]
 normal = "hertz"
 restitution = 0.5
 friction = 0.5
-[[interaction]]
+)" + ore_ore + R"([[interaction]]
 materials = ["ore", "steel"]
 normal = "hooke"
 stiffness = 1e7
-restitution = 0.7
 friction = 0.3
 tangential_stiffness = 2e6
-[[interaction]]
+)" + ore_steel + R"([[interaction]]
 materials = ["steel", "steel"]
 normal = "winkler"
 stiffness = 1e13
@@ -58,7 +70,9 @@ max = [0.08, 0.04, 0.03]
 }  // namespace
 
 TEST_CASE("sphere contacts in blocks of four have the bits of each contact alone", "[contact][determinism]") {
-  gfem::Simulation sim = gfem::test::simulation_from(two_blocks());
+  const Extras extras = GENERATE(Extras::none, Extras::dashpots, Extras::rolling);
+  CAPTURE(static_cast<int>(extras));
+  gfem::Simulation sim = gfem::test::simulation_from(two_blocks(extras));
   for (auto& x : sim.model().nodes.position) x *= 0.99;
   sim.step();  // builds the pair list and the histories
   gfem::Model& model = sim.model();
@@ -88,6 +102,7 @@ TEST_CASE("sphere contacts in blocks of four have the bits of each contact alone
       default: h.normal = (n + 0.01 * unit(random) * n.unitOrthogonal()).normalized(); break;
     }
     if (p % 23 != 0) h.force = 0.01 * n.unitOrthogonal().cross(n) * unit(random);
+    if (p % 23 != 0) pairs.rolling[p] = 1e-5 * n.unitOrthogonal() * unit(random);  // read by epsd only
     pairs.engaged[p] = p % 23 != 0;
   }
   REQUIRE(reversed > 0);
@@ -108,6 +123,7 @@ TEST_CASE("sphere contacts in blocks of four have the bits of each contact alone
                       a.torque_second == b.torque_second && a.elastic_energy == b.elastic_energy &&
                       together.history[p].force == alone.history[p].force &&
                       together.history[p].normal == alone.history[p].normal &&
+                      together.rolling[p] == alone.rolling[p] &&
                       together.engaged[p] == alone.engaged[p];
     if (!same) {
       ++differing;

@@ -17,6 +17,7 @@ namespace {
 void separate(PairList& pairs, std::size_t p) {
   if (!pairs.engaged[p]) return;
   pairs.history[p] = TangentialHistory{};
+  pairs.rolling[p] = Vec3::Zero();
   pairs.record[p] = ForceRecord{};
   pairs.engaged[p] = 0;
 }
@@ -50,6 +51,20 @@ using PairLanes = Lanes<kPairBlock>;
 using contact::eigen;
 using contact::of;
 
+// (1/a + 1/b)^-1.
+double harmonic_sum(double a, double b) { return a * b / (a + b); }
+
+// I + m r^2 of a sphere's node (kg m2): its inertia about its contact point.
+double rolling_inertia(const NodeStore& n, std::uint32_t node, double radius) {
+  return n.rotary_inertia[node] + n.mass[node] * radius * radius;
+}
+
+// Whether a law's sphere pairs may go four at a time: rolling resistance
+// has no lane form (it is one-contact work: rolling_resistance.cpp).
+bool goes_in_lanes(const ContactLaw& law) {
+  return has_lane_form(law.normal) && law.rolling.model == RollingModel::none;
+}
+
 // One touching pair through the one-contact path (any law, any rotation).
 void respond_alone(const Model& model, PairList& pairs, std::size_t p, double distance, double dt) {
   const auto& s = model.spheres;
@@ -70,7 +85,13 @@ void respond_alone(const Model& model, PairList& pairs, std::size_t p, double di
   k.m_eff = kin.m_eff;
   k.r1 = s.radius[i];
   k.r2 = s.radius[j];
-  respond(model.interactions.get(s.material[i], s.material[j]), k, dt, pairs.history[p], pairs.record[p]);
+  const ContactLaw& law = model.interactions.get(s.material[i], s.material[j]);
+  if (law.rolling.model != RollingModel::none) {
+    k.relative_spin = n.angular_velocity[ni] - n.angular_velocity[nj];
+    k.spin_inertia = harmonic_sum(n.rotary_inertia[ni], n.rotary_inertia[nj]);
+    k.rolling_inertia = harmonic_sum(rolling_inertia(n, ni, s.radius[i]), rolling_inertia(n, nj, s.radius[j]));
+  }
+  respond_rolling(law, k, dt, pairs.history[p], pairs.rolling[p], pairs.record[p]);
   pairs.engaged[p] = 1;
 }
 
@@ -176,7 +197,7 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     if (overlap > 0.5 * std::min(ri, rj) && excessive++ == 0)
       first_failure = pair_failure(model, pairs, p, FailureKind::sphere_overlap, overlap);
     const ContactLaw& law = model.interactions.get(s.material[i], s.material[j]);
-    if (!has_lane_form(law.normal)) {
+    if (!goes_in_lanes(law)) {
       respond_alone(model, pairs, p, distance, dt);
       continue;
     }
@@ -220,8 +241,13 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     k.m_eff = n.mass[ni];
     k.r1 = ri;
     k.r2 = 0.0;
-    respond(model.interactions.get(s.material[i], plane.material), k, dt, pairs.history[p],
-            pairs.record[p]);
+    const ContactLaw& law = model.interactions.get(s.material[i], plane.material);
+    if (law.rolling.model != RollingModel::none) {  // the plane is at rest and infinitely heavy
+      k.relative_spin = n.angular_velocity[ni];
+      k.spin_inertia = n.rotary_inertia[ni];
+      k.rolling_inertia = rolling_inertia(n, ni, ri);
+    }
+    respond_rolling(law, k, dt, pairs.history[p], pairs.rolling[p], pairs.record[p]);
     pairs.engaged[p] = 1;
     ++touching;
     if (overlap > 0.5 * ri && excessive++ == 0) first_failure = pair_failure(model, pairs, p, FailureKind::plane_overlap, overlap);

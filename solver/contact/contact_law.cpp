@@ -22,6 +22,8 @@ ContactLaw make_contact_law(ContactLaw law, const Material& a, const Material& b
   if (law.tangential_stiffness_ratio && d.tangential_stiffness_ratio == KeyUse::refused)
     throw std::invalid_argument("make_contact_law: the " + std::string(d.name) +
                                 " law has no tangential_stiffness_ratio");
+  if (law.normal_damping && d.normal_damping == KeyUse::refused)
+    throw std::invalid_argument("make_contact_law: the " + std::string(d.name) + " law has no normal_damping");
   law.effective_young = effective_young(a, b);
   law.effective_shear = effective_shear(a, b);
   switch (d.damping) {
@@ -146,6 +148,20 @@ double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
   record.elastic_energy = out.elastic_energy;
   record.touching = true;
   return out.normal_force;
+}
+
+double respond_rolling(const ContactLaw& law, const ContactKinematics& k, double dt, TangentialHistory& history,
+                       Vec3& rolling_spring, ForceRecord& record) {
+  const double normal_force = respond(law, k, dt, history, record);
+  if (law.rolling.model == RollingModel::none) return normal_force;
+  const double normal_stiffness = normal_response(law, {k.overlap, 0.0, k.r_eff, k.m_eff, k.r1, k.r2}).stiffness;
+  const RollingContact c{k.normal, k.relative_spin, k.r_eff, normal_force, normal_stiffness, k.spin_inertia,
+                         k.rolling_inertia};
+  const RollingResponse rolling = rolling_torque(law.rolling, c, dt, rolling_spring);
+  record.torque_first += rolling.torque;
+  record.torque_second -= rolling.torque;
+  record.elastic_energy += rolling.elastic_energy;
+  return normal_force;
 }
 
 }  // namespace gfem

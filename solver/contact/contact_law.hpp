@@ -1,10 +1,13 @@
 #pragma once
 // Contact laws for one material pair (Wang et al. 2006, section 2.3):
-// normal Hooke, Hertz or Winkler with restitution damping, and the
-// elasto-plastic Coulomb law with co-rotated history for the tangential part.
+// normal Hooke, Hertz or Winkler with restitution damping (or a given normal
+// dashpot), the elasto-plastic Coulomb law with co-rotated history for the
+// tangential part (with an optional dashpot: contact_dashpots.hpp), and
+// rolling resistance (rolling_resistance.hpp).
 #include <optional>
 #include <vector>
 
+#include "solver/contact/rolling_resistance.hpp"
 #include "solver/material.hpp"
 #include "solver/vec3.hpp"
 
@@ -20,7 +23,10 @@ struct ContactLaw {
   // As given in the scenario.
   NormalModel normal;
   double stiffness = 0.0;     // k_n: N/m for hooke, N/m3 for winkler, unused for hertz
-  double restitution = 1.0;   // e in [0, 1]
+  double restitution = 1.0;   // e in [0, 1]; unused where normal_damping is given
+  // C_n (N s/m) of the normal dashpot C_n d(delta)/dt, instead of the one
+  // calibrated from the restitution (contact_dashpots.hpp).
+  std::optional<double> normal_damping;
   double friction = 0.0;      // mu >= 0
   std::optional<double> tangential_stiffness;  // N/m; empty: Mindlin 8 G* sqrt(R* delta)
   // k_t as a fraction of the normal law's tangent stiffness dF_n/d delta
@@ -29,6 +35,11 @@ struct ContactLaw {
   // Mindlin's makes it about 1.8 times faster and sets the stable step.
   std::optional<double> tangential_stiffness_ratio;
   bool clip_attraction = false;  // true: the normal force never pulls (raises e)
+  // The tangential dashpot (contact_dashpots.hpp): C_s in N s/m, or its
+  // ratio xi_t of the critical 2 sqrt(m* k_t); neither: none.
+  double tangential_damping = 0.0;
+  std::optional<double> tangential_damping_ratio;
+  RollingLaw rolling;  // none by default
 
   // Derived by make_contact_law.
   double effective_young = 0.0;   // E*, Pa
@@ -38,7 +49,8 @@ struct ContactLaw {
 
 // Fills the derived members for the two materials in contact (b may equal a;
 // for a rigid wall pass the wall's material). Throws std::invalid_argument
-// for a tangential_stiffness_ratio on a law that refuses it (winkler).
+// for a tangential_stiffness_ratio or a normal_damping on a law that refuses
+// it (winkler).
 ContactLaw make_contact_law(ContactLaw given, const Material& a, const Material& b);
 
 // Normal force and stored elastic energy for an overlap.

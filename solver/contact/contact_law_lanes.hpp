@@ -6,6 +6,7 @@
 // a lane cannot take (the Winkler law, a normal that turned by more than
 // about 150 degrees, a twist of more than 0.01 rad in one step) are left to
 // the double path in contact_law.cpp; has_common_path() says which.
+#include "solver/contact/contact_dashpots.hpp"
 #include "solver/contact/contact_law.hpp"
 #include "solver/lanes.hpp"
 
@@ -40,6 +41,7 @@ struct Outcome {
   Vec3Of<T> torque_first, torque_second;     // N m
   T elastic_energy;                          // J
   T normal_force;                            // N, > 0 pushing apart
+  T normal_stiffness;                        // N/m, dF_n/d delta of the spring (epsd's k_r)
 };
 
 // The normal response of contacts.
@@ -56,7 +58,8 @@ struct Normal {
 // not take), so this is a bug, and it stops the program.
 [[noreturn, gnu::cold, gnu::noinline]] void no_lane_form(NormalModel model);
 
-// Hooke or Hertz (not Winkler) with restitution damping; delta_rate > 0 approaching.
+// Hooke or Hertz (not Winkler) with restitution damping, or the given
+// dashpot C_n (contact_dashpots.hpp); delta_rate > 0 approaching.
 template <class T>
 GFEM_ALWAYS_INLINE Normal<T> normal_law(const ContactLaw& law, const T& delta, const T& delta_rate, const T& r_eff,
                                         const T& m_eff) {
@@ -70,7 +73,7 @@ GFEM_ALWAYS_INLINE Normal<T> normal_law(const ContactLaw& law, const T& delta, c
       out.elastic_energy = T(0.5) * k * delta * delta;
       out.stiffness = k;
       out.root_delta = sqrt(delta);  // for Mindlin's k_t
-      damping = T(law.damping_coefficient) * sqrt(m_eff * k);
+      damping = law.normal_damping ? T(*law.normal_damping) : T(law.damping_coefficient) * sqrt(m_eff * k);
       break;
     }
     case NormalModel::hertz: {
@@ -79,7 +82,8 @@ GFEM_ALWAYS_INLINE Normal<T> normal_law(const ContactLaw& law, const T& delta, c
       out.force = k_hertz * delta * out.root_delta;
       out.elastic_energy = T(0.4) * out.force * delta;
       out.stiffness = T(1.5) * k_hertz * out.root_delta;
-      damping = T(law.damping_coefficient) * sqrt(m_eff * k_hertz * out.root_delta);
+      damping = law.normal_damping ? T(*law.normal_damping)
+                                   : T(law.damping_coefficient) * sqrt(m_eff * k_hertz * out.root_delta);
       break;
     }
     case NormalModel::winkler: no_lane_form(law.normal);
@@ -163,22 +167,31 @@ GFEM_ALWAYS_INLINE Vec3Of<T> coulomb(const Vec3Of<T>& corotated, const Vec3Of<T>
 template <class T>
 GFEM_ALWAYS_INLINE Outcome<T> respond_with(const ContactLaw& law, const Kinematics<T>& k, const T& normal_speed,
                                            const Normal<T>& normal, double dt, const Vec3Of<T>& corotated) {
-  Vec3Of<T> tangential{T(0.0), T(0.0), T(0.0)};
+  Vec3Of<T> tangential{T(0.0), T(0.0), T(0.0)}, spring{T(0.0), T(0.0), T(0.0)};  // N: the force, its spring's part
   T tangential_energy(0.0);
   if (law.friction > 0.0) {
     const T kt = tangential_law_stiffness(law, k.r_eff, normal.root_delta);
     const Vec3Of<T> slip_velocity = k.relative_velocity - normal_speed * k.normal;
     const T bound = T(law.friction) * select(normal.force < T(0.0), T(0.0), normal.force);
-    tangential = coulomb(corotated, T(dt) * slip_velocity, kt, bound);
-    tangential_energy = select(kt > T(0.0), T(0.5) * dot(tangential, tangential) / kt, T(0.0));
+    if (has_tangential_dashpot(law)) {
+      const DampedTangential<T> damped = coulomb_with_dashpot(corotated, T(dt) * slip_velocity, slip_velocity, kt,
+                                                              tangential_dashpot(law, k.m_eff, kt), bound);
+      tangential = damped.force;
+      spring = damped.spring;
+    } else {
+      tangential = coulomb(corotated, T(dt) * slip_velocity, kt, bound);
+      spring = tangential;
+    }
+    tangential_energy = select(kt > T(0.0), T(0.5) * dot(spring, spring) / kt, T(0.0));
   }
   Outcome<T> out;
-  out.history = {tangential, k.normal};
+  out.history = {spring, k.normal};
   out.force = tangential - normal.force * k.normal;
   out.torque_first = cross(k.lever_first * k.normal, tangential);
   out.torque_second = cross(k.lever_second * k.normal, tangential);
   out.elastic_energy = normal.elastic_energy + tangential_energy;
   out.normal_force = normal.force;
+  out.normal_stiffness = normal.stiffness;
   return out;
 }
 

@@ -48,6 +48,9 @@ struct NormalLawDescriptor {
   KeyUse stiffness;                   // `stiffness`; unused: the law takes E* from the materials
   std::string_view stiffness_unit;    // of `stiffness`, where the law reads it
   KeyUse tangential_stiffness_ratio;  // needs the law's dF_n/d delta in closed form
+  // A constant dashpot C_n (contact_dashpots.hpp): Winkler's dashpot is
+  // calibrated to its delta^2 force and has no constant form here.
+  KeyUse normal_damping;
   double force_exponent;              // p of F ~ delta^p at small overlaps (restitution.hpp)
   DampingCalibration damping;
   ContactTimeEstimate contact_time;
@@ -56,12 +59,12 @@ struct NormalLawDescriptor {
 
 // In the enumerators' order.
 inline constexpr std::array<NormalLawDescriptor, 3> kNormalLaws{{
-    {NormalModel::hooke, "hooke", KeyUse::required, "N/m", KeyUse::optional, 1.0,
+    {NormalModel::hooke, "hooke", KeyUse::required, "N/m", KeyUse::optional, KeyUse::optional, 1.0,
      DampingCalibration::linear_ratio, ContactTimeEstimate::damped_spring, true},
-    {NormalModel::hertz, "hertz", KeyUse::unused, "", KeyUse::optional, 1.5, DampingCalibration::tsuji_alpha,
+    {NormalModel::hertz, "hertz", KeyUse::unused, "", KeyUse::optional, KeyUse::optional, 1.5, DampingCalibration::tsuji_alpha,
      ContactTimeEstimate::hertz_impact, true},
     // F = k V, the overlap volume, about pi R* delta^2 at small overlaps.
-    {NormalModel::winkler, "winkler", KeyUse::required, "N/m3", KeyUse::refused, 2.0,
+    {NormalModel::winkler, "winkler", KeyUse::required, "N/m3", KeyUse::refused, KeyUse::refused, 2.0,
      DampingCalibration::bisection, ContactTimeEstimate::none, false},
 }};
 

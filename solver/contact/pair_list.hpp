@@ -34,6 +34,11 @@ struct PairList {
   std::vector<std::uint32_t> first;   // sphere index (position): the one of smaller id in a sphere pair
   std::vector<std::uint32_t> second;  // sphere index, or plane (facet) index
   std::vector<TangentialHistory> history;
+  // The spring torque of the epsd rolling model (N m on the first body;
+  // solver/contact/rolling_resistance.hpp), zero for every other law: apart
+  // from `history` so that the sphere kernel's common path reads and writes
+  // no more than it did without it. Sphere and plane lists only.
+  std::vector<Vec3> rolling;
   std::vector<ForceRecord> record;
   // Sphere and plane lists: 1 where the pair touched at its last contact
   // stage, 0 where its record and history are known to be clear, so that the
@@ -48,6 +53,7 @@ struct PairList {
     first.resize(n);
     second.resize(n);
     history.resize(n);
+    rolling.resize(n, Vec3::Zero());
     record.resize(n);
     engaged.resize(n);
   }
