@@ -79,10 +79,11 @@ void read_normal_dashpot(const TableReader& t, const NormalLawDescriptor& d, Con
     t.fail("normal_damping", "give restitution or normal_damping (the dashpot it calibrates), not both");
   if (law.normal_damping) return;
   if (!t.has("restitution"))
-    throw ScenarioError(t.where(), fmt::format("{} needs 'restitution' (e in [0, 1]){}", t.name(),
+    throw ScenarioError(t.where(), fmt::format("{} is missing the required key 'restitution' (e in [0, 1]){}",
+                                               t.name(),
                                                d.normal_damping == KeyUse::refused
                                                    ? std::string()
-                                                   : std::string(" or 'normal_damping' (C_n in N s/m)")));
+                                                   : std::string("; or give 'normal_damping' (C_n in N s/m)")));
   law.restitution = t.number_in("restitution", 0.0, 1.0);
 }
 

@@ -225,7 +225,7 @@ TEST_CASE("normal_damping is refused beside restitution, negative, or for the wi
   SECTION("neither") {
     const std::string toml = scenario_with("friction = 0.1");
     require_refused(toml, spot_of(toml, "[[interaction]]"),
-                    {"[[interaction]] #1 needs 'restitution'", "or 'normal_damping'"});
+                    {"[[interaction]] #1 is missing the required key 'restitution'", "or give 'normal_damping'"});
   }
   SECTION("negative") {
     const std::string toml = scenario_with("normal_damping = -1.0");

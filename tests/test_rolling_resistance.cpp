@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <unistd.h>
 
@@ -332,6 +333,43 @@ TEST_CASE("a pile with rolling resistance ends in the same bits on 1 and 2 threa
   gfem::restore(resumed, gfem::read_checkpoint(file, identity, scenario.model));
   std::filesystem::remove(file);
   CHECK(fmt::format("{:016x}", run_steps(resumed, kPileSteps)) == fmt::format("{:016x}", serial));
+}
+
+TEST_CASE("a checkpoint of an older format is refused for a model with an epsd law", "[contact][rolling][checkpoint]") {
+  const gfem::Scenario scenario = gfem::test::scenario_from(rolling_pile());
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  run_steps(sim, 10);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / fmt::format("gfem_test_rolling_old_{}.gfem", ::getpid());
+  gfem::CheckpointIdentity identity;
+  identity.scenario_crc = scenario.source_crc;
+  gfem::write_checkpoint(file, sim, identity, {});
+  // The format version is the header's 4 bytes after the 8-byte magic (tasks/checkpoint.hpp).
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    const std::uint32_t six = 6;
+    f.seekp(8);
+    f.write(reinterpret_cast<const char*>(&six), sizeof six);
+  }
+  CHECK_THROWS_WITH(gfem::read_checkpoint(file, identity, scenario.model),
+                    Catch::Matchers::Contains("checkpoint format 6 holds no rolling resistance history") &&
+                        Catch::Matchers::Contains("epsd"));
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("a rolling law that meets the facets of a wall is accepted with a warning that they get none",
+          "[contact][rolling][input]") {
+  std::string toml = gfem::test::pile_in_shell_bin_toml();
+  toml = gfem::test::input::with(toml, "materials = [\"grain\", \"sheet\"]",
+                                 "materials = [\"grain\", \"sheet\"]\nrolling_model = \"constant_torque\"\n"
+                                 "rolling_friction = 0.1");
+  const gfem::Scenario s = gfem::test::input::accepted(toml);
+  const auto line = gfem::test::input::spot_of(toml, "rolling_model = \"constant_torque\"").line;
+  bool warned = false;
+  for (const std::string& w : s.warnings)
+    warned = warned || (w.find(fmt::format("good.toml:{}:", line)) == 0 && w.find("facets of material 'sheet'") != std::string::npos);
+  CAPTURE(s.warnings);
+  CHECK(warned);
 }
 
 namespace {
