@@ -4,7 +4,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,9 +38,6 @@ struct Parser {
   std::map<std::string, std::uint16_t> material_index;
   SourceLocation dt_location;
   SourceLocation skin_location;
-  // The materials and `rolling_model` line of each interaction with rolling
-  // resistance, for the warning about walls made of facets.
-  std::vector<std::pair<std::array<std::uint16_t, 2>, SourceLocation>> rolling_laws;
 
   const toml::array* tables(std::string_view key) { return array_of_tables(root, key, file); }
 
@@ -154,24 +150,7 @@ struct Parser {
           t.fail("materials", fmt::format("the materials' {} is {} Pa ({}); check their young and poisson", what,
                                           value, out_of_range_word(value)));
       out.model.interactions.set(ab[0], ab[1], law);
-      if (law.rolling.model != RollingModel::none) rolling_laws.push_back({{ab[0], ab[1]}, t.where("rolling_model")});
     }
-  }
-
-  // Rolling resistance acts on sphere-sphere and sphere-plane contacts only
-  // (docs/scenarios.md): a law with it that also meets facets says so.
-  void warn_of_rolling_on_facets() {
-    const auto& facet_material = out.model.facets.material;
-    for (const auto& [ab, where] : rolling_laws)
-      for (const std::uint16_t m : ab)
-        if (std::find(facet_material.begin(), facet_material.end(), m) != facet_material.end()) {
-          out.warnings.push_back(located_message(
-              where, "warning",
-              fmt::format("rolling resistance acts on sphere-sphere and sphere-plane contacts only: the contacts "
-                          "with the facets of material '{}' (meshes, shells, solids) get none",
-                          out.model.materials[m].name)));
-          break;
-        }
   }
 
   void add_spheres(const TableReader& t, const std::vector<Vec3>& centres, double radius, std::uint16_t mat,
@@ -318,7 +297,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   out.file = file_name;
   out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
                            static_cast<uInt>(text.size()));
-  Parser p{root, file_name, out, limits, {}, {}, {}, {}};
+  Parser p{root, file_name, out, limits, {}, {}, {}};
   p.read_top_level();
   p.read_run();
   read_output(root, file_name, out);
@@ -329,7 +308,6 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
   read_solid_meshes(root, file_name, p.material_index, out);
-  p.warn_of_rolling_on_facets();
   out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
   finish_solid_loads(out.model);

@@ -134,7 +134,8 @@ PairList get_pairs(Reader& r, std::size_t first_limit, std::size_t second_limit,
 }
 
 // The epsd rolling springs (format 7, only for a model with an epsd law) of
-// the pairs put_pairs wrote, in its order: a count, then one torque per pair.
+// the pairs put_pairs (put_facet_contacts) wrote, in its order: a count,
+// then one torque per pair.
 void put_rolling_springs(Writer& w, const PairList& pairs) {
   std::uint64_t touching = 0;
   for (std::size_t p = 0; p < pairs.size(); ++p) touching += !pairs.history[p].normal.isZero();
@@ -401,8 +402,9 @@ std::uint64_t checkpoint_size_limit(const Model& model) {
                        8.0 + static_cast<double>(kPairBytes) * static_cast<double>(model.contact_nodes.size()) *
                                  (static_cast<double>(model.planes.size() + model.facets.size()) + 1.0) +
                        2.0 * (8.0 + 4.0) + 4.0 * (static_cast<double>(model.nodes.size()) + spheres) +  // the ids
-                       // the rolling springs of the sphere and plane pairs
-                       2.0 * 8.0 + 24.0 * (sphere_pairs + spheres * static_cast<double>(model.planes.size()));
+                       // the rolling springs of the sphere, plane and facet pairs
+                       3.0 * 8.0 + 24.0 * (sphere_pairs + spheres * static_cast<double>(model.planes.size() +
+                                                                                      model.facets.size()));
   return bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
 }
 
@@ -435,6 +437,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
   if (has_rolling_history(sim.model())) {
     put_rolling_springs(payload, sim.contacts().sphere_pairs);
     put_rolling_springs(payload, sim.contacts().plane_pairs);
+    put_rolling_springs(payload, sim.contacts().facet_contacts.pairs);
   }
 
   Writer header;
@@ -512,6 +515,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   if (has_rolling_history(model) && format >= 7) {
     get_rolling_springs(r, c.sphere_pairs, file);
     get_rolling_springs(r, c.plane_pairs, file);
+    get_rolling_springs(r, c.facet_contacts.pairs, file);
   } else if (has_rolling_history(model)) {
     throw CheckpointError(fmt::format("{}: checkpoint format {} holds no rolling resistance history (format 7 adds "
                                       "it), and this scenario has an epsd rolling model: resume it with the gfem "

@@ -36,9 +36,31 @@ double sphere_inertia() { return 0.4 * sphere_mass() * kRadius * kRadius; }
 // A steel sphere resting on the plane z = 0 at its static overlap under the
 // normal part of gravity g (cos alpha), rolling along x at speed v0 without
 // slip; Hooke contact, its normal and tangential modes damped, stuck by mu 0.5.
+// The floor is a [[plane]] or, with facet_floor, a rigid plate of 25 mm
+// facets whose upper face lies at z = 0 (the sphere-facet path).
 struct Roller {
   double alpha, v0;
   std::string rolling_lines;
+  bool facet_floor = false;
+
+  std::string floor() const {
+    return facet_floor ? R"([[shell_mesh]]
+name = "floor"
+shape = "plate"
+material = "steel"
+rigid = true
+thickness = 0.004
+element_size = 0.025
+corner = [-0.1, -0.1, -0.002]
+edge_a = [0.2, 0.0, 0.0]
+edge_b = [0.0, 0.2, 0.0]
+)"
+                       : R"([[plane]]
+material = "steel"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+)";
+  }
 
   double normal_force() const { return sphere_mass() * kG * std::cos(alpha); }
   double overlap() const { return normal_force() / kStiffness; }
@@ -75,13 +97,10 @@ position = [0.0, 0.0, {:.17g}]
 velocity = [{:.17g}, 0.0, 0.0]
 spin = [0.0, {:.17g}, 0.0]
 
-[[plane]]
-material = "steel"
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-)",
+{})",
                        kDt, kG * std::sin(alpha), -kG * std::cos(alpha), kDensity, kStiffness,
-                       std::sqrt(m * kStiffness), rolling_lines, kRadius, kRadius - overlap(), v0, v0 / lever());
+                       std::sqrt(m * kStiffness), rolling_lines, kRadius, kRadius - overlap(), v0, v0 / lever(),
+                       floor());
   }
 };
 
@@ -130,7 +149,10 @@ double rotation_y(const gfem::test::Track& t, std::size_t from, std::size_t to) 
 TEST_CASE("a sphere rolling on a plane under constant_torque decelerates at mu_r r F_n L / (I + m L^2) and stops",
           "[contact][rolling][validation]") {
   const double mu_r = GENERATE(0.05, 0.1);
-  const Roller roller{0.0, 0.05, fmt::format("rolling_model = \"constant_torque\"\nrolling_friction = {}", mu_r)};
+  const bool facet_floor = GENERATE(false, true);
+  CAPTURE(facet_floor);
+  const Roller roller{0.0, 0.05, fmt::format("rolling_model = \"constant_torque\"\nrolling_friction = {}", mu_r),
+                      facet_floor};
   const double m = sphere_mass(), L = roller.lever();
   const double deceleration = mu_r * kRadius * roller.normal_force() * L / (sphere_inertia() + m * L * L);
   const double stop_time = roller.v0 / deceleration;
@@ -202,7 +224,11 @@ TEST_CASE("under a couple below mu_r R* F_n an epsd contact turns by M / k_r and
 
 TEST_CASE("above mu_r R* F_n an epsd contact rolls with the capped couple", "[contact][rolling][validation]") {
   const double mu_r = 0.1, alpha = std::atan(2.0 * mu_r);  // twice the slope it can hold
-  const Roller roller{alpha, 0.0, fmt::format("rolling_model = \"epsd\"\nrolling_friction = {}\nrolling_damping_ratio = 0.5", mu_r)};
+  const bool facet_floor = GENERATE(false, true);
+  CAPTURE(facet_floor);
+  const Roller roller{alpha, 0.0,
+                      fmt::format("rolling_model = \"epsd\"\nrolling_friction = {}\nrolling_damping_ratio = 0.5", mu_r),
+                      facet_floor};
   const double m = sphere_mass(), L = roller.lever();
   const double cap = mu_r * kRadius * roller.normal_force();
   const double acceleration = (m * kG * std::sin(alpha) * L - cap) * L / (sphere_inertia() + m * L * L);
@@ -211,7 +237,10 @@ TEST_CASE("above mu_r R* F_n an epsd contact rolls with the capped couple", "[co
   const auto& t = run.track;
   const std::size_t a = index_at(t, 0.03), b = index_at(t, 0.09);
   const double measured = (t.v[b].x() - t.v[a].x()) / (t.t[b] - t.t[a]);
-  const gfem::Vec3 rolling = sim.contacts().plane_pairs.rolling[0];
+  gfem::Vec3 rolling = gfem::Vec3::Zero();  // the touching contact's spring
+  for (const gfem::PairList* pairs : {&sim.contacts().plane_pairs, &sim.contacts().facet_contacts.pairs})
+    for (std::size_t p = 0; p < pairs->size(); ++p)
+      if (pairs->record[p].touching) rolling = pairs->rolling[p];
   CAPTURE(measured, acceleration, rolling.norm(), cap);
   CHECK(measured == Approx(acceleration).epsilon(2e-3));
   CHECK(rolling.norm() == Approx(cap).epsilon(1e-9));
@@ -335,6 +364,33 @@ TEST_CASE("a pile with rolling resistance ends in the same bits on 1 and 2 threa
   CHECK(fmt::format("{:016x}", run_steps(resumed, kPileSteps)) == fmt::format("{:016x}", serial));
 }
 
+TEST_CASE("grains with epsd rolling on a shell bin resume from a checkpoint to the same bits",
+          "[contact][rolling][determinism][checkpoint][shell]") {
+  const bool rigid = GENERATE(true, false);
+  CAPTURE(rigid);
+  std::string toml = gfem::test::pile_in_shell_bin_toml(rigid);
+  toml = gfem::test::input::with(toml, "materials = [\"grain\", \"sheet\"]",
+                                 "materials = [\"grain\", \"sheet\"]\nrolling_model = \"epsd\"\n"
+                                 "rolling_friction = 0.3\nrolling_damping_ratio = 0.3");
+  const gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  constexpr std::uint64_t kLast = 1500, kAt = 500;  // at 500 steps the grains lie on the floor
+  gfem::Simulation whole = gfem::test::simulation_from(scenario);
+  const std::uint64_t expected = run_steps(whole, kLast);
+  gfem::Simulation first_part = gfem::test::simulation_from(scenario);
+  run_steps(first_part, kAt);
+  INFO("epsd springs on facet contacts at the checkpoint");
+  REQUIRE(with_rolling_spring(first_part.contacts().facet_contacts.pairs) > 5);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / fmt::format("gfem_test_rolling_bin_{}.gfem", ::getpid());
+  gfem::CheckpointIdentity identity;
+  identity.scenario_crc = scenario.source_crc;
+  gfem::write_checkpoint(file, first_part, identity, {});
+  gfem::Simulation resumed = gfem::test::simulation_from(scenario);
+  gfem::restore(resumed, gfem::read_checkpoint(file, identity, scenario.model));
+  std::filesystem::remove(file);
+  CHECK(fmt::format("{:016x}", run_steps(resumed, kLast)) == fmt::format("{:016x}", expected));
+}
+
 TEST_CASE("a checkpoint of an older format is refused for a model with an epsd law", "[contact][rolling][checkpoint]") {
   const gfem::Scenario scenario = gfem::test::scenario_from(rolling_pile());
   gfem::Simulation sim = gfem::test::simulation_from(scenario);
@@ -355,21 +411,6 @@ TEST_CASE("a checkpoint of an older format is refused for a model with an epsd l
                     Catch::Matchers::Contains("checkpoint format 6 holds no rolling resistance history") &&
                         Catch::Matchers::Contains("epsd"));
   std::filesystem::remove(file);
-}
-
-TEST_CASE("a rolling law that meets the facets of a wall is accepted with a warning that they get none",
-          "[contact][rolling][input]") {
-  std::string toml = gfem::test::pile_in_shell_bin_toml();
-  toml = gfem::test::input::with(toml, "materials = [\"grain\", \"sheet\"]",
-                                 "materials = [\"grain\", \"sheet\"]\nrolling_model = \"constant_torque\"\n"
-                                 "rolling_friction = 0.1");
-  const gfem::Scenario s = gfem::test::input::accepted(toml);
-  const auto line = gfem::test::input::spot_of(toml, "rolling_model = \"constant_torque\"").line;
-  bool warned = false;
-  for (const std::string& w : s.warnings)
-    warned = warned || (w.find(fmt::format("good.toml:{}:", line)) == 0 && w.find("facets of material 'sheet'") != std::string::npos);
-  CAPTURE(s.warnings);
-  CHECK(warned);
 }
 
 namespace {

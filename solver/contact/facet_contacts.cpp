@@ -12,8 +12,10 @@
 namespace gfem {
 
 void carry_facet_history(const FacetContactList& previous, FacetContactList& fresh) {
-  const auto carry = [&](std::size_t f, const TangentialHistory& history, const FeatureId& feature, const Vec3& point) {
+  const auto carry = [&](std::size_t f, const TangentialHistory& history, const Vec3& rolling, const FeatureId& feature,
+                         const Vec3& point) {
     fresh.pairs.history[f] = history;
+    fresh.pairs.rolling[f] = rolling;
     fresh.feature[f] = feature;
     fresh.point[f] = point;
     fresh.weight[f] = {};
@@ -21,9 +23,9 @@ void carry_facet_history(const FacetContactList& previous, FacetContactList& fre
   merge_by_key(
       previous.pairs.key, fresh.pairs.key,
       [&](std::size_t p, std::size_t f) {
-        carry(f, previous.pairs.history[p], previous.feature[p], previous.point[p]);
+        carry(f, previous.pairs.history[p], previous.pairs.rolling[p], previous.feature[p], previous.point[p]);
       },
-      [&](std::size_t f) { carry(f, TangentialHistory{}, FeatureId{}, Vec3::Zero()); });
+      [&](std::size_t f) { carry(f, TangentialHistory{}, Vec3::Zero(), FeatureId{}, Vec3::Zero()); });
 }
 
 namespace {
@@ -35,6 +37,7 @@ struct SphereScratch {
   std::vector<FeatureId> previous_feature, current_feature;
   std::vector<Vec3> previous_point, current_point;
   std::vector<TangentialHistory> previous_history;
+  std::vector<Vec3> previous_rolling;  // the epsd springs, handed over with the history
   std::vector<int> continues;
 };
 
@@ -110,11 +113,13 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
     w.previous_feature.clear();
     w.previous_point.clear();
     w.previous_history.clear();
+    w.previous_rolling.clear();
     for (std::size_t p = a; p < b; ++p) {
       if (pairs.history[p].normal.isZero()) continue;
       w.previous_feature.push_back(list.feature[p]);
       w.previous_point.push_back(list.point[p]);
       w.previous_history.push_back(pairs.history[p]);
+      w.previous_rolling.push_back(pairs.rolling[p]);
     }
     w.current_feature.clear();
     w.current_point.clear();
@@ -126,6 +131,7 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
 
     for (std::size_t p = a; p < b; ++p) {
       pairs.history[p] = TangentialHistory{};
+      pairs.rolling[p] = Vec3::Zero();
       pairs.record[p] = ForceRecord{};
       list.weight[p] = {};
     }
@@ -141,7 +147,10 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
         continue;
       }
       TangentialHistory& history = pairs.history[p];
-      if (w.continues[c] >= 0) history = w.previous_history[static_cast<std::size_t>(w.continues[c])];
+      if (w.continues[c] >= 0) {
+        history = w.previous_history[static_cast<std::size_t>(w.continues[c])];
+        pairs.rolling[p] = w.previous_rolling[static_cast<std::size_t>(w.continues[c])];
+      }
       list.feature[p] = w.current_feature[c];
       list.point[p] = cand.closest.point;
       list.weight[p] = cand.closest.weight;
@@ -171,7 +180,14 @@ ContactTally compute_facet_contacts(const Model& model, FacetContactList& list, 
       k.m_eff = effective_mass(model, cand, n.mass[node]);
       k.r1 = r;
       k.r2 = 0.0;
-      respond(model.interactions.get(s.material[i], model.facets.material[facet]), k, dt, history, pairs.record[p]);
+      const ContactLaw& law = model.interactions.get(s.material[i], model.facets.material[facet]);
+      if (law.rolling.model != RollingModel::none) {
+        // Relative to the wall's mid-surface spin; the wall taken as infinitely heavy.
+        k.relative_spin = n.angular_velocity[node] - wall_spin;
+        k.spin_inertia = n.rotary_inertia[node];
+        k.rolling_inertia = n.rotary_inertia[node] + n.mass[node] * r * r;
+      }
+      respond_rolling(law, k, dt, history, pairs.rolling[p], pairs.record[p]);
       ++tally.touching;
       if (k.overlap > 0.5 * r)
         note_failure(tally, {FailureKind::facet_overlap, i, static_cast<std::uint32_t>(i), facet, centre,

@@ -37,7 +37,8 @@ struct PairList {
   // The spring torque of the epsd rolling model (N m on the first body;
   // solver/contact/rolling_resistance.hpp), zero for every other law: apart
   // from `history` so that the sphere kernel's common path reads and writes
-  // no more than it did without it. Sphere and plane lists only.
+  // no more than it did without it. Sphere, plane and facet lists (the
+  // node contacts leave it zero).
   std::vector<Vec3> rolling;
   std::vector<ForceRecord> record;
   // Sphere and plane lists: 1 where the pair touched at its last contact
