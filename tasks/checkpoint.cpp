@@ -150,8 +150,11 @@ void get_rolling_springs(Reader& r, PairList& pairs, const std::string& file) {
   for (std::size_t p = 0; p < pairs.size(); ++p) pairs.rolling[p] = r.vec();
 }
 
-// Whether a law of the model keeps a rolling spring (epsd), which formats
-// before 7 cannot hold.
+// The first format that holds the epsd rolling springs.
+constexpr std::uint32_t kFirstFormatWithRollingSprings = 7;
+
+// Whether a law of the model keeps a rolling spring (epsd), which older
+// formats cannot hold.
 bool has_rolling_history(const Model& model) {
   const InteractionTable& t = model.interactions;
   for (std::size_t a = 0; a < t.material_count(); ++a)
@@ -512,14 +515,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
   if (format >= 6) c.node_contacts = get_node_contacts(r, model, file);
   if (!node_keys_match_ids(c.node_contacts, model, c.node_id))
     throw CheckpointError(fmt::format("{}: inconsistent node contact history in the checkpoint", file));
-  if (has_rolling_history(model) && format >= 7) {
+  if (has_rolling_history(model) && format >= kFirstFormatWithRollingSprings) {
     get_rolling_springs(r, c.sphere_pairs, file);
     get_rolling_springs(r, c.plane_pairs, file);
     get_rolling_springs(r, c.facet_contacts.pairs, file);
   } else if (has_rolling_history(model)) {
-    throw CheckpointError(fmt::format("{}: checkpoint format {} holds no rolling resistance history (format 7 adds "
-                                      "it), and this scenario has an epsd rolling model: resume it with the gfem "
-                                      "that wrote it", file, format));
+    throw CheckpointError(fmt::format("{}: checkpoint format {} holds no rolling resistance history (format {} "
+                                      "adds it), and this scenario has an epsd rolling model: resume it with the "
+                                      "gfem that wrote it", file, format, kFirstFormatWithRollingSprings));
   }
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;
