@@ -45,10 +45,13 @@ namespace gfem {
 // 7: the same layout; the node contacts also hold the shells' nodes against
 //    the solids' faces (contact-node ranks count them, in node-id order), so
 //    a format 6 file is refused for a model with shells and solids.
+// 8: a model with an epsd rolling law appends the rolling springs of the
+//    sphere and plane pairs with history (other models' files are as in
+//    format 7; an older file is refused for a model with an epsd law).
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 7;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 8;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
