@@ -74,7 +74,7 @@ namespace {
 // The stuck sphere above, its spring k_t = `ratio` k_n (Hooke), at `dt`, on
 // a soft steel-like material (E = 2e7 Pa) whose Rayleigh step (1.1e-3 s)
 // stays above the steps tried; `speed` m/s along x at the start.
-std::string stuck_sphere(double ratio, double dt, bool allow_unstable, double speed = 1e-3) {
+std::string stuck_sphere(double ratio, double dt, bool allow_unstable, double damping_ratio = 0.0, double speed = 1e-3) {
   const double k = 1e5, r = 0.01, rho = 7800.0, g = 9.81;
   const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
   const double overlap = mass * g / k;
@@ -111,6 +111,7 @@ stiffness = {}
 restitution = 1.0
 friction = 10.0
 tangential_stiffness_ratio = {}
+tangential_damping_ratio = {}
 
 [[sphere]]
 material = "ball"
@@ -123,23 +124,24 @@ material = "floor"
 point = [0.0, 0.0, 0.0]
 normal = [0.0, 0.0, 1.0]
 )",
-                     dt, allow_unstable ? "true" : "false", rho, k, k, ratio, r, r - overlap, speed);
+                     dt, allow_unstable ? "true" : "false", rho, k, k, ratio, damping_ratio, r, r - overlap, speed);
 }
 
-// The largest slip speed of the contact point, v_x - w_y (r - delta/2), over
-// steps [from, to) of a run of `steps`.
-struct SlipAmplitudes {
+// Over a run of `steps`: the largest slip speed of the contact point,
+// v_x - w_y (r - delta/2), in each half, and the largest tangential force.
+struct StickMode {
   double first_half = 0.0, second_half = 0.0;  // m/s
+  double largest_tangential_force = 0.0;       // N
 };
-SlipAmplitudes slip_amplitudes(const std::string& toml, std::size_t steps) {
+StickMode stick_mode(const std::string& toml, std::size_t steps) {
   gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
   const auto track = gfem::test::track_sphere(sim, 0, static_cast<double>(steps) * sim.dt());
   const double lever = 0.01;  // r; the overlap (3e-4 r) changes the amplitudes by less than the test asks
-  SlipAmplitudes a;
+  StickMode a;
   for (std::size_t n = 0; n < track.t.size(); ++n) {
-    const double slip = std::abs(track.v[n].x() - track.w[n].y() * lever);
-    (n < track.t.size() / 2 ? a.first_half : a.second_half) =
-        std::max(n < track.t.size() / 2 ? a.first_half : a.second_half, slip);
+    double& half = n < track.t.size() / 2 ? a.first_half : a.second_half;
+    half = std::max(half, std::abs(track.v[n].x() - track.w[n].y() * lever));
+    a.largest_tangential_force = std::max(a.largest_tangential_force, std::abs(track.f[n].x()));
   }
   return a;
 }
@@ -149,10 +151,19 @@ SlipAmplitudes slip_amplitudes(const std::string& toml, std::size_t steps) {
 // The stuck contact's tangential spring with the sphere's rotation has
 // omega_t^2 = 3.5 k_t / m (solver/contact/tangential_step.hpp); with k_t = k_n
 // its step 2 / omega_t is 0.53 of the normal spring's, and gfem check knows it.
+// A tangential dashpot of ratio xi (C_s = 2 xi sqrt(m k_t)) is zeta = xi
+// sqrt(3.5) of the mode's critical (its mass is m / 3.5), and its lagging
+// force shortens the limit to (2 / omega_t)(sqrt(1 + zeta^2) - zeta).
 TEST_CASE("gfem check's tangential-rotational step is where a stuck sphere's stick mode goes unstable",
           "[contact][validation][input]") {
   const double k = 1e5, mass = 7800.0 * 4.0 / 3.0 * M_PI * 1e-6;
-  const double step = 2.0 * std::sqrt(mass / (3.5 * k));  // k_t = k
+  const double xi = GENERATE(0.0, 0.3);
+  const double zeta = xi * std::sqrt(3.5);
+  const double step = 2.0 * std::sqrt(mass / (3.5 * k)) * (std::sqrt(1.0 + zeta * zeta) - zeta);  // k_t = k
+  CAPTURE(xi, zeta, step);
+  const auto stuck_sphere = [&](double ratio, double dt, bool allow_unstable) {
+    return ::stuck_sphere(ratio, dt, allow_unstable, xi);
+  };
   const gfem::Scenario below = gfem::test::scenario_from(stuck_sphere(1.0, 0.95 * step, false));
   CHECK(below.time_step.tangential_step == Approx(step).epsilon(1e-12));
   CHECK(below.time_step.tangential_step_exact);
@@ -160,16 +171,20 @@ TEST_CASE("gfem check's tangential-rotational step is where a stuck sphere's sti
   // Above it the scenario is refused, as above the normal spring's step.
   CHECK_THROWS_WITH(gfem::test::scenario_from(stuck_sphere(1.0, 1.05 * step, false)),
                     Catch::Contains("tangential-rotational step") && Catch::Contains("allow_unstable_dt"));
-  // The run: at 0.95 of it the stick mode keeps its amplitude; at 1.05 (the
-  // normal mode still stable: omega_n dt = 2.1 / sqrt(3.5) = 1.12) it grows
-  // by about 1.9 a step: |lambda| of lambda^2 - (2 - (omega dt)^2) lambda + 1 = 0, (omega dt)^2 = 4.41.
-  const SlipAmplitudes stable = slip_amplitudes(stuck_sphere(1.0, 0.95 * step, false), 400);
-  const SlipAmplitudes unstable = slip_amplitudes(stuck_sphere(1.0, 1.05 * step, true), 400);
-  CAPTURE(stable.first_half, stable.second_half, unstable.first_half, unstable.second_half);
-  CHECK(stable.second_half <= 1.01 * stable.first_half);
-  // Unstable, the slip grows until the Coulomb bound (10 m g over k_t: a
-  // slip of 3e-5 m, at omega_t about 0.1 m/s) lets the contact slide.
-  CHECK(std::max(unstable.first_half, unstable.second_half) > 10.0 * stable.first_half);
+  // The run: at 0.95 of it the stick mode keeps its amplitude (decays, with
+  // the dashpot); at 1.05 (the normal mode still stable: omega_n dt <= 2.1 /
+  // sqrt(3.5) = 1.12) it grows, undamped by 1.9 a step: |lambda| of
+  // lambda^2 - (2 - (omega dt)^2) lambda + 1 = 0, (omega dt)^2 = 4.41.
+  const StickMode stable = stick_mode(stuck_sphere(1.0, 0.95 * step, false), 400);
+  const StickMode unstable = stick_mode(stuck_sphere(1.0, 1.05 * step, true), 400);
+  const double coulomb_bound = 10.0 * mass * 9.81;  // N, mu m g
+  CAPTURE(stable.first_half, stable.second_half, stable.largest_tangential_force, unstable.largest_tangential_force,
+          coulomb_bound);
+  CHECK(stable.second_half <= 1.01 * stable.first_half);  // kept (xi = 0) or decaying
+  CHECK(stable.largest_tangential_force < 0.1 * coulomb_bound);
+  // Unstable, the force alternates and grows until the Coulomb bound lets
+  // the contact slide.
+  CHECK(unstable.largest_tangential_force == Approx(coulomb_bound).epsilon(1e-6));
 }
 
 TEST_CASE("with Mindlin's spring the tangential-rotational step is estimated at the fastest impact's overlap, and warned of",

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "solver/contact/contact_dashpots.hpp"
 #include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
@@ -33,7 +34,12 @@ TangentialStep tangential_rotational_step(const ContactLaw& law, double m_eff, d
   }
   t.stiffness = tangential_stiffness(law, r_eff, t.exact ? 1.0 : t.overlap);  // exact: the overlap is not read
   if (t.stiffness <= 0.0) return t;
-  t.step = 2.0 * std::sqrt(m_eff / (3.5 * t.stiffness));
+  // The mode's mass m* / 3.5 against k_t, and its tangential dashpot, whose
+  // lagging force shortens the limit as the normal one's does:
+  // (2 / omega)(sqrt(1 + zeta^2) - zeta), zeta = C_s / (2 sqrt(m_t k_t)).
+  const double mode_mass = m_eff / 3.5;
+  const double zeta = contact::tangential_dashpot(law, m_eff, t.stiffness) / (2.0 * std::sqrt(mode_mass * t.stiffness));
+  t.step = 2.0 * std::sqrt(mode_mass / t.stiffness) * (std::sqrt(1.0 + zeta * zeta) - zeta);
   return t;
 }
 

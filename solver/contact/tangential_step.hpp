@@ -24,7 +24,9 @@ struct TangentialStep {
 // (against a wall, the sphere's own); where k_t grows with the overlap
 // (Mindlin's, or a ratio of Hertz's tangent), the overlap is the elastic
 // impact's largest at impact_speed (m/s), and without one (0) the step is
-// not known. No friction: no tangential spring, no step.
+// not known. A tangential dashpot shortens it: (2 / omega_t)(sqrt(1 +
+// zeta^2) - zeta), zeta its ratio for the mode's mass m* / 3.5. No friction:
+// no tangential spring, no step.
 TangentialStep tangential_rotational_step(const ContactLaw& law, double m_eff, double r_eff, double impact_speed);
 
 }  // namespace gfem
