@@ -12,9 +12,9 @@
 #include <numeric>
 #include <random>
 
-#include "solid_contact_support.hpp"
+#include "support/solid_contact.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/thread_limit.hpp"
 #include "support/paths.hpp"

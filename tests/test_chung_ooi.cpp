@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "program_support.hpp"
-#include "scenario_texts.hpp"
+#include "support/program.hpp"
+#include "support/scenario_texts.hpp"
 #include "support/paths.hpp"
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "solver/contact/contact_forces.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

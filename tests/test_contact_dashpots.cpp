@@ -12,9 +12,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "solver/contact/contact_response.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

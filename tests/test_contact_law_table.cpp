@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "solver/contact/contact_law_table.hpp"
 
 namespace {

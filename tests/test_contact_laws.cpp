@@ -18,7 +18,7 @@
 #include "solver/material.hpp"
 #include "solver/contact/overlap_volume.hpp"
 #include "solver/contact/restitution.hpp"
-#include "tests/support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

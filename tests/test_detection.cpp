@@ -7,7 +7,7 @@
 
 #include "solver/contact/pair_list.hpp"
 #include "solver/detection/rebuild.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/thread_limit.hpp"
 
 namespace {

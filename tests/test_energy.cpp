@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

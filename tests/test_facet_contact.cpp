@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "solver/contact/facet_contacts.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

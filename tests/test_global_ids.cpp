@@ -12,7 +12,7 @@
 
 #include "solver/renumbering.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

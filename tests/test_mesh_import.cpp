@@ -13,9 +13,9 @@
 #include <fstream>
 #include <set>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "scenarios/mesh_import.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

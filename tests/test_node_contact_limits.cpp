@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "program_support.hpp"
-#include "solid_contact_support.hpp"
+#include "support/program.hpp"
+#include "support/solid_contact.hpp"
 #include "solver/elements/tet/tet_kernel.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/failure_report.hpp"
 
 namespace {

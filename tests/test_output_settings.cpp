@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace {

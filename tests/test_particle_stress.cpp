@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "solver/elements/particle_stress.hpp"
-#include "scenario_texts.hpp"
-#include "support.hpp"
+#include "support/scenario_texts.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/particle_output.hpp"
 #include "tasks/thread_limit.hpp"
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "program_support.hpp"
-#include "support.hpp"
+#include "support/program.hpp"
+#include "support/scenarios.hpp"
 #include "scenarios/scenario.hpp"
 #include "solver/contact/facet_geometry.hpp"
 #include "solver/elements/shell_quad.hpp"
@@ -35,7 +35,7 @@ poisson = 0.3
 density = 7860.0
 )";
 
-// The hopper's ore and steel with Hertz contact (tests/support.hpp).
+// The hopper's ore and steel with Hertz contact (tests/support/scenarios.hpp).
 const std::string& kOreOnSteel = gfem::test::kOreAndSteelToml;
 
 // A pinned square steel plate (1 m, 10 mm thick) of elements `size` wide,

@@ -18,15 +18,15 @@
 #include <limits>
 #include <numbers>
 
-#include "input_support.hpp"
-#include "program_support.hpp"
+#include "support/input.hpp"
+#include "support/program.hpp"
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/model_checks.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "solver/elements/sphere_elements.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/integration/stable_time_step.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "support/paths.hpp"
 
 namespace {

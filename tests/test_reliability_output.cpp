@@ -10,7 +10,7 @@
 #include <csignal>
 #include <filesystem>
 
-#include "program_support.hpp"
+#include "support/program.hpp"
 #include "scenarios/scenario.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/output_lock.hpp"

@@ -18,9 +18,9 @@
 #include <numbers>
 #include <unistd.h>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/thread_limit.hpp"
 

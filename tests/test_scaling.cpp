@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "support/paths.hpp"
 
 namespace {

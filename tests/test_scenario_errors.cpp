@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "scenarios/scenario.hpp"
 #include "solver/detection/pair_detection.hpp"
 

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "shell_support.hpp"
+#include "support/shell.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

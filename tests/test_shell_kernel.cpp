@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "shell_support.hpp"
+#include "support/shell.hpp"
 
 namespace {
 

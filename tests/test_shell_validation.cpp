@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "shell_support.hpp"
+#include "support/shell.hpp"
 
 namespace {
 

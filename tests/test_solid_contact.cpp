@@ -11,10 +11,10 @@
 #include <numbers>
 #include <vector>
 
-#include "input_support.hpp"
-#include "solid_contact_support.hpp"
+#include "support/input.hpp"
+#include "support/solid_contact.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/thread_limit.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "program_support.hpp"
-#include "scenario_texts.hpp"
+#include "support/program.hpp"
+#include "support/scenario_texts.hpp"
 
 namespace {
 

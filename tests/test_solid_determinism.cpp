@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "scenario_texts.hpp"
+#include "support/scenario_texts.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/step_graph.hpp"
 #include "tasks/thread_limit.hpp"

@@ -6,7 +6,7 @@
 // the real step: node-to-surface penalty contact, the
 // explicit update. Its contact radius and the approach of a point on the
 // axis are compared with the closed forms derived in
-// tests/solid_contact_support.hpp (namespace hertz).
+// tests/support/solid_contact.hpp (namespace hertz).
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "solid_contact_support.hpp"
+#include "support/solid_contact.hpp"
 #include "solver/elements/element_kinds.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "input_support.hpp"
+#include "support/input.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

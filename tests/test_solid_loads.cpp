@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "input_support.hpp"
-#include "program_support.hpp"
+#include "support/input.hpp"
+#include "support/program.hpp"
 #include "solver/elements/tet/tet_face_pressure.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
-#include "support.hpp"
-#include "tet_support.hpp"
+#include "support/scenarios.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

@@ -8,14 +8,14 @@
 #include <numbers>
 #include <set>
 
-#include "input_support.hpp"
-#include "program_support.hpp"
+#include "support/input.hpp"
+#include "support/program.hpp"
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/solid_mesh_file.hpp"
 #include "scenarios/solid_shapes.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
-#include "support.hpp"
-#include "tet_support.hpp"
+#include "support/scenarios.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

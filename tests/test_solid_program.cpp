@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "scenario_texts.hpp"
-#include "program_support.hpp"
+#include "support/scenario_texts.hpp"
+#include "support/program.hpp"
 
 namespace {
 

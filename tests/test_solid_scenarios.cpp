@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <map>
 
-#include "scenario_texts.hpp"
-#include "input_support.hpp"
+#include "support/scenario_texts.hpp"
+#include "support/input.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/state_hash.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/thread_limit.hpp"
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "scenarios/scenario_error.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 TEST_CASE("with k_t = 2/7 k_n a stuck sphere's tangential oscillation has the normal period", "[contact][validation]") {
   const double k = 1e5, r = 0.01, rho = 7800.0, g = 9.81;  // N/m, m, kg/m3, m/s2

@@ -10,7 +10,7 @@
 
 #include "solver/elements/tet/tet_face_pressure.hpp"
 #include "solver/elements/tet/tet_kernel_alone.hpp"
-#include "tet_support.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

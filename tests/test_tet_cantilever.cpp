@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tet_support.hpp"
+#include "support/tet.hpp"
 
 namespace {
 
@@ -70,7 +70,7 @@ Eigen::VectorXd kernel_product(Cantilever& c, const Eigen::VectorXd& u_free, gfe
 }
 
 // Conjugate gradients on K_ff u = P_f, preconditioned by diag K (from the
-// element stiffnesses of tet_support.hpp), to a relative residual of 1e-10.
+// element stiffnesses of support/tet.hpp), to a relative residual of 1e-10.
 struct Solution {
   Eigen::VectorXd u;
   int iterations = 0;

@@ -12,7 +12,7 @@
 #include "solver/elements/tet/tet_geometry.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/integration/central_difference.hpp"
-#include "tet_support.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

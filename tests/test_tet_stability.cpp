@@ -11,7 +11,7 @@
 #include "scenarios/scenario.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "tasks/simulation.hpp"
-#include "tet_support.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

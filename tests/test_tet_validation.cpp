@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "solver/integration/central_difference.hpp"
-#include "tet_support.hpp"
+#include "support/tet.hpp"
 
 namespace {
 

@@ -12,12 +12,12 @@
 #include <utility>
 #include <vector>
 
-#include "input_support.hpp"
-#include "program_support.hpp"
+#include "support/input.hpp"
+#include "support/program.hpp"
 #include "scenarios/mesh_import.hpp"
 #include "scenarios/triangle_walls.hpp"
 #include "scenarios/wall_stl.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 #include "support/paths.hpp"
 
 namespace {

@@ -2,8 +2,8 @@
 // supports, and the refusals a user meets when one is mistyped.
 #include <catch2/catch.hpp>
 
-#include "input_support.hpp"
-#include "support.hpp"
+#include "support/input.hpp"
+#include "support/scenarios.hpp"
 #include "solver/elements/shell_quad.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "solver/contact/overlap_volume.hpp"
-#include "support.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 

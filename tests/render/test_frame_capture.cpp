@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "../support.hpp"
+#include "../support/scenarios.hpp"
 #include "render/frame_capture.hpp"
 #include "solver/elements/shell_quad.hpp"
 

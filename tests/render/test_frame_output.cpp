@@ -5,7 +5,7 @@
 
 #include <regex>
 
-#include "../program_support.hpp"
+#include "../support/program.hpp"
 #include "render/pvd_collection.hpp"
 #include "render/vtk_files.hpp"
 

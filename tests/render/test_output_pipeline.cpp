@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../program_support.hpp"
+#include "../support/program.hpp"
 #include "render/output_pipeline.hpp"
 #include "render/vtk_files.hpp"
 #include "tasks/output_folder.hpp"

@@ -11,8 +11,8 @@
 
 #include <filesystem>
 
-#include "../program_support.hpp"
-#include "../support.hpp"
+#include "../support/program.hpp"
+#include "../support/scenarios.hpp"
 #include "scenarios/scenario.hpp"
 #include "../support/paths.hpp"
 

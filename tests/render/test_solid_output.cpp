@@ -16,9 +16,9 @@
 #include <bit>
 #include <cmath>
 
-#include "../program_support.hpp"
-#include "../scenario_texts.hpp"
-#include "../support.hpp"
+#include "../support/program.hpp"
+#include "../support/scenario_texts.hpp"
+#include "../support/scenarios.hpp"
 #include "render/frame_capture.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/solid_surface.hpp"

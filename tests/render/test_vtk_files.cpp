@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "../program_support.hpp"
+#include "../support/program.hpp"
 #include "render/vtk_files.hpp"
 
 namespace {
@@ -42,7 +42,7 @@ namespace fs = std::filesystem;
 using namespace gfem::render;
 using Catch::Matchers::Contains;
 
-// A fresh folder per test, removed at its end (tests/program_support.hpp).
+// A fresh folder per test, removed at its end (tests/support/program.hpp).
 using TempFolder = gfem_test::TempDir;
 
 // Every regular file under `dir`, relative to it, sorted.

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "support/paths.hpp"
+#include "paths.hpp"
 
 namespace gfem_test {
 

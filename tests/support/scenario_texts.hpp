@@ -3,8 +3,8 @@
 // (kept out of namespace gfem: test_cli.cpp has a function of that name).
 #include <string>
 
-#include "program_support.hpp"  // no gfem headers: see above
-#include "support/paths.hpp"
+#include "program.hpp"  // no gfem headers: see above
+#include "paths.hpp"
 
 namespace test_scenarios {
 
