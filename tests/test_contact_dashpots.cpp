@@ -188,30 +188,9 @@ TEST_CASE("a sliding contact with a tangential dashpot carries mu F_n, and its s
 namespace {
 using namespace gfem::test::input;
 
-// A valid scenario with a Hooke interaction given by `law_lines`.
+// A valid scenario whose interaction is `law_lines` (support/input.hpp).
 std::string scenario_with(const std::string& law_lines, const std::string& normal = "hooke") {
-  return fmt::format(R"([run]
-dt = 1e-6
-end_time = 1e-5
-
-[[material]]
-name = "steel"
-young = 2e11
-poisson = 0.3
-density = 7800.0
-
-[[interaction]]
-materials = ["steel", "steel"]
-normal = "{}"
-stiffness = 1e5
-{}
-
-[[sphere]]
-material = "steel"
-radius = 0.01
-position = [0.0, 0.0, 0.1]
-)",
-                     normal, law_lines);
+  return one_sphere_with_law(law_lines, normal);
 }
 }  // namespace
 

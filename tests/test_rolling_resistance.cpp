@@ -416,31 +416,9 @@ TEST_CASE("a checkpoint of an older format is refused for a model with an epsd l
 namespace {
 using namespace gfem::test::input;
 
-std::string scenario_with(const std::string& law_lines) {
-  return fmt::format(R"([run]
-dt = 1e-6
-end_time = 1e-5
-
-[[material]]
-name = "steel"
-young = 2e11
-poisson = 0.3
-density = 7800.0
-
-[[interaction]]
-materials = ["steel", "steel"]
-normal = "hooke"
-stiffness = 1e5
-restitution = 0.5
-{}
-
-[[sphere]]
-material = "steel"
-radius = 0.01
-position = [0.0, 0.0, 0.1]
-)",
-                     law_lines);
-}
+// A valid scenario whose interaction is Hooke's, e = 0.5, and `law_lines`
+// (support/input.hpp).
+std::string scenario_with(const std::string& law_lines) { return one_sphere_with_law("restitution = 0.5\n" + law_lines); }
 }  // namespace
 
 TEST_CASE("rolling resistance keys are refused at their key when wrong, missing or without their model",

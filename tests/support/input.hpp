@@ -117,4 +117,32 @@ inline gfem::Scenario accepted(const std::string& toml) {
   return std::move(*s);
 }
 
+// One steel sphere (r = 10 mm) alone, under a steel-steel [[interaction]] of
+// `normal` (with stiffness 1e5, read by hooke and winkler) and the lines
+// `law_lines`: a valid scenario where the law's keys are what a test varies.
+inline std::string one_sphere_with_law(const std::string& law_lines, const std::string& normal = "hooke") {
+  return fmt::format(R"([run]
+dt = 1e-6
+end_time = 1e-5
+
+[[material]]
+name = "steel"
+young = 2e11
+poisson = 0.3
+density = 7800.0
+
+[[interaction]]
+materials = ["steel", "steel"]
+normal = "{}"
+stiffness = 1e5
+{}
+
+[[sphere]]
+material = "steel"
+radius = 0.01
+position = [0.0, 0.0, 0.1]
+)",
+                     normal, law_lines);
+}
+
 }  // namespace gfem::test::input
