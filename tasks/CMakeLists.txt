@@ -19,3 +19,6 @@ add_library(gfem_tasks
 )
 add_library(gfem::tasks ALIAS gfem_tasks)
 target_link_libraries(gfem_tasks PUBLIC gfem::solver TBB::tbb fmt::fmt PRIVATE ZLIB::ZLIB)
+# GCC 12 warns inside libstdc++'s <regex> (a false positive at the
+# sanitizers' -O1, as for tests/main.cpp); not our code.
+set_source_files_properties(output_manifest.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -17,5 +17,5 @@ set_property(SOURCE support/paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 add_dependencies(gfem_tests gfem)
 catch_discover_tests(gfem_tests)
 # GCC 12 warns inside libstdc++'s <regex> as Catch2's main instantiates it
-# (a false positive, seen under the sanitizers); not our code.
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# (a false positive, seen under the sanitizers' -O1); not our code.
+set_source_files_properties(main.cpp render/test_frame_output.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -239,7 +239,8 @@ TEST_CASE("tangential_damping and its ratio are refused together, negative, or w
                     {"[[interaction]] #1.tangential_damping", "without friction", "friction > 0"});
   }
   SECTION("no tangential dashpot by default") {
-    const gfem::ContactLaw& law = accepted(scenario_with("restitution = 0.5\nfriction = 0.3")).model.interactions.get(0, 0);
+    const gfem::Scenario s = accepted(scenario_with("restitution = 0.5\nfriction = 0.3"));
+    const gfem::ContactLaw& law = s.model.interactions.get(0, 0);
     CHECK(law.tangential_damping == 0.0);
     CHECK_FALSE(law.tangential_damping_ratio.has_value());
   }
