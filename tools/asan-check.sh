@@ -25,9 +25,13 @@ cmake --build "$build" -j "$jobs"
 # running step (2.3 min) and the square plate's static deflection (1.4 min).
 # Their kernels (sphere-plane Coulomb contact, the shell kernel with
 # pressure in the step graph, the shell stiffness) run here in the smaller
-# [contact], [shell] and [checkpoint] cases.
+# [contact], [shell] and [checkpoint] cases. So do three more, at 85-90 s
+# each under ASan: the two cases of the meshed sphere pressed on a plane
+# (Gmsh's mesh, linear tetrahedra, node-to-plane contact: the [solid] mesh
+# and contact cases) and the ore resting on the rubber liner (spheres on a
+# solid: its determinism case).
 # Leaks inside Mesa's OSMesa (render/) are suppressed: tools/lsan.supp says why.
 LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0" \
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
   ctest --test-dir "$build" --output-on-failure -j "$jobs" \
-  -E "a short hopper run|memory estimate|running out of memory|a damped frictional pile comes to rest|relaxes to Timoshenko's deflection in the running step|square plate under uniform pressure"
+  -E "a short hopper run|memory estimate|running out of memory|a damped frictional pile comes to rest|relaxes to Timoshenko's deflection in the running step|square plate under uniform pressure|a meshed elastic sphere pressed on a rigid plane|ore resting on the rubber liner"
