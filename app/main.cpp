@@ -112,9 +112,9 @@ int check(const std::string& file) {
   if (ts.critical_contact_step > 0.0)
     fmt::print("critical_contact_step_s: {:.6g} (dt is {:.3g} of it)\n", ts.critical_contact_step,
                s.run.dt / ts.critical_contact_step);
-  if (ts.tangential_step > 0.0)
-    fmt::print("tangential_step_s: {:.6g} (dt is {:.3g} of it; {}{})\n", ts.tangential_step, s.run.dt / ts.tangential_step,
-               ts.tangential_step_exact ? "" : "estimated: ", ts.tangential_step_source);
+  for (const auto& [t, how] : {std::pair{&ts.tangential_exact, ""}, std::pair{&ts.tangential_estimated, "estimated: "}})
+    if (t->step > 0.0)
+      fmt::print("tangential_step_s: {:.6g} (dt is {:.3g} of it; {}{})\n", t->step, s.run.dt / t->step, how, t->source);
   fmt::print("skin_m: {}\n", s.run.skin);
   fmt::print("memory_estimate_mb: {:.1f}\n", static_cast<double>(gfem::estimated_memory_bytes(s)) / 1048576.0);
   return kExitOk;

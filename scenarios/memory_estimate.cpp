@@ -95,16 +95,18 @@ constexpr double kBytesPerFacetSlot =
     2.0 * (sizeof(std::uint64_t) + sizeof(TangentialHistory) + sizeof(Vec3) + sizeof(FeatureId)) + sizeof(ForceRecord) +
     sizeof(Vec3) + sizeof(std::array<double, 4>) + 2 * sizeof(std::uint32_t);
 
-// Per contact node of the solids (node-to-surface contact): its own arrays
-// (node, body, material, penalty), the list's start, and a few slots (a
+// Per contact node (node-to-surface contact): its own arrays (node, body,
+// material, penalty, half thickness), the list's start, and a few slots (a
 // boundary node is near the faces of one other body at a time, as a sphere
-// near a wall): in both lists (key, ids, history, weights), the force record
-// and engaged flag, the incidence entry and the kept copy.
+// near a wall): in both lists (key, ids, history, rolling spring, weights,
+// the deep flag), the force record and engaged flag, the incidence entry and
+// the kept copy.
 constexpr double kSlotsPerContactNode = 4.0;
 constexpr double kBytesPerContactNode = 2 * sizeof(std::uint32_t) + sizeof(std::uint16_t) + 2 * sizeof(double) +
                                         sizeof(std::size_t);
 constexpr double kBytesPerNodeContactSlot =
-    2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) + sizeof(std::array<double, 4>)) +
+    2.0 * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(TangentialHistory) + sizeof(Vec3) +
+           sizeof(std::array<double, 4>) + sizeof(std::uint8_t)) +
     sizeof(ForceRecord) + sizeof(std::uint8_t) + sizeof(std::uint32_t) + kBytesPerPairKept;
 
 }  // namespace

@@ -64,12 +64,15 @@ struct TimeStepEstimate {
   // (solver/contact/contact_nodes.hpp contact_penalty_eigenvalue); 0: none.
   double contact_penalty_step = 0.0;
   // s, the smallest stable step of a stuck contact's tangential spring with
-  // the spheres' rotation (solver/contact/tangential_step.hpp); 0: none
-  // known. exact: its k_t does not depend on the overlap (else it is taken
-  // at the Hertz or Hooke impact at twice the fastest initial speed).
-  double tangential_step = 0.0;
-  std::string tangential_step_source;
-  bool tangential_step_exact = false;
+  // the spheres' rotation (solver/contact/tangential_step.hpp), and what
+  // sets it; 0: none. Kept apart: the exact ones (k_t independent of the
+  // overlap), which a dt above refuses, and the estimated ones (k_t at the
+  // Hertz or Hooke impact at twice the fastest initial speed), which warn.
+  struct Tangential {
+    double step = 0.0;
+    std::string source;
+  };
+  Tangential tangential_exact, tangential_estimated;
 };
 
 // A file the scenario reads besides itself (an imported mesh): a checkpoint

@@ -212,13 +212,13 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
       est.contact_time_source = fmt::format("{} contact {}", d.name, pair);
     }
     const TangentialStep tangential = tangential_rotational_step(law, m_eff, r_eff, 2.0 * fastest);
-    if (tangential.step > 0.0 && (est.tangential_step == 0.0 || tangential.step < est.tangential_step)) {
-      est.tangential_step = tangential.step;
-      est.tangential_step_exact = tangential.exact;
-      est.tangential_step_source =
-          tangential.exact ? fmt::format("{} contact {}, k_t = {:.4g} N/m", d.name, pair, tangential.stiffness)
-                           : fmt::format("{} contact {}, k_t = {:.4g} N/m at the overlap {:.3g} m of an impact at {:.3g} m/s",
-                                         d.name, pair, tangential.stiffness, tangential.overlap, 2.0 * fastest);
+    TimeStepEstimate::Tangential& kept = tangential.exact ? est.tangential_exact : est.tangential_estimated;
+    if (tangential.step > 0.0 && (kept.step == 0.0 || tangential.step < kept.step)) {
+      kept.step = tangential.step;
+      kept.source = tangential.exact
+                        ? fmt::format("{} contact {}, k_t = {:.4g} N/m", d.name, pair, tangential.stiffness)
+                        : fmt::format("{} contact {}, k_t = {:.4g} N/m at the overlap {:.3g} m of an impact at {:.3g} m/s",
+                                      d.name, pair, tangential.stiffness, tangential.overlap, 2.0 * fastest);
     }
   };
   for (std::size_t a = 0; a < nm; ++a)
@@ -247,19 +247,16 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   // A stuck contact's tangential-rotational mode: exact where k_t is a
   // constant, so refused above it like the normal spring's; an estimate
   // where k_t grows with an overlap only guessed before the run, so a warning.
-  if (est.tangential_step > 0.0) {
-    const std::string what = fmt::format("the tangential-rotational step {:.4g} s of a stuck {} (2 / sqrt(3.5 k_t / m*))",
-                                         est.tangential_step, est.tangential_step_source);
-    if (est.tangential_step_exact) {
-      check(est.tangential_step, what);
-    } else if (dt > est.tangential_step) {
-      scenario.warnings.push_back(located_message(
-          dt_where, "warning",
-          fmt::format("dt = {} s is {} times {}: a stuck contact may go unstable; a tangential_stiffness_ratio of "
-                      "2/7 makes the mode as fast as the normal one",
-                      dt, ratio_text(dt / est.tangential_step), what)));
-    }
-  }
+  auto tangential_what = [](const TimeStepEstimate::Tangential& t) {
+    return fmt::format("the tangential-rotational step {:.4g} s of a stuck {} (2 / sqrt(3.5 k_t / m*))", t.step, t.source);
+  };
+  if (est.tangential_exact.step > 0.0) check(est.tangential_exact.step, tangential_what(est.tangential_exact));
+  if (est.tangential_estimated.step > 0.0 && dt > est.tangential_estimated.step)
+    scenario.warnings.push_back(located_message(
+        dt_where, "warning",
+        fmt::format("dt = {} s is {} times {}: a stuck contact may go unstable; a tangential_stiffness_ratio of 2/7 "
+                    "makes the mode as fast as the normal one",
+                    dt, ratio_text(dt / est.tangential_estimated.step), tangential_what(est.tangential_estimated))));
   for_each_element_kind([&]<class Kind>() {
     const auto& arrays = model.elements.of<Kind>();
     if (arrays.size() == 0) return;

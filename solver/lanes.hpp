@@ -17,6 +17,17 @@
 // than the product.
 #define GFEM_ALWAYS_INLINE inline __attribute__((always_inline))
 
+// A kernel compiled twice, for AVX2 and for the baseline x86-64, the loader
+// choosing by the processor (GCC's target_clones, an ifunc); no FMA, so the
+// same bits. Not under ThreadSanitizer: the loader runs the chooser before
+// TSan's runtime has started, and the instrumented chooser crashes the
+// program as it loads.
+#if defined(__SANITIZE_THREAD__)
+#define GFEM_AVX2_CLONES
+#else
+#define GFEM_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+
 namespace gfem {
 
 template <int L>

@@ -46,7 +46,7 @@ namespace gfem {
 //    the solids' faces (contact-node ranks count them, in node-id order), so
 //    a format 6 file is refused for a model with shells and solids.
 // 8: a model with an epsd rolling law appends the rolling springs of the
-//    sphere and plane pairs with history (other models' files are as in
+//    sphere, plane and facet pairs with history (other models' files are as in
 //    format 7; an older file is refused for a model with an epsd law).
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that

@@ -165,9 +165,9 @@ TEST_CASE("gfem check's tangential-rotational step is where a stuck sphere's sti
     return ::stuck_sphere(ratio, dt, allow_unstable, xi);
   };
   const gfem::Scenario below = gfem::test::scenario_from(stuck_sphere(1.0, 0.95 * step, false));
-  CHECK(below.time_step.tangential_step == Approx(step).epsilon(1e-12));
-  CHECK(below.time_step.tangential_step_exact);
-  CHECK(below.time_step.tangential_step < below.time_step.critical_contact_step);  // the normal spring's is longer
+  CHECK(below.time_step.tangential_exact.step == Approx(step).epsilon(1e-12));
+  CHECK(below.time_step.tangential_estimated.step == 0.0);
+  CHECK(below.time_step.tangential_exact.step < below.time_step.critical_contact_step);  // the normal spring's is longer
   // Above it the scenario is refused, as above the normal spring's step.
   CHECK_THROWS_WITH(gfem::test::scenario_from(stuck_sphere(1.0, 1.05 * step, false)),
                     Catch::Contains("tangential-rotational step") && Catch::Contains("allow_unstable_dt"));
@@ -243,8 +243,8 @@ normal = [0.0, 0.0, 1.0]
   const double step = 2.0 * std::sqrt(mass / (3.5 * kt));
   const gfem::Scenario quiet = gfem::test::scenario_from(fmt::format(fmt::runtime(toml), 0.5 * step));
   CAPTURE(step, delta, kt);
-  CHECK(quiet.time_step.tangential_step == Approx(step).epsilon(1e-9));
-  CHECK_FALSE(quiet.time_step.tangential_step_exact);
+  CHECK(quiet.time_step.tangential_estimated.step == Approx(step).epsilon(1e-9));
+  CHECK(quiet.time_step.tangential_exact.step == 0.0);
   const auto warned = [](const gfem::Scenario& s) {
     return std::any_of(s.warnings.begin(), s.warnings.end(),
                        [](const std::string& w) { return w.find("tangential-rotational step") != std::string::npos; });
@@ -253,4 +253,69 @@ normal = [0.0, 0.0, 1.0]
   // Above it: a warning, not a refusal (the overlap was a guess).
   const gfem::Scenario loud = gfem::test::scenario_from(fmt::format(fmt::runtime(toml), 1.2 * step));
   CHECK(warned(loud));
+}
+
+// The exact steps are refused above, the estimated ones warned of, each kind
+// apart: a smaller estimate (two balls' Mindlin contact at an impact) must
+// not hide an exact step (the ball on the floor, Hooke with a ratio) that dt
+// exceeds.
+TEST_CASE("an exact tangential-rotational step refuses a dt above it though a smaller estimate warns",
+          "[contact][input]") {
+  const double r = 0.01, rho = 7800.0, k = 9.3e3;
+  const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const double exact = 2.0 * std::sqrt(mass / (3.5 * k));  // about 2e-3 s
+  const std::string toml = fmt::format(R"(
+[run]
+dt = {:.17g}
+end_time = 1e-2
+
+[[material]]
+name = "ball"
+young = 2e6
+poisson = 0.3
+density = {}
+
+[[interaction]]
+materials = ["ball", "ball"]
+normal = "hertz"
+restitution = 0.9
+friction = 0.5
+
+[[interaction]]
+materials = ["ball", "ball_floor"]
+normal = "hooke"
+stiffness = {}
+restitution = 0.9
+friction = 0.5
+tangential_stiffness_ratio = 1.0
+
+[[material]]
+name = "ball_floor"
+young = 2e6
+poisson = 0.3
+density = {}
+
+[[sphere]]
+material = "ball"
+radius = {}
+position = [0.0, 0.0, 0.05]
+velocity = [0.0, 0.0, -1.0]
+
+[[plane]]
+material = "ball_floor"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+)",
+                                       1.25 * exact, rho, k, rho, r);
+  CAPTURE(exact);
+  CHECK_THROWS_WITH(gfem::test::scenario_from(toml),
+                    Catch::Contains("tangential-rotational step") && Catch::Contains("hooke contact") &&
+                        Catch::Contains("allow_unstable_dt"));
+  // Allowed to run anyway, both are reported: the estimate is the smaller.
+  std::string allowed = toml;
+  allowed.replace(allowed.find("end_time = 1e-2"), 15, "end_time = 1e-2\nallow_unstable_dt = true");
+  const gfem::Scenario s = gfem::test::scenario_from(allowed);
+  CHECK(s.time_step.tangential_exact.step == Approx(exact).epsilon(1e-12));
+  CHECK(s.time_step.tangential_estimated.step > 0.0);
+  CHECK(s.time_step.tangential_estimated.step < s.time_step.tangential_exact.step);
 }

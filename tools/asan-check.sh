@@ -28,8 +28,8 @@ cmake --build "$build" -j "$jobs"
 # [contact], [shell] and [checkpoint] cases. So do three more, at 85-90 s
 # each under ASan: the two cases of the meshed sphere pressed on a plane
 # (Gmsh's mesh, linear tetrahedra, node-to-plane contact: the [solid] mesh
-# and contact cases) and the ore resting on the rubber liner (spheres on a
-# solid: its determinism case).
+# and contact cases) and the ore resting on the rubber liner's stress case
+# (spheres on a solid: the solids' determinism cases).
 # Leaks inside Mesa's OSMesa (render/) are suppressed: tools/lsan.supp says why.
 LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0" \
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \

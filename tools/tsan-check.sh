@@ -63,6 +63,8 @@ done
 { "$build/tests/gfem_tests" "$spec" --list-test-names-only || true; } | sed '/^$/d' > "$build/tsan-cases.txt"
 cases=$(wc -l < "$build/tsan-cases.txt")
 [ "$cases" -gt 0 ] || { echo "tsan-check: no test case matches $spec" >&2; exit 1; }
+# No more processes than cases: an empty -f file would run the whole suite.
+[ "$jobs" -le "$cases" ] || jobs=$cases
 echo "tsan-check: $cases cases in $jobs processes"
 # Races reported inside Mesa's llvmpipe (render/) are suppressed: tools/tsan.supp says why.
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$here/tools/tsan.supp"

@@ -10,8 +10,9 @@
 //     `tangential_damping_ratio` xi_t (C_s = 2 xi_t sqrt(m* k_t)) is given.
 //     The dashpot's force adds to the spring's and the sum is bounded by
 //     Coulomb's mu F_n; when the sum slides, the spring keeps the part of the
-//     bounded force that is not the dashpot's (as LAMMPS' gran/hooke/history),
-//     so the stored force never exceeds what the contact carries.
+//     bounded force that is not the dashpot's (as LAMMPS' gran/hooke/history):
+//     that stored spring may exceed mu F_n by up to C_s |v_s| where the
+//     dashpot opposes it, and pushes back once the slip stops.
 #include "solver/contact/contact_law.hpp"
 #include "solver/lanes.hpp"
 

@@ -30,7 +30,8 @@ RollingResponse constant_torque(const RollingLaw& law, const RollingContact& c, 
 // EPSD: the spring's torque of the last step is turned into the current
 // tangent plane (its length kept), loaded by -k_r w_t dt and returned to the
 // cap; the dashpot acts only while the spring is below the cap (Ai et al.'s
-// f = 0 at full mobilisation), so the couple never exceeds mu_r R* F_n.
+// f = 0 at full mobilisation): the spring never exceeds mu_r R* F_n, spring
+// and dashpot together may, below full mobilisation.
 RollingResponse epsd(const RollingLaw& law, const RollingContact& c, double dt, Vec3& spring) {
   const double kr = epsd_rolling_stiffness(law, c.normal_stiffness, c.r_eff);
   const double length = spring.norm();

@@ -107,7 +107,7 @@ FailureRecord non_finite_loads(const Vec3Of<Block> (&x)[4], std::size_t e, int l
 
 // Compiled for AVX2 too, picked at load time where the processor has it;
 // no FMA, so the same bits (as the tetrahedra's one_block).
-__attribute__((target_clones("avx2", "default"), flatten)) ShellTally shell_internal_forces(
+GFEM_AVX2_CLONES __attribute__((flatten)) ShellTally shell_internal_forces(
     ShellElements& shells, const std::vector<Material>& materials, const NodeStore& nodes, double dt_s,
     std::size_t begin, std::size_t end, ShellCornerLoads& out) {
   ShellTally tally;

@@ -255,7 +255,7 @@ void one_element(TetElements& tets, const NodeStore& nodes, double dt_s, std::si
 // Compiled for AVX2 too, picked at load time where the processor has it: 488
 // instead of 720 instructions a tet-step, and the same bits (no FMA; the
 // block path against the one-element path in tests/test_tet_blocks.cpp).
-__attribute__((target_clones("avx2", "default"), flatten)) void one_block(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t first, LameTable& lames,
+GFEM_AVX2_CLONES __attribute__((flatten)) void one_block(TetElements& tets, const NodeStore& nodes, double dt_s, std::size_t first, LameTable& lames,
                ElementTally& tally, TetCornerLoads& out) {
   run_range<Block, kBlock>(tets, nodes, dt_s, first, lames, tally, out);
 }
