@@ -152,6 +152,50 @@ void check_initial_wall_overlaps(const Scenario& scenario) {
   }
 }
 
+namespace {
+
+// The elements' stable steps, each kind's and with the node-to-surface
+// penalty springs, through `check` (dt against a step, with what sets it).
+template <class Check>
+void check_element_steps(const Model& model, TimeStepEstimate& est, const Check& check) {
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model.elements.of<Kind>();
+    if (arrays.size() == 0) return;
+    double step = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < arrays.size(); ++e)
+      step = std::min(step, Kind::stable_step(arrays, e, model.materials, model.nodes));
+    est.element_step[kind_index<Kind>] = step;
+    const double allowed = Kind::stable_step_fraction * step;
+    check(allowed, fmt::format("the stable step {:.4g} s of the {} ({:.2g} {})", allowed, Kind::plural,
+                               Kind::stable_step_fraction, Kind::stable_step_basis));
+  });
+  // Node-to-surface penalty springs add their largest eigenvalue to the
+  // mesh's (Weyl): the step with contact is 2 / sqrt(lambda_mesh +
+  // lambda_contact), lambda_mesh the largest of every kind's (a shell node's
+  // penalty comes from its shell elements' step, a solid node's from its
+  // tetrahedra's), of which dt may take the smallest fraction among the
+  // kinds present (the tetrahedra's 0.9; the shells' 0.85 beside them).
+  if (!model.contact_nodes.empty()) {
+    const double lambda_contact = contact_penalty_eigenvalue(model.contact_nodes);
+    double lambda_mesh = 0.0;
+    for (const double step : est.element_step)
+      if (step > 0.0) lambda_mesh = std::max(lambda_mesh, 4.0 / (step * step));
+    double fraction = TetKind::stable_step_fraction;
+    for_each_element_kind([&]<class Kind>() {
+      if (model.elements.of<Kind>().size() > 0) fraction = std::min(fraction, Kind::stable_step_fraction);
+    });
+    if (lambda_contact > 0.0) {
+      est.contact_penalty_step = 2.0 / std::sqrt(lambda_contact);
+      const double allowed = fraction * 2.0 / std::sqrt(lambda_mesh + lambda_contact);
+      check(allowed, fmt::format("the stable step {:.4g} s of the elements with their contact penalty ({:.2g} of "
+                                 "2 / sqrt(lambda_elements + lambda_penalty)); lower contact_penalty or dt",
+                                 allowed, fraction));
+    }
+  }
+}
+
+}  // namespace
+
 void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   const Model& model = scenario.model;
   TimeStepEstimate& est = scenario.time_step;
@@ -257,40 +301,7 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
         fmt::format("dt = {} s is {} times {}: a stuck contact may go unstable; a tangential_stiffness_ratio of 2/7 "
                     "makes the mode as fast as the normal one",
                     dt, ratio_text(dt / est.tangential_estimated.step), tangential_what(est.tangential_estimated))));
-  for_each_element_kind([&]<class Kind>() {
-    const auto& arrays = model.elements.of<Kind>();
-    if (arrays.size() == 0) return;
-    double step = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < arrays.size(); ++e)
-      step = std::min(step, Kind::stable_step(arrays, e, model.materials, model.nodes));
-    est.element_step[kind_index<Kind>] = step;
-    const double allowed = Kind::stable_step_fraction * step;
-    check(allowed, fmt::format("the stable step {:.4g} s of the {} ({:.2g} {})", allowed, Kind::plural,
-                               Kind::stable_step_fraction, Kind::stable_step_basis));
-  });
-  // Node-to-surface penalty springs add their largest eigenvalue to the
-  // mesh's (Weyl): the step with contact is 2 / sqrt(lambda_mesh +
-  // lambda_contact), lambda_mesh the largest of every kind's (a shell node's
-  // penalty comes from its shell elements' step, a solid node's from its
-  // tetrahedra's), of which dt may take the smallest fraction among the
-  // kinds present (the tetrahedra's 0.9; the shells' 0.85 beside them).
-  if (!model.contact_nodes.empty()) {
-    const double lambda_contact = contact_penalty_eigenvalue(model.contact_nodes);
-    double lambda_mesh = 0.0;
-    for (const double step : est.element_step)
-      if (step > 0.0) lambda_mesh = std::max(lambda_mesh, 4.0 / (step * step));
-    double fraction = TetKind::stable_step_fraction;
-    for_each_element_kind([&]<class Kind>() {
-      if (model.elements.of<Kind>().size() > 0) fraction = std::min(fraction, Kind::stable_step_fraction);
-    });
-    if (lambda_contact > 0.0) {
-      est.contact_penalty_step = 2.0 / std::sqrt(lambda_contact);
-      const double allowed = fraction * 2.0 / std::sqrt(lambda_mesh + lambda_contact);
-      check(allowed, fmt::format("the stable step {:.4g} s of the elements with their contact penalty ({:.2g} of "
-                                 "2 / sqrt(lambda_elements + lambda_penalty)); lower contact_penalty or dt",
-                                 allowed, fraction));
-    }
-  }
+  check_element_steps(model, est, check);
   if (est.smallest_contact_time > 0.0 && est.smallest_contact_time < 20.0 * dt)
     scenario.warnings.push_back(located_message(
         dt_where, "warning",
