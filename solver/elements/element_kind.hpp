@@ -16,6 +16,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "solver/failure_record.hpp"
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
@@ -70,6 +72,11 @@ struct FailureWords {
   std::string_view corner_note;     // why it must be positive
 };
 
+// One element's small-displacement stiffness (global frame; DOF 6 a + k with
+// rotations, 3 a + d without), for the static and modal analyses.
+template <std::size_t Corners, bool Rotational>
+using ElementStiffness = Eigen::Matrix<double, Corners*(Rotational ? 6 : 3), Corners*(Rotational ? 6 : 3)>;
+
 template <class K>
 concept ElementKind =
     requires(typename K::Elements& arrays, const typename K::Elements& read, const std::vector<Material>& materials,
@@ -91,6 +98,8 @@ concept ElementKind =
       // (sized by the caller: loads.force to size(), moment too if rotational).
       { K::internal_forces(arrays, materials, read_nodes, dt_s, element, element, loads) } -> std::same_as<ElementTally>;
       { K::stable_step(read, element, materials, read_nodes) } -> std::same_as<double>;  // s, of one element
+      // On the nodes' present positions (solver/structure/stiffness_assembly.hpp).
+      { K::stiffness(read, element, materials, read_nodes) } -> std::same_as<ElementStiffness<K::corners, K::rotational>>;
       { K::stable_step_fraction } -> std::convertible_to<double>;  // of the smallest element's step that dt may take
       { K::stable_step_basis } -> std::convertible_to<std::string_view>;
       { K::largest_stress(read, materials, read_nodes) } -> std::same_as<LargestStress>;

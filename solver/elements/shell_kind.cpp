@@ -1,5 +1,7 @@
 #include "solver/elements/shell_kind.hpp"
 
+#include "solver/elements/shell_stiffness.hpp"
+
 namespace gfem {
 
 static_assert(ElementKind<ShellKind>);
@@ -34,6 +36,11 @@ std::array<double, ShellKind::csv_value_count> ShellKind::csv_values(const Eleme
   const ShellStress s = shell_stress(shells, element, materials);
   return {s.membrane[0], s.membrane[1], s.membrane[2], s.bending[0],  s.bending[1],
           s.bending[2],  s.von_mises[0], s.von_mises[1], s.von_mises[2]};
+}
+
+ElementStiffness<ShellKind::corners, ShellKind::rotational> ShellKind::stiffness(
+    const Elements& shells, std::size_t element, const std::vector<Material>& materials, const NodeStore& nodes) {
+  return shell_element_stiffness(shells, element, materials, nodes);
 }
 
 }  // namespace gfem

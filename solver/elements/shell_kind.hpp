@@ -46,6 +46,12 @@ struct ShellKind {
     return shell_element_stable_step(shells, element, materials, nodes);
   }
 
+  // The BLT element's linear stiffness (shell_stiffness.hpp), with the
+  // static solve's drilling regulariser.
+  static ElementStiffness<corners, rotational> stiffness(const Elements& shells, std::size_t element,
+                                                         const std::vector<Material>& materials,
+                                                         const NodeStore& nodes);
+
   // The largest von Mises stress over the bottom, middle and top surfaces.
   static constexpr std::array<std::string_view, 3> location_names{"bottom surface", "middle surface",
                                                                              "top surface"};

@@ -9,41 +9,48 @@
 
 namespace gfem {
 
+Eigen::Matrix<double, 24, 24> shell_element_stiffness(const ShellElements& shells, std::size_t element,
+                                                      const std::vector<Material>& materials, const NodeStore& nodes,
+                                                      double drilling_fraction) {
+  using Matrix24 = Eigen::Matrix<double, 24, 24>;
+  const auto& n = shells.nodes[element];
+  const ShellGeometry g = shell_geometry(
+      {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]});
+  if (g.inverted)
+    throw std::invalid_argument("shell_stiffness: element " + std::to_string(element) + " (nodes " +
+                                std::to_string(n[0]) + ", " + std::to_string(n[1]) + ", " +
+                                std::to_string(n[2]) + ", " + std::to_string(n[3]) +
+                                ") is degenerate or not convex counter-clockwise about its normal");
+  const Material& material = materials[shells.material[element]];
+  const double t = shells.thickness[element];
+  const ShellOperator op = shell_operator(g, t, material);
+  Matrix24 k = op.strain.transpose() * op.weight.asDiagonal() * op.material * op.strain;
+
+  // Static-only regulariser of the corner drilling modes: theta_z(i) - omega,
+  // omega = (dv/dx - du/dy)/2 at the centre (shell_stiffness.hpp).
+  const double k_drill = drilling_fraction * material.shear_modulus() * t * g.area;  // N m
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Matrix<double, 1, 24> row = Eigen::Matrix<double, 1, 24>::Zero();
+    row(6 * i + 5) = 1.0;
+    for (int j = 0; j < 4; ++j) {
+      row(6 * j + 1) -= 0.5 * g.b1[j];
+      row(6 * j) += 0.5 * g.b2[j];
+    }
+    k += k_drill * row.transpose() * row;
+  }
+  // Local DOFs = T global DOFs, T block diagonal of the rotation.
+  Matrix24 transform = Matrix24::Zero();
+  for (int b = 0; b < 8; ++b) transform.block<3, 3>(3 * b, 3 * b) = g.rotation;
+  return transform.transpose() * k * transform;
+}
+
 Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const std::vector<Material>& materials,
                                             const NodeStore& nodes, double drilling_fraction) {
-  using Matrix24 = Eigen::Matrix<double, 24, 24>;
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(shells.size() * 24 * 24);
   for (std::size_t e = 0; e < shells.size(); ++e) {
     const auto& n = shells.nodes[e];
-    const ShellGeometry g = shell_geometry(
-        {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]});
-    if (g.inverted)
-      throw std::invalid_argument("shell_stiffness: element " + std::to_string(e) + " (nodes " +
-                                  std::to_string(n[0]) + ", " + std::to_string(n[1]) + ", " +
-                                  std::to_string(n[2]) + ", " + std::to_string(n[3]) +
-                                  ") is degenerate or not convex counter-clockwise about its normal");
-    const Material& material = materials[shells.material[e]];
-    const double t = shells.thickness[e];
-    const ShellOperator op = shell_operator(g, t, material);
-    Matrix24 k = op.strain.transpose() * op.weight.asDiagonal() * op.material * op.strain;
-
-    // Static-only regulariser of the corner drilling modes: theta_z(i) - omega,
-    // omega = (dv/dx - du/dy)/2 at the centre (shell_stiffness.hpp).
-    const double k_drill = drilling_fraction * material.shear_modulus() * t * g.area;  // N m
-    for (int i = 0; i < 4; ++i) {
-      Eigen::Matrix<double, 1, 24> row = Eigen::Matrix<double, 1, 24>::Zero();
-      row(6 * i + 5) = 1.0;
-      for (int j = 0; j < 4; ++j) {
-        row(6 * j + 1) -= 0.5 * g.b1[j];
-        row(6 * j) += 0.5 * g.b2[j];
-      }
-      k += k_drill * row.transpose() * row;
-    }
-    // Local DOFs = T global DOFs, T block diagonal of the rotation.
-    Matrix24 transform = Matrix24::Zero();
-    for (int b = 0; b < 8; ++b) transform.block<3, 3>(3 * b, 3 * b) = g.rotation;
-    const Matrix24 global = transform.transpose() * k * transform;
+    const Eigen::Matrix<double, 24, 24> global = shell_element_stiffness(shells, e, materials, nodes, drilling_fraction);
     for (int a = 0; a < 24; ++a)
       for (int b = 0; b < 24; ++b)
         entries.emplace_back(6 * static_cast<int>(n[a / 6]) + a % 6, 6 * static_cast<int>(n[b / 6]) + b % 6,

@@ -23,8 +23,14 @@ namespace gfem {
 // with the kernel (docs/shells.md).
 inline constexpr double kShellDrillingFraction = 1e-6;
 
-// K on the positions in nodes (6 n x 6 n, N/m, N, N m per rad). Throws
-// std::invalid_argument for a degenerate or non-convex element.
+// One element's K on the positions in nodes, global frame (24 x 24, DOF
+// 6 a + k for corner a). Throws std::invalid_argument for a degenerate or
+// non-convex element.
+Eigen::Matrix<double, 24, 24> shell_element_stiffness(const ShellElements& shells, std::size_t element,
+                                                      const std::vector<Material>& materials, const NodeStore& nodes,
+                                                      double drilling_fraction = kShellDrillingFraction);
+
+// K of a shell mesh on the positions in nodes (6 n x 6 n, N/m, N, N m per rad).
 Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const std::vector<Material>& materials,
                                             const NodeStore& nodes,
                                             double drilling_fraction = kShellDrillingFraction);

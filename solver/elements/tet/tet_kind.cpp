@@ -1,5 +1,6 @@
 #include "solver/elements/tet/tet_kind.hpp"
 
+#include "solver/elements/tet/tet_stiffness.hpp"
 #include "solver/elements/tet/tet_stress.hpp"
 
 namespace gfem {
@@ -28,6 +29,13 @@ std::array<double, TetKind::csv_value_count> TetKind::csv_values(const Elements&
   const TetStress& s = tets.state[element].stress;
   const std::array<double, 3> p = principal_stresses(s);
   return {s[0], s[1], s[2], s[3], s[4], s[5], p[0], p[1], p[2], von_mises(s)};
+}
+
+ElementStiffness<TetKind::corners, TetKind::rotational> TetKind::stiffness(
+    const Elements& tets, std::size_t element, const std::vector<Material>& materials, const NodeStore& nodes) {
+  std::array<Vec3, 4> x;
+  for (int a = 0; a < 4; ++a) x[a] = nodes.position[tets.nodes[element][a]];
+  return tet_stiffness(x, materials[tets.material[element]]);
 }
 
 }  // namespace gfem

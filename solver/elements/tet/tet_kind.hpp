@@ -58,6 +58,11 @@ struct TetKind {
     return tet_element_stable_step(tets, element, materials, nodes);
   }
 
+  // V B^T C B of the element on its present shape (tet_stiffness.hpp).
+  static ElementStiffness<corners, rotational> stiffness(const Elements& tets, std::size_t element,
+                                                         const std::vector<Material>& materials,
+                                                         const NodeStore& nodes);
+
   // One stress per element: location 0 is the element (its centroid).
   static constexpr std::array<std::string_view, 1> location_names{"centroid"};
   static LargestStress largest_stress(const Elements& tets, const std::vector<Material>& materials,
