@@ -22,20 +22,6 @@ using Catch::Matchers::Contains;
 
 constexpr double kYoung = 1e7, kDensity = 1000.0, kGravity = 9.81;
 
-// The strain energy of the tetrahedra (J): V0 sigma : C^-1 sigma / 2 with
-// nu = 0, so C^-1 sigma = sigma / E on the normal components and 2 sigma_ij
-// / E on the shear ones (Voigt order xx, yy, zz, then the shears).
-double strain_energy(const gfem::Model& model) {
-  const auto& tets = gfem::solid_elements(model);
-  double energy = 0.0;
-  for (std::size_t e = 0; e < tets.size(); ++e) {
-    const auto& s = tets.state[e].stress;
-    const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-    energy += 0.5 * tets.reference[e].volume * ss / model.materials[tets.material[e]].young;
-  }
-  return energy;
-}
-
 // A 2 x 2 x 2 cm block of 1 cm cells, the linear formulation (its strain
 // energy is the exact potential of its forces), falling at 0.5 m/s from
 // 0.2 mm onto the plane z = 0 under gravity; no damping (e = 1), no friction.
@@ -69,7 +55,7 @@ TEST_CASE("an elastic block bouncing on a plane keeps its total energy, the node
     sim.synchronised(state);
     const gfem::Energies e = sim.energies(state);
     contact_elastic = e.contact_elastic;
-    return e.total() + strain_energy(sim.model());
+    return e.total();  // the tetrahedra's strain energy included
   };
   sim.step();
   double contact = 0.0;

@@ -95,6 +95,11 @@ concept ElementKind =
       { K::stable_step_basis } -> std::convertible_to<std::string_view>;
       { K::largest_stress(read, materials, read_nodes) } -> std::same_as<LargestStress>;
       { K::location_names[0] } -> std::convertible_to<std::string_view>;
+      // J, the elastic strain energy of all its elements with their corners
+      // at `position` (by node), summed in element order (the same bits on
+      // any thread count); its series.csv column.
+      { K::strain_energy(read, materials, read_nodes.position) } -> std::same_as<double>;
+      { K::strain_energy_column } -> std::convertible_to<std::string_view>;
       { K::csv_header } -> std::convertible_to<std::string_view>;
       { K::csv_values(read, element, materials) } -> std::same_as<std::array<double, K::csv_value_count>>;
       { K::memory_bytes_per_element } -> std::convertible_to<double>;  // of its arrays (gfem check's estimate)

@@ -29,6 +29,18 @@ LargestStress ShellKind::largest_stress(const Elements& shells, const std::vecto
   return largest;
 }
 
+double ShellKind::strain_energy(const Elements& shells, const std::vector<Material>& materials,
+                                const std::vector<Vec3>& position) {
+  double energy = 0.0;
+  for (std::size_t e = 0; e < shells.size(); ++e) {
+    std::array<Vec3, 4> corner;
+    for (int i = 0; i < 4; ++i) corner[i] = position[shells.nodes[e][i]];
+    energy += shell_strain_energy(shell_geometry(corner), shells.thickness[e], materials[shells.material[e]],
+                                  shells.state[e]);
+  }
+  return energy;
+}
+
 std::array<double, ShellKind::csv_value_count> ShellKind::csv_values(const Elements& shells, std::size_t element,
                                                                      const std::vector<Material>& materials) {
   const ShellStress s = shell_stress(shells, element, materials);

@@ -52,6 +52,12 @@ struct ShellKind {
   static LargestStress largest_stress(const Elements& shells, const std::vector<Material>& materials,
                                       const NodeStore& nodes);
 
+  // 1/2 sigma . W C^-1 sigma per element over its 15 generalised stresses,
+  // C on the element's current shape (shell_strain_energy, shell_quad.hpp).
+  static constexpr std::string_view strain_energy_column = "shell_strain_energy_j";
+  static double strain_energy(const Elements& shells, const std::vector<Material>& materials,
+                              const std::vector<Vec3>& position_m);
+
   // shells.csv after element and centroid: the local-frame resultants and the
   // surface von Mises stresses (tasks/element_output.hpp).
   static constexpr std::size_t csv_value_count = 9;

@@ -3,6 +3,8 @@
 // stiffness (shell_stiffness.cpp), so that both are the same element.
 #include <cmath>
 
+#include <Eigen/Cholesky>
+
 #include "solver/elements/shell_kinematics.hpp"
 #include "solver/elements/shell_quad.hpp"
 
@@ -181,6 +183,19 @@ ShellResultantVector shell_material_times(const ShellGeometry& g, double t, cons
   for (std::size_t k = 0; k < kShellResultantCount; ++k) e[k] = strain[k];
   shell::material(frame_of(g), shell::Moduli<double>{m.young, m.poisson, t}, e, r);
   return Eigen::Map<const ShellResultantVector>(r);
+}
+
+double shell_strain_energy(const ShellGeometry& g, double t, const Material& m, const ShellState& state) {
+  // The state is C times the generalised strain (linear elastic rate form,
+  // integrated from the unstrained start), so the strain is C^-1 times it and
+  // U = 1/2 sigma . W C^-1 sigma. LDLT's solve treats a zero pivot as a zero
+  // stiffness: a mode the element does not resist holds no energy.
+  const ShellResultantVector sigma = Eigen::Map<const ShellResultantVector>(state.resultant.data());
+  const ShellResultantVector strain = shell_material_matrix(g, t, m).ldlt().solve(sigma);
+  double energy = 0.0;
+  for (std::size_t k = 0; k < kShellResultantCount; ++k)
+    energy += (k < kShellMembraneHourglass ? g.area : 1.0) * sigma[k] * strain[k];
+  return 0.5 * energy;
 }
 
 }  // namespace gfem

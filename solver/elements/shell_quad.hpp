@@ -64,6 +64,13 @@ ShellDofVector shell_strain_transpose_times(const ShellGeometry& g, const ShellR
 ShellResultantVector shell_material_times(const ShellGeometry& g, double thickness_m, const Material& m,
                                           const ShellResultantVector& strain);                    // C e
 
+// The elastic strain energy of one element (J): 1/2 sigma . W C^-1 sigma over
+// its 15 generalised stresses (ShellResultant; W the area for the membrane,
+// bending and shear rows, 1 for the hourglass and drilling rows), C the
+// material matrix on the geometry g. For the linear elastic resultants this
+// is 1/2 e . W C e, the energy whose gradient is the internal force.
+double shell_strain_energy(const ShellGeometry& g, double thickness_m, const Material& m, const ShellState& state);
+
 // Adds rho t A / 4 to each corner node's mass and m (A/8 + t^2/12) to its
 // rotary inertia (docs/shells.md: keeps the rotational DOFs inside the
 // translational stable step). Accumulates: nodes are shared.

@@ -22,6 +22,15 @@ LargestStress TetKind::largest_stress(const Elements& tets, const std::vector<Ma
   return largest;
 }
 
+double TetKind::strain_energy(const Elements& tets, const std::vector<Material>& materials,
+                              const std::vector<Vec3>& position) {
+  (void)position;  // the state is the stress, the volume the reference's
+  double energy = 0.0;
+  for (std::size_t e = 0; e < tets.size(); ++e)
+    energy += strain_energy_density(tets.state[e].stress, materials[tets.material[e]]) * tets.reference[e].volume;
+  return energy;
+}
+
 std::array<double, TetKind::csv_value_count> TetKind::csv_values(const Elements& tets, std::size_t element,
                                                                  const std::vector<Material>& materials) {
   (void)materials;

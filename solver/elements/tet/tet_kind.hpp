@@ -63,6 +63,13 @@ struct TetKind {
   static LargestStress largest_stress(const Elements& tets, const std::vector<Material>& materials,
                                       const NodeStore& nodes);
 
+  // 1/2 sigma : C^-1 : sigma V0 per element: the small-strain energy of its
+  // stored Cauchy stress over its reference volume (strain_energy_density,
+  // tet_stress.hpp); for the linear formulation exactly 1/2 u^T K u.
+  static constexpr std::string_view strain_energy_column = "solid_strain_energy_j";
+  static double strain_energy(const Elements& tets, const std::vector<Material>& materials,
+                              const std::vector<Vec3>& position_m);
+
   // solids.csv after element and centroid: the Cauchy stress (global axes),
   // its principal values and von Mises stress.
   static constexpr std::size_t csv_value_count = 10;

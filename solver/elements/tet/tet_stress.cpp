@@ -74,6 +74,14 @@ Mat3 almansi_stress(const Mat3& f, const Lame& c) {
 
 Mat3 linear_stress(const Mat3& h, const Lame& c) { return isotropic_stress(c, 0.5 * (h + h.transpose())); }
 
+double strain_energy_density(const TetStress& s, const Material& m) {
+  // Isotropic compliance: eps_xx = (s_xx - nu (s_yy + s_zz)) / E, gamma_yz = s_yz / G, ...
+  const double normal = s[kTetXX] * s[kTetXX] + s[kTetYY] * s[kTetYY] + s[kTetZZ] * s[kTetZZ] -
+                        2.0 * m.poisson * (s[kTetXX] * s[kTetYY] + s[kTetYY] * s[kTetZZ] + s[kTetZZ] * s[kTetXX]);
+  const double shear = s[kTetYZ] * s[kTetYZ] + s[kTetZX] * s[kTetZX] + s[kTetXY] * s[kTetXY];
+  return 0.5 * normal / m.young + 0.5 * shear / m.shear_modulus();
+}
+
 double von_mises(const TetStress& s) {
   const double a = s[kTetXX] - s[kTetYY], b = s[kTetYY] - s[kTetZZ], d = s[kTetZZ] - s[kTetXX];
   const double shear = s[kTetYZ] * s[kTetYZ] + s[kTetZX] * s[kTetZX] + s[kTetXY] * s[kTetXY];

@@ -39,6 +39,10 @@ Mat3 almansi_stress(const Mat3& deformation_gradient, const Lame& c);
 // Small strain from the displacement gradient H = du/dX: sigma = C sym(H).
 Mat3 linear_stress(const Mat3& displacement_gradient, const Lame& c);
 
+// 1/2 sigma : C^-1 : sigma (J/m3), the small-strain elastic energy density
+// of the stress s (the complementary energy, equal to it for linear elasticity).
+double strain_energy_density(const TetStress& s, const Material& m);
+
 double von_mises(const TetStress& s);                // Pa
 std::array<double, 3> principal_stresses(const TetStress& s);  // Pa, s1 >= s2 >= s3
 
