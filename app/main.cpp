@@ -226,8 +226,9 @@ gfem::CheckpointIdentity identity_of(const gfem::Scenario& s) {
 std::optional<std::uint64_t> prepare_output_folder(const gfem::Scenario& s, const gfem::RunPlan& plan,
                                                    const gfem::FrameOutput& frames,
                                                    const std::optional<gfem::Checkpoint>& resume) {
-  gfem::FolderPlan folder{*plan.output_dir, gfem::RunOutput::file_names(s.probed_spheres, gfem::element_counts(s.model)),
-                          gfem::RunOutput::row_file_names(s.probed_spheres)};
+  gfem::FolderPlan folder{*plan.output_dir,
+                          gfem::RunOutput::file_names(s.probed_spheres, s.probed_nodes, gfem::element_counts(s.model)),
+                          gfem::RunOutput::row_file_names(s.probed_spheres, s.probed_nodes)};
   const std::vector<std::string> frame_files = frames.planned_files();
   folder.files.insert(folder.files.end(), frame_files.begin(), frame_files.end());
   if (!resume) return gfem::prepare_fresh_output_folder(folder).run_id;
@@ -271,6 +272,8 @@ gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const Ru
   plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
   plan.probe_every = s.run.probe_every;
   plan.probed_spheres = s.probed_spheres;
+  plan.probed_nodes = s.probed_nodes;
+  plan.stop_when_kinetic_below = s.run.stop_when_kinetic_below;
   plan.census = s.census;
   plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                       : std::filesystem::path(o.out_dir);
@@ -311,6 +314,11 @@ void print_run_summary(const std::string& file, const gfem::Simulation& sim, con
     fmt::print(stderr, "{}: stopped by signal {} at step {}; resume with: gfem run {} --out {} --restart {}\n", file,
                static_cast<int>(g_stop_signal), sim.steps(), file, plan.output_dir->string(),
                plan.checkpoint_path->string());
+  if (r.settled)
+    fmt::print("settled: the kinetic energy {:.6g} J has stayed below {} of its peak {:.6g} J (t = {:.6g} s) since "
+               "t = {:.6g} s; the run stopped at t = {:.6g} s (stop_when_kinetic_below)\n",
+               r.settled_kinetic_j, plan.stop_when_kinetic_below, r.kinetic_watch.peak_j, r.kinetic_watch.peak_time_s,
+               r.kinetic_watch.quiet_since_s, static_cast<double>(sim.steps() - 1) * sim.dt());
   fmt::print("{} steps={} particles={} threads={} rebuilds={} wall_s={:.3f} particle_steps_per_s={:.4g} "
              "state_hash={:016x}\n",
              r.failed ? "failed" : r.interrupted ? "stopped" : "done", sim.steps(), r.particles,
@@ -338,6 +346,7 @@ int run(const std::string& file, const RunOptions& o) {
       return kExitBadInput;
     }
     plan.resume_output_bytes = resume->output_bytes;
+    plan.resume_kinetic_watch = resume->kinetic_watch;
   }
   // Held until run() returns (declared before, so ended after, the frames'
   // thread), from before anything in the folder is touched: a second run

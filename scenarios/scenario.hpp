@@ -11,6 +11,7 @@
 #include "scenarios/scenario_error.hpp"
 #include "solver/census.hpp"
 #include "solver/model.hpp"
+#include "solver/node_probe.hpp"
 
 namespace gfem {
 
@@ -48,6 +49,8 @@ struct RunSettings {
   bool allow_unstable_dt = false;
   double initial_overlap_tolerance = 1e-4;  // fraction of the smaller radius
   double checkpoint_every = 0.0;  // s of simulated time; 0: none
+  // f of [run] stop_when_kinetic_below, 0 < f < 1 (tasks/kinetic_watch.hpp); 0: run to end_time.
+  double stop_when_kinetic_below = 0.0;
 };
 
 // The checks that decide whether dt is safe, and what `gfem check` prints.
@@ -90,6 +93,7 @@ struct Scenario {
   RunSettings run;
   OutputSettings output;  // [output]; defaults (no frames, no VTK files) without it
   std::vector<std::uint32_t> probed_spheres;
+  std::vector<NodeProbe> probed_nodes;  // [[probe]], in file order
   std::vector<SphereSource> sphere_sources;
   std::vector<WallSource> walls;
   CensusPlan census;  // [[region]] and [run].domain_min / domain_max

@@ -13,6 +13,7 @@
 #include "scenarios/model_checks.hpp"
 #include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
+#include "scenarios/probe_input.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/scenario_checks.hpp"
 #include "scenarios/scenario_file.hpp"
@@ -44,7 +45,7 @@ struct Parser {
   std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region"});
+    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region", "probe"});
     if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
@@ -53,7 +54,7 @@ struct Parser {
   void read_run() {
     TableReader t(*root.get("run")->as_table(), "[run]", file,
                   {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "stiffness_damping", "skin",
-                   "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max"});
+                   "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max", "stop_when_kinetic_below"});
     RunSettings& run = out.run;
     run.dt = t.positive("dt");
     dt_location = t.where("dt");
@@ -96,6 +97,11 @@ struct Parser {
       out.census.domain_upper = t.vector("domain_max");
       if ((out.census.domain_upper.array() <= out.census.domain_lower.array()).any())
         t.fail("domain_max", "must lie above domain_min in every coordinate");
+    }
+    if (const auto f = t.optional_number("stop_when_kinetic_below")) {
+      if (!(*f > 0.0 && *f < 1.0))
+        t.fail("stop_when_kinetic_below", "expected a fraction f of the kinetic energy's peak, 0 < f < 1");
+      run.stop_when_kinetic_below = *f;
     }
     run.checkpoint_every = t.optional_positive("checkpoint_every").value_or(0.0);
     if (run.checkpoint_every > 0.0 && run.checkpoint_every < run.dt * (1.0 - 1e-9))
@@ -316,6 +322,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   });
   check_model_quantities(out);
   read_regions(root, file_name, out);
+  read_node_probes(root, file_name, out);
   const ElementCounts elements = element_counts(out.model);
   if (out.model.spheres.size() == 0 && std::all_of(elements.begin(), elements.end(), [](std::size_t n) { return n == 0; }))
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no elements");

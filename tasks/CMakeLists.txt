@@ -6,6 +6,7 @@ add_library(gfem_tasks
   output_lock.cpp
   output_manifest.cpp
   failure_report.cpp
+  kinetic_watch.cpp
   last_good_state.cpp
   output_schedule.cpp
   particle_output.cpp

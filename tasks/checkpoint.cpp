@@ -425,7 +425,7 @@ std::uint64_t crc32_of(std::string_view bytes) {
 }
 
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, const CheckpointIdentity& identity,
-                      const std::vector<std::uint64_t>& output_bytes) {
+                      const std::vector<std::uint64_t>& output_bytes, const KineticWatch& kinetic_watch) {
   Writer payload;
   put_input_files(payload, identity.input_files);
   const NodeStore& nodes = sim.model().nodes;
@@ -450,6 +450,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, 
     put_rolling_springs(payload, sim.contacts().plane_pairs);
     put_rolling_springs(payload, sim.contacts().facet_contacts.pairs);
   }
+  payload.put(kinetic_watch.peak_j);
+  payload.put(kinetic_watch.peak_time_s);
+  payload.put(kinetic_watch.quiet_since_s);
 
   Writer header;
   for (const char c : kMagic) header.put(c);
@@ -535,6 +538,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const CheckpointId
     throw CheckpointError(fmt::format("{}: checkpoint format {} holds no rolling resistance history (format {} "
                                       "adds it), and this scenario has an epsd rolling model: resume it with the "
                                       "gfem that wrote it", file, format, kFirstFormatWithRollingSprings));
+  }
+  if (format >= 9) {
+    c.kinetic_watch.peak_j = r.get<double>();
+    c.kinetic_watch.peak_time_s = r.get<double>();
+    c.kinetic_watch.quiet_since_s = r.get<double>();
   }
   if (!r.done()) throw CheckpointError(fmt::format("{}: unexpected bytes after the checkpoint's payload", file));
   return c;

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "tasks/kinetic_watch.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -51,7 +52,11 @@ namespace gfem {
 // Formats 3 and 4 are still read for models without tetrahedra (a model
 // with them cannot have written those). Format 3 was written by a gfem that
 // never renumbered, so its ids are the positions and its keys the same numbers.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 8;
+// 9: appends the kinetic watch of [run] stop_when_kinetic_below
+//    (tasks/kinetic_watch.hpp: peak, its time, the quiet streak's start),
+//    written by every run; older files are read with a fresh watch (they
+//    were written by a gfem without the key, so for scenarios without it).
+inline constexpr std::uint32_t kCheckpointFormatVersion = 9;
 inline constexpr std::uint32_t kOldestReadableCheckpointFormat = 3;
 
 // A checkpoint that cannot be used: not one, another format or scenario,
@@ -89,13 +94,14 @@ struct Checkpoint {
   // the positions, and the counts).
   std::vector<GlobalId> node_id, sphere_id;
   GlobalId next_node_id = 0, next_sphere_id = 0;
+  KineticWatch kinetic_watch;  // format 9; fresh before it
 };
 
 // Writes atomically: a temporary file beside `path`, flushed and fsync'ed,
 // then renamed over it; the previous checkpoint stays valid until then.
 // Throws std::runtime_error if the file system refuses.
 void write_checkpoint(const std::filesystem::path& path, const Simulation& sim, const CheckpointIdentity& identity,
-                      const std::vector<std::uint64_t>& output_bytes);
+                      const std::vector<std::uint64_t>& output_bytes, const KineticWatch& kinetic_watch = {});
 
 // Reads and checks a checkpoint for the given scenario (its text and input
 // files; the run id is returned, not checked) and model. Refuses a path that

@@ -29,7 +29,8 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   const std::uint64_t rows_every = every(plan.probe_every);
   const std::uint64_t checkpoint_every = plan.checkpoint_every > 0.0 ? every(plan.checkpoint_every) : 0;
   std::unique_ptr<RunOutput> output;
-  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, element_counts(sim.model()),
+  if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.probed_nodes, plan.census,
+                                                             element_counts(sim.model()),
                                          plan.resume_output_bytes);
 
   // What a failed step falls back to: the state at each output row and each
@@ -39,6 +40,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
 
   RunSummary summary;
   summary.particles = sim.model().spheres.size();
+  summary.kinetic_watch = plan.resume_kinetic_watch;
   // Output work is timed apart from the steps (`gfem run --profile`): rows,
   // snapshots handed to the frame pipeline, checkpoints, the final tables.
   auto timed_output = [&](auto&& work) {
@@ -54,9 +56,9 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       output->flush();  // the files end on a complete row, the one the checkpoint names
       bytes = output->bytes_written();
     }
-    write_checkpoint(*plan.checkpoint_path, sim, plan.checkpoint_identity, bytes);
+    write_checkpoint(*plan.checkpoint_path, sim, plan.checkpoint_identity, bytes, summary.kinetic_watch);
     ++summary.checkpoints;
-    last_good.keep(sim, bytes);
+    last_good.keep(sim, bytes, summary.kinetic_watch);
   };
   // A failed step has overwritten the state: the run falls back to the last
   // one kept and saves it where a stopped run would, as checkpoint and tables.
@@ -66,7 +68,9 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       last_good.restore_into(sim);
       if (plan.before_checkpoint) plan.before_checkpoint();
       if (output) output->flush();  // the rows end at the kept state's row
-      if (plan.checkpoint_path) write_checkpoint(*plan.checkpoint_path, sim, plan.checkpoint_identity, last_good.output_bytes());
+      if (plan.checkpoint_path)
+        write_checkpoint(*plan.checkpoint_path, sim, plan.checkpoint_identity, last_good.output_bytes(),
+                         last_good.kinetic_watch());
       if (output) output->write_particles(sim);
       summary.saved_steps = sim.steps();
     } catch (const std::exception& e) {
@@ -89,10 +93,19 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       break;
     }
     const std::uint64_t n = sim.steps() - 1;  // rows describe step n
-    if (n % rows_every == 0 && keep_last_good)
+    const bool row = n % rows_every == 0;
+    if (row && plan.stop_when_kinetic_below > 0.0) {
+      // Before the row is kept: a restart from it continues with its watch.
+      sim.synchronised(snapshot_state);
+      const double kinetic = kinetic_energy(sim.model().nodes, snapshot_state);
+      summary.settled = watch_kinetic_energy(summary.kinetic_watch, plan.stop_when_kinetic_below, kinetic,
+                                             static_cast<double>(n) * sim.dt());
+      summary.settled_kinetic_j = kinetic;
+    }
+    if (row && keep_last_good)
       timed_output([&] {
         if (output) output->write_rows(sim);
-        last_good.keep(sim, output ? output->bytes_written() : std::vector<std::uint64_t>{});
+        last_good.keep(sim, output ? output->bytes_written() : std::vector<std::uint64_t>{}, summary.kinetic_watch);
       });
     if (next_snapshot != plan.snapshot_steps.end() && *next_snapshot == n) {
       if (plan.on_snapshot) timed_output([&] {
@@ -109,6 +122,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
       summary.interrupted = true;
       break;
     }
+    if (summary.settled) break;  // its row is written: the run ends as at end_time
   }
   timed_output([&] {
     if (output) output->flush();

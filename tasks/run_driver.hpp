@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "solver/census.hpp"
+#include "solver/node_probe.hpp"
 #include "tasks/checkpoint.hpp"
+#include "tasks/kinetic_watch.hpp"
 #include "tasks/simulation.hpp"
 
 namespace gfem {
@@ -18,8 +20,12 @@ struct RunPlan {
   double end_time = 0.0;       // s
   double probe_every = 0.0;    // s; 0: every step
   std::vector<std::uint32_t> probed_spheres;
+  std::vector<NodeProbe> probed_nodes;  // [[probe]] (solver/node_probe.hpp)
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
   CensusPlan census;  // regions and domain counted in series.csv and the summary
+  // [run] stop_when_kinetic_below: f in (0, 1), or 0: run to end_time. The
+  // rule is tasks/kinetic_watch.hpp's, on every row's kinetic energy.
+  double stop_when_kinetic_below = 0.0;
 
   // Checkpoints (tasks/checkpoint.hpp): every checkpoint_every seconds of
   // simulated time (0: none) and when stop_requested says so, to checkpoint_path.
@@ -35,8 +41,9 @@ struct RunPlan {
   std::function<void(const Simulation&, const SynchronisedState&, std::uint64_t step)> on_snapshot;
   // Called before each checkpoint, to finish writing what on_snapshot was given.
   std::function<void()> before_checkpoint;
-  // Resuming: the output files' lengths at the checkpoint.
+  // Resuming: the output files' lengths at the checkpoint, and its kinetic watch.
   std::vector<std::uint64_t> resume_output_bytes;
+  KineticWatch resume_kinetic_watch;
 };
 
 struct RunProgress {
@@ -63,6 +70,11 @@ struct RunSummary {
   std::optional<std::uint64_t> saved_steps;  // steps taken at that state
   std::string save_error;                    // why saving it failed, if it did
   bool interrupted = false;  // stopped on request, after writing a checkpoint
+  // Stopped by stop_when_kinetic_below at the row of step `steps` (a
+  // success); kinetic_watch is the rule's state at the last row.
+  bool settled = false;
+  double settled_kinetic_j = 0.0;  // J, the kinetic energy of that row
+  KineticWatch kinetic_watch;
   std::uint64_t checkpoints = 0;
   Census census;                  // of the final state
   std::array<LargestStress, kElementKindCount> element_stress{};  // per element kind, of the final state

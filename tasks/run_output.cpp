@@ -10,15 +10,34 @@
 
 namespace gfem {
 
-std::vector<std::string> RunOutput::row_file_names(const std::vector<std::uint32_t>& probed_spheres) {
+namespace {
+// What the support holds a node with (N): on each fixed translation, minus
+// the loads on it (internal, contact, applied) and its weight, which the
+// support balances (the node does not move); 0 on a free one.
+Vec3 support_reaction(const Model& model, std::uint32_t node) {
+  Vec3 reaction = Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (model.nodes.fixed[node] & (1u << k))
+      reaction[k] = -(model.nodes.force[node][k] + model.nodes.mass[node] * model.gravity[k]);
+  return reaction;
+}
+
+constexpr const char* kNodeProbeHeader =
+    "t,x,y,z,ux,uy,uz,vx,vy,vz,fx,fy,fz,contact_fx,contact_fy,contact_fz,reaction_x,reaction_y,reaction_z\n";
+}  // namespace
+
+std::vector<std::string> RunOutput::row_file_names(const std::vector<std::uint32_t>& probed_spheres,
+                                                   const std::vector<NodeProbe>& probed_nodes) {
   std::vector<std::string> names{"series.csv"};
   for (const std::uint32_t id : probed_spheres) names.push_back(fmt::format("probe_{}.csv", id));
+  for (const NodeProbe& probe : probed_nodes) names.push_back(probe.file_name());
   return names;
 }
 
 std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>& probed_spheres,
+                                               const std::vector<NodeProbe>& probed_nodes,
                                                const ElementCounts& elements) {
-  std::vector<std::string> names = row_file_names(probed_spheres);
+  std::vector<std::string> names = row_file_names(probed_spheres, probed_nodes);
   names.push_back("particles.csv");
   for_each_element_kind([&]<class Kind>() {
     if (elements[kind_index<Kind>] > 0) names.emplace_back(Kind::csv_file);
@@ -26,16 +45,18 @@ std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>&
   return names;
 }
 
-RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
-                     const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes)
+RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
+                     std::vector<NodeProbe> probed_nodes, CensusPlan census, const ElementCounts& elements,
+                     const std::vector<std::uint64_t>& resume_bytes)
     : probed_(std::move(probed_spheres)),
+      probed_nodes_(std::move(probed_nodes)),
       census_(std::move(census)),
       census_columns_(!census_.regions.empty() || census_.has_domain),
       elements_(elements),
       dir_(dir) {
   std::filesystem::create_directories(dir);
-  const bool resuming = resume_bytes.size() == probed_.size() + 1;
-  const std::vector<std::string> names = row_file_names(probed_);
+  const std::vector<std::string> names = row_file_names(probed_, probed_nodes_);
+  const bool resuming = resume_bytes.size() == names.size();
   auto open = [&](std::size_t index, const std::string& header) {
     return std::make_unique<RowFile>(dir / names[index], header, resuming ? &resume_bytes[index] : nullptr);
   };
@@ -47,9 +68,17 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
   for_each_element_kind([&]<class Kind>() {
     if (elements_[kind_index<Kind>] > 0) (header += ',') += Kind::series_columns;
   });
+  // Appended after the columns above, which keep their places.
+  if (has_elements()) {
+    for_each_element_kind([&]<class Kind>() {
+      if (elements_[kind_index<Kind>] > 0) (header += ',') += Kind::strain_energy_column;
+    });
+    header += ",total_energy_j";
+  }
   header += "\n";
   series_ = open(0, header);
   for (std::size_t k = 0; k < probed_.size(); ++k) probes_.push_back(open(k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
+  for (std::size_t k = 0; k < probed_nodes_.size(); ++k) probes_.push_back(open(probed_.size() + 1 + k, kNodeProbeHeader));
 }
 
 RunOutput::~RunOutput() = default;
@@ -66,11 +95,14 @@ void RunOutput::write_rows(const Simulation& sim) {
     for (const std::uint32_t count : c.in_region) fmt::format_to(std::back_inserter(row), ",{}", count);
     fmt::format_to(std::back_inserter(row), ",{},{}", c.elsewhere, c.lost);
   }
-  if (std::any_of(elements_.begin(), elements_.end(), [](std::size_t n) { return n > 0; })) {
+  if (has_elements()) {
     // The elements' stress of step n, on the geometry of step n: the same instant.
     const auto largest = largest_element_stress(sim.model());
     for (std::size_t k = 0; k < kElementKindCount; ++k)
       if (elements_[k] > 0) fmt::format_to(std::back_inserter(row), ",{},{}", largest[k].von_mises, largest[k].element);
+    for (std::size_t k = 0; k < kElementKindCount; ++k)
+      if (elements_[k] > 0) fmt::format_to(std::back_inserter(row), ",{}", e.strain[k]);
+    fmt::format_to(std::back_inserter(row), ",{}", e.total());
   }
   row += '\n';
   series_->end_row();
@@ -85,6 +117,22 @@ void RunOutput::write_rows(const Simulation& sim) {
                    x.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), f.x(), f.y(), f.z());
     probes_[k]->end_row();
   }
+  for (std::size_t k = 0; k < probed_nodes_.size(); ++k)
+    write_node_probe_row(sim, t, probed_nodes_[k], *probes_[probed_.size() + k]);
+}
+
+void RunOutput::write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const {
+  const NodeStore& nodes = sim.model().nodes;
+  const Vec3& x = state_.position[probe.node];
+  const Vec3 u = x - probe.start;
+  const Vec3& v = state_.velocity[probe.node];
+  const Vec3& f = nodes.force[probe.node];  // of step n: the gather's sum on x(n)
+  const Vec3& c = nodes.contact_force[probe.node];
+  const Vec3 r = support_reaction(sim.model(), probe.node);
+  fmt::format_to(std::back_inserter(file.row()), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, x.x(),
+                 x.y(), x.z(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), f.x(), f.y(), f.z(), c.x(), c.y(), c.z(),
+                 r.x(), r.y(), r.z());
+  file.end_row();
 }
 
 void RunOutput::flush() {

@@ -1,9 +1,12 @@
 #pragma once
-// The run's CSV files: series.csv (energies and contacts in time) and one
-// probe_<id>.csv per probed sphere. Rows are the synchronised state of a step.
+// The run's CSV files: series.csv (energies and contacts in time), one
+// probe_<id>.csv per probed sphere and one probe_node_<mesh>_<n>.csv per
+// probed mesh node (solver/node_probe.hpp). Rows are the synchronised state
+// of a step.
 // At the run's end, write_particles adds particles.csv (particle_output.hpp).
 // Rows reach the files whole (tasks/row_file.hpp). RunOutput removes nothing:
 // an earlier run's files are tasks/output_folder.hpp's business.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "solver/census.hpp"
+#include "solver/node_probe.hpp"
 #include "tasks/row_file.hpp"
 #include "tasks/simulation.hpp"
 
@@ -24,18 +28,23 @@ class RunOutput {
   // series.csv has, after the energies and contacts, a column per census
   // region, then elsewhere and lost (when the census has regions or a
   // domain), then per element kind that the model has (element_counts) the
-  // largest von Mises stress and its element (Kind::series_columns).
-  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres, CensusPlan census,
-            const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes = {});
+  // largest von Mises stress and its element (Kind::series_columns), and
+  // then, with elements, per kind its strain energy
+  // (Kind::strain_energy_column) and total_energy_j (Energies::total).
+  RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
+            std::vector<NodeProbe> probed_nodes, CensusPlan census, const ElementCounts& elements,
+            const std::vector<std::uint64_t>& resume_bytes = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
   // The files it writes, relative to dir: the row files (series.csv, then the
-  // probes, in the order of bytes_written), then the tables of the end.
-  static std::vector<std::string> row_file_names(const std::vector<std::uint32_t>& probed_spheres);
+  // sphere probes, then the node probes, in the order of bytes_written), then
+  // the tables of the end.
+  static std::vector<std::string> row_file_names(const std::vector<std::uint32_t>& probed_spheres,
+                                                 const std::vector<NodeProbe>& probed_nodes);
   static std::vector<std::string> file_names(const std::vector<std::uint32_t>& probed_spheres,
-                                             const ElementCounts& elements);
+                                             const std::vector<NodeProbe>& probed_nodes, const ElementCounts& elements);
 
   // Appends the rows for the step just taken.
   void write_rows(const Simulation& sim);
@@ -48,12 +57,18 @@ class RunOutput {
   void write_particles(const Simulation& sim);
 
  private:
+  void write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const;
+
   std::unique_ptr<RowFile> series_;
   std::vector<std::uint32_t> probed_;
-  std::vector<std::unique_ptr<RowFile>> probes_;
+  std::vector<std::unique_ptr<RowFile>> probes_;  // the spheres', then the nodes'
+  std::vector<NodeProbe> probed_nodes_;
   CensusPlan census_;
   bool census_columns_ = false;
   ElementCounts elements_{};  // per kind: columns in series.csv where not 0
+  bool has_elements() const {
+    return std::any_of(elements_.begin(), elements_.end(), [](std::size_t n) { return n > 0; });
+  }
   SynchronisedState state_;  // reused between rows
   std::filesystem::path dir_;
 };
