@@ -274,6 +274,13 @@ gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const Ru
   plan.probed_spheres = s.probed_spheres;
   plan.probed_nodes = s.probed_nodes;
   plan.stop_when_kinetic_below = s.run.stop_when_kinetic_below;
+  if (s.output.wall_loads) {
+    gfem::WallLoadPlan loads;
+    loads.point = gfem::Vec3(s.output.load_point[0], s.output.load_point[1], s.output.load_point[2]);
+    loads.planes = s.model.planes.size();
+    for (const gfem::WallSource& w : s.walls) loads.meshes.push_back({w.name, w.first_node, w.node_count});
+    plan.wall_loads = std::move(loads);
+  }
   plan.census = s.census;
   plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                       : std::filesystem::path(o.out_dir);

@@ -64,7 +64,7 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
   if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
   TableReader t(*node->as_table(), "[output]", file,
                 {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
-                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts"});
+                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point"});
   OutputSettings& o = out.output;
   const double dt = out.run.dt, end_time = out.run.end_time;
 
@@ -141,6 +141,13 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
     out.warnings.push_back(located_message(t.where("vtk_contacts"), "warning",
                                            "[output].vtk_contacts = true writes nothing: there are no frames and no "
                                            "vtk_every"));
+
+  o.wall_loads = t.boolean("wall_loads", false);
+  if (t.has("load_point")) {
+    if (!o.wall_loads) t.fail("load_point", "is the point of the wall loads' moments: it needs wall_loads = true");
+    const Vec3 p = t.vector("load_point");
+    o.load_point = {p.x(), p.y(), p.z()};
+  }
 
   // For the messages about these files (a build without rendering refuses
   // them): the first key, in the file, that asks for any.

@@ -40,6 +40,11 @@ struct OutputSettings {
   double vtk_every = 0.0;     // s
   bool vtk_contacts = false;  // also the contact force network as lines
 
+  // series.csv columns of each wall's contact force and moment about
+  // load_point (m), and each mesh's support reactions (solver/wall_loads.hpp).
+  bool wall_loads = false;
+  std::array<double, 3> load_point{0.0, 0.0, 0.0};
+
   SourceLocation where;  // of the first key that asks for frames or VTK files, for messages
   bool wants_frames() const { return frames_every > 0.0 || !frame_times.empty(); }
   bool wants_vtk() const { return vtk_every > 0.0 || wants_frames(); }

@@ -30,7 +30,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   const std::uint64_t checkpoint_every = plan.checkpoint_every > 0.0 ? every(plan.checkpoint_every) : 0;
   std::unique_ptr<RunOutput> output;
   if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.probed_nodes, plan.census,
-                                                             element_counts(sim.model()),
+                                                             plan.wall_loads, element_counts(sim.model()),
                                          plan.resume_output_bytes);
 
   // What a failed step falls back to: the state at each output row and each

@@ -10,6 +10,7 @@
 
 #include "solver/census.hpp"
 #include "solver/node_probe.hpp"
+#include "solver/wall_loads.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/kinetic_watch.hpp"
 #include "tasks/simulation.hpp"
@@ -21,6 +22,7 @@ struct RunPlan {
   double probe_every = 0.0;    // s; 0: every step
   std::vector<std::uint32_t> probed_spheres;
   std::vector<NodeProbe> probed_nodes;  // [[probe]] (solver/node_probe.hpp)
+  std::optional<WallLoadPlan> wall_loads;  // [output] wall_loads: series.csv columns per wall
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
   CensusPlan census;  // regions and domain counted in series.csv and the summary
   // [run] stop_when_kinetic_below: f in (0, 1), or 0: run to end_time. The

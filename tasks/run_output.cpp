@@ -11,17 +11,6 @@
 namespace gfem {
 
 namespace {
-// What the support holds a node with (N): on each fixed translation, minus
-// the loads on it (internal, contact, applied) and its weight, which the
-// support balances (the node does not move); 0 on a free one.
-Vec3 support_reaction(const Model& model, std::uint32_t node) {
-  Vec3 reaction = Vec3::Zero();
-  for (int k = 0; k < 3; ++k)
-    if (model.nodes.fixed[node] & (1u << k))
-      reaction[k] = -(model.nodes.force[node][k] + model.nodes.mass[node] * model.gravity[k]);
-  return reaction;
-}
-
 constexpr const char* kNodeProbeHeader =
     "t,x,y,z,ux,uy,uz,vx,vy,vz,fx,fy,fz,contact_fx,contact_fy,contact_fz,reaction_x,reaction_y,reaction_z\n";
 }  // namespace
@@ -46,11 +35,12 @@ std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>&
 }
 
 RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
-                     std::vector<NodeProbe> probed_nodes, CensusPlan census, const ElementCounts& elements,
-                     const std::vector<std::uint64_t>& resume_bytes)
+                     std::vector<NodeProbe> probed_nodes, CensusPlan census, std::optional<WallLoadPlan> wall_loads,
+                     const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes)
     : probed_(std::move(probed_spheres)),
       probed_nodes_(std::move(probed_nodes)),
       census_(std::move(census)),
+      wall_loads_(std::move(wall_loads)),
       census_columns_(!census_.regions.empty() || census_.has_domain),
       elements_(elements),
       dir_(dir) {
@@ -75,6 +65,7 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
     });
     header += ",total_energy_j";
   }
+  if (wall_loads_) header += wall_load_columns();
   header += "\n";
   series_ = open(0, header);
   for (std::size_t k = 0; k < probed_.size(); ++k) probes_.push_back(open(k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
@@ -104,6 +95,7 @@ void RunOutput::write_rows(const Simulation& sim) {
       if (elements_[k] > 0) fmt::format_to(std::back_inserter(row), ",{}", e.strain[k]);
     fmt::format_to(std::back_inserter(row), ",{}", e.total());
   }
+  if (wall_loads_) append_wall_loads(sim, row);
   row += '\n';
   series_->end_row();
   const auto& nodes = sim.model().nodes;
@@ -119,6 +111,34 @@ void RunOutput::write_rows(const Simulation& sim) {
   }
   for (std::size_t k = 0; k < probed_nodes_.size(); ++k)
     write_node_probe_row(sim, t, probed_nodes_[k], *probes_[probed_.size() + k]);
+}
+
+std::string RunOutput::wall_load_columns() const {
+  std::string columns;
+  auto load = [&](const std::string& wall) {
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) columns += fmt::format(",{}_{}", wall, c);
+  };
+  for (std::size_t k = 0; k < wall_loads_->planes; ++k) load(fmt::format("plane_{}", k));
+  for (const WallLoadPlan::Mesh& mesh : wall_loads_->meshes) {
+    load(mesh.name);
+    for (const char* c : {"x", "y", "z"}) columns += fmt::format(",{}_reaction_{}", mesh.name, c);
+  }
+  return columns;
+}
+
+void RunOutput::append_wall_loads(const Simulation& sim, std::string& row) const {
+  const WallLoads loads = measure_wall_loads(sim.model(), state_.position, sim.contacts().plane_pairs,
+                                             sim.contacts().node_contacts.pairs, *wall_loads_);
+  auto put = [&](const Vec3& v) { fmt::format_to(std::back_inserter(row), ",{},{},{}", v.x(), v.y(), v.z()); };
+  for (const WallLoad& w : loads.planes) {
+    put(w.force);
+    put(w.moment);
+  }
+  for (std::size_t k = 0; k < loads.meshes.size(); ++k) {
+    put(loads.meshes[k].force);
+    put(loads.meshes[k].moment);
+    put(loads.reactions[k]);
+  }
 }
 
 void RunOutput::write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const {

@@ -10,11 +10,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "solver/census.hpp"
 #include "solver/node_probe.hpp"
+#include "solver/wall_loads.hpp"
 #include "tasks/row_file.hpp"
 #include "tasks/simulation.hpp"
 
@@ -30,10 +32,12 @@ class RunOutput {
   // domain), then per element kind that the model has (element_counts) the
   // largest von Mises stress and its element (Kind::series_columns), and
   // then, with elements, per kind its strain energy
-  // (Kind::strain_energy_column) and total_energy_j (Energies::total).
+  // (Kind::strain_energy_column) and total_energy_j (Energies::total), and
+  // then, with wall_loads, per plane plane_<k>_fx .. _mz and per mesh
+  // <name>_fx .. _mz, <name>_reaction_x .. _z (solver/wall_loads.hpp).
   RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t> probed_spheres,
-            std::vector<NodeProbe> probed_nodes, CensusPlan census, const ElementCounts& elements,
-            const std::vector<std::uint64_t>& resume_bytes = {});
+            std::vector<NodeProbe> probed_nodes, CensusPlan census, std::optional<WallLoadPlan> wall_loads,
+            const ElementCounts& elements, const std::vector<std::uint64_t>& resume_bytes = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -58,12 +62,15 @@ class RunOutput {
 
  private:
   void write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const;
+  std::string wall_load_columns() const;
+  void append_wall_loads(const Simulation& sim, std::string& row) const;
 
   std::unique_ptr<RowFile> series_;
   std::vector<std::uint32_t> probed_;
   std::vector<std::unique_ptr<RowFile>> probes_;  // the spheres', then the nodes'
   std::vector<NodeProbe> probed_nodes_;
   CensusPlan census_;
+  std::optional<WallLoadPlan> wall_loads_;
   bool census_columns_ = false;
   ElementCounts elements_{};  // per kind: columns in series.csv where not 0
   bool has_elements() const {
