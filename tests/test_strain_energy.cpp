@@ -10,6 +10,8 @@
 
 #include "solver/elements/shell_kind.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
+#include "support/program.hpp"
+#include "support/scenario_texts.hpp"
 #include "support/scenarios.hpp"
 #include "support/shell.hpp"
 
@@ -148,4 +150,31 @@ TEST_CASE("strain energy: a bar of tetrahedra released from its stretch keeps ki
   CHECK(smallest >= first * q * (1.0 - 1e-9));
   // The energy went through the motion: most of it was kinetic at some step.
   CHECK(largest_kinetic > 0.5 * first);
+}
+
+TEST_CASE("series.csv: the solids' strain energy and the total energy follow the existing columns", "[tet][energy][cli]") {
+  using namespace gfem_test;
+  const TempDir dir("strain_series");
+  write_file(dir / "column.toml", "[run]\ndt = 1e-4\nend_time = 0.01\ngravity = [0.0, 0.0, -9.81]\n" +
+                                      test_scenarios::kRubberColumn);
+  const Result r = gfem_test::gfem(dir, "run column.toml --out out --threads 1");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = lines_of(read_file(dir / "out" / "series.csv"));
+  REQUIRE(rows.size() > 2);
+  CHECK(rows[0] ==
+        "t,kinetic_translational,kinetic_rotational,potential,contact_elastic,contacts,max_solid_von_mises_pa,"
+        "max_solid_von_mises_element,solid_strain_energy_j,total_energy_j");
+  double largest_strain = 0.0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const std::vector<double> f = fields_of(rows[k]);
+    REQUIRE(f.size() == 10);
+    CAPTURE(rows[k]);
+    // The total is the sum of the energies before it (contacts: a count, not one).
+    const double sum = f[1] + f[2] + f[3] + f[4] + f[8];
+    CHECK(f[9] == Approx(sum).margin(1e-12 * (std::abs(f[3]) + f[8])));
+    largest_strain = std::max(largest_strain, f[8]);
+  }
+  // The column sags under its weight: the strain energy is not zero.
+  CHECK(largest_strain > 0.0);
 }
