@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "solver/elements/shell_kind.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
@@ -177,4 +179,58 @@ TEST_CASE("series.csv: the solids' strain energy and the total energy follow the
   }
   // The column sags under its weight: the strain energy is not zero.
   CHECK(largest_strain > 0.0);
+}
+
+TEST_CASE("strain energy: a clamped shell strip vibrating freely keeps kinetic plus strain energy", "[shell][energy]") {
+  // A steel strip 0.25 x 0.05 m, 0.01 m thick, 10 x 2 elements, clamped at
+  // x = 0, set moving in its first bending mode's velocity shape; no
+  // damping. Its period 2 pi / (1.875^2 sqrt(E t^2 / (12 rho L^4))) = 7.6 ms;
+  // 8000 steps of dt (below) run 2.7 ms, past a quarter of it.
+  const double length = 0.25;  // m
+  const gfem::Material steel{"steel", kYoung, 0.3, 7800.0};
+  gfem::test::ShellMesh m = gfem::test::rectangular_plate(length, 0.05, 10, 2, 0.01, steel);
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    const double x = m.nodes.position[v].x();
+    if (x < 1e-12) m.nodes.fixed[v] = gfem::kAllDofsFixed;
+    else m.nodes.velocity[v].z() = 0.01 * (1.0 - std::cos(std::numbers::pi * x / (2.0 * length)));  // m/s
+  }
+  auto& shells = gfem::shell_elements(m);
+  // dt a tenth of the kind's step L_s / c; the one-point element's highest
+  // mode is stable to about 0.9 of it (docs/shells.md), so 2 / omega_max >=
+  // 0.85 L_s / c (ShellKind::stable_step_fraction) and a_max = omega_max dt <= 0.24.
+  const double stable = gfem::shell_stable_time_step(shells, m.materials, m.nodes);
+  gfem::UpdateParameters p;
+  p.dt = 0.1 * stable;
+  const double a_max = 2.0 * p.dt / (0.85 * stable);
+  gfem::ShellCornerLoads loads;
+  loads.resize(shells.size());
+  double first = 0.0, smallest = INFINITY, largest = 0.0, largest_strain = 0.0;
+  std::vector<gfem::Vec3> v_before, w_before;
+  for (int n = 0; n < 8000; ++n) {
+    REQUIRE(gfem::shell_internal_forces(shells, m.materials, m.nodes, p.dt, 0, shells.size(), loads).failed() == 0);
+    gfem::test::gather(shells, loads, m.nodes);
+    // Strain energy of step n on x(n); kinetic from v(n) = (v(n-1/2) + v(n+1/2)) / 2 (v(0) at n = 0).
+    const double strain = gfem::ShellKind::strain_energy(shells, m.materials, m.nodes.position);
+    v_before = m.nodes.velocity;
+    w_before = m.nodes.angular_velocity;
+    p.half_kick = n == 0;
+    REQUIRE(gfem::update_nodes(m.nodes, p, 0, m.nodes.size()));
+    double kinetic = 0.0;
+    for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+      const gfem::Vec3 vn = n == 0 ? v_before[v] : 0.5 * (v_before[v] + m.nodes.velocity[v]);
+      const gfem::Vec3 wn = n == 0 ? w_before[v] : 0.5 * (w_before[v] + m.nodes.angular_velocity[v]);
+      kinetic += 0.5 * m.nodes.mass[v] * vn.squaredNorm() + 0.5 * m.nodes.rotary_inertia[v] * wn.squaredNorm();
+    }
+    const double total = kinetic + strain;
+    if (n == 0) first = total;
+    smallest = std::min(smallest, total);
+    largest = std::max(largest, total);
+    largest_strain = std::max(largest_strain, strain);
+  }
+  const double q = 1.0 - a_max * a_max / 4.0;
+  INFO("energy from " << smallest / first << " to " << largest / first << " of the first step's " << first
+                      << " J; bounds " << q << " and " << 1.0 / q << "; largest strain energy " << largest_strain << " J");
+  CHECK(largest <= first / q);
+  CHECK(smallest >= first * q);
+  CHECK(largest_strain > 0.5 * first);  // the strip bent through: most of the energy was strain at some step
 }
