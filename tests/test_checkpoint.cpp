@@ -92,9 +92,10 @@ constexpr std::size_t kNodeContactSectionBytes = 8;
 // The bytes format 9 appends last: the kinetic watch's three doubles.
 constexpr std::size_t kKineticWatchSectionBytes = 3 * sizeof(double);
 
-// The payload of `bytes` (a format 6 checkpoint of a model without
-// tetrahedra) as format 4 wrote it: without the node contacts' count after
-// the ids and the tetrahedra's count (0), the 8 bytes before the ids; and
+// The payload of `bytes` (a checkpoint of this gfem, format 9, of a model
+// without tetrahedra or an epsd law) as format 4 wrote it: without the
+// kinetic watch at its end, the node contacts' count after the ids and the
+// tetrahedra's count (0), the 8 bytes before the ids; and
 // as format 3: without the ids either.
 std::string older_payload(const std::string& bytes, const gfem::Model& m, std::uint32_t version) {
   const std::size_t ids_at = bytes.size() - kKineticWatchSectionBytes - kNodeContactSectionBytes - id_section_bytes(m),
