@@ -45,6 +45,8 @@ if(GFEM_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Header-only eigensolvers on Eigen (Debian libspectra-dev): the modal analysis.
+find_package(Spectra 1.0 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -9,6 +9,32 @@
 
 namespace gfem {
 
+namespace {
+
+// The regulariser of the corner drilling modes, local frame: k_drill N m per
+// rad on each corner's theta_z(i) - omega, omega = (dv/dx - du/dy)/2 at the
+// centre (shell_stiffness.hpp).
+void add_drilling_regulariser(const ShellGeometry& g, double k_drill, Eigen::Matrix<double, 24, 24>& k) {
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Matrix<double, 1, 24> row = Eigen::Matrix<double, 1, 24>::Zero();
+    row(6 * i + 5) = 1.0;
+    for (int j = 0; j < 4; ++j) {
+      row(6 * j + 1) -= 0.5 * g.b1[j];
+      row(6 * j) += 0.5 * g.b2[j];
+    }
+    k += k_drill * row.transpose() * row;
+  }
+}
+
+// Local DOFs = T global DOFs, T block diagonal of the rotation.
+Eigen::Matrix<double, 24, 24> local_from_global(const ShellGeometry& g) {
+  Eigen::Matrix<double, 24, 24> transform = Eigen::Matrix<double, 24, 24>::Zero();
+  for (int b = 0; b < 8; ++b) transform.block<3, 3>(3 * b, 3 * b) = g.rotation;
+  return transform;
+}
+
+}  // namespace
+
 Eigen::Matrix<double, 24, 24> shell_element_stiffness(const ShellElements& shells, std::size_t element,
                                                       const std::vector<Material>& materials, const NodeStore& nodes,
                                                       double drilling_fraction) {
@@ -26,21 +52,23 @@ Eigen::Matrix<double, 24, 24> shell_element_stiffness(const ShellElements& shell
   const ShellOperator op = shell_operator(g, t, material);
   Matrix24 k = op.strain.transpose() * op.weight.asDiagonal() * op.material * op.strain;
 
-  // Static-only regulariser of the corner drilling modes: theta_z(i) - omega,
-  // omega = (dv/dx - du/dy)/2 at the centre (shell_stiffness.hpp).
-  const double k_drill = drilling_fraction * material.shear_modulus() * t * g.area;  // N m
-  for (int i = 0; i < 4; ++i) {
-    Eigen::Matrix<double, 1, 24> row = Eigen::Matrix<double, 1, 24>::Zero();
-    row(6 * i + 5) = 1.0;
-    for (int j = 0; j < 4; ++j) {
-      row(6 * j + 1) -= 0.5 * g.b1[j];
-      row(6 * j) += 0.5 * g.b2[j];
-    }
-    k += k_drill * row.transpose() * row;
-  }
-  // Local DOFs = T global DOFs, T block diagonal of the rotation.
-  Matrix24 transform = Matrix24::Zero();
-  for (int b = 0; b < 8; ++b) transform.block<3, 3>(3 * b, 3 * b) = g.rotation;
+  add_drilling_regulariser(g, drilling_fraction * material.shear_modulus() * t * g.area, k);
+  const Matrix24 transform = local_from_global(g);
+  return transform.transpose() * k * transform;
+}
+
+Eigen::Matrix<double, 24, 24> shell_drilling_regulariser(const ShellElements& shells, std::size_t element,
+                                                         const std::vector<Material>& materials,
+                                                         const NodeStore& nodes, double drilling_fraction) {
+  const auto& n = shells.nodes[element];
+  const ShellGeometry g = shell_geometry(
+      {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]});
+  Eigen::Matrix<double, 24, 24> k = Eigen::Matrix<double, 24, 24>::Zero();
+  if (g.inverted) return k;  // shell_element_stiffness names the element
+  const double k_drill =
+      drilling_fraction * materials[shells.material[element]].shear_modulus() * shells.thickness[element] * g.area;
+  add_drilling_regulariser(g, k_drill, k);
+  const Eigen::Matrix<double, 24, 24> transform = local_from_global(g);
   return transform.transpose() * k * transform;
 }
 

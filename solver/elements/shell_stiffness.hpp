@@ -30,6 +30,14 @@ Eigen::Matrix<double, 24, 24> shell_element_stiffness(const ShellElements& shell
                                                       const std::vector<Material>& materials, const NodeStore& nodes,
                                                       double drilling_fraction = kShellDrillingFraction);
 
+// The drilling regulariser alone, k_d = drilling_fraction G t A on each
+// corner's theta_z - omega, global frame (24 x 24): what the modal analysis
+// adds on top of the static one's (solver/structure/modal_stiffness.hpp).
+// Zero for a degenerate element (shell_element_stiffness names it).
+Eigen::Matrix<double, 24, 24> shell_drilling_regulariser(const ShellElements& shells, std::size_t element,
+                                                         const std::vector<Material>& materials,
+                                                         const NodeStore& nodes, double drilling_fraction);
+
 // K of a shell mesh on the positions in nodes (6 n x 6 n, N/m, N, N m per rad).
 Eigen::SparseMatrix<double> shell_stiffness(const ShellElements& shells, const std::vector<Material>& materials,
                                             const NodeStore& nodes,
