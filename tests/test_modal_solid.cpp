@@ -1,0 +1,132 @@
+// The modal analysis of tetrahedra: a cantilever's bending pairs against
+// Euler-Bernoulli, (beta_n L)^2 sqrt(E I / (rho A L^4)), approached from
+// above as the mesh is refined (constant-strain tetrahedra are too stiff in
+// bending); a free block's six rigid modes; effective masses summing to the
+// mass that moves; the Lanczos path against the dense solver, and a shift.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/structure/modal_solve.hpp"
+#include "solver/structure/modal_stiffness.hpp"
+#include "solver/structure/stiffness_assembly.hpp"
+#include "support/modal.hpp"
+
+namespace {
+
+const gfem::Material kSteel{"steel", 2.0e11, 0.3, 7800.0};
+constexpr double kLength = 1.0, kDepth = 0.1;  // m: L / h = 10, square section
+
+// The beam along x, clamped (all translations) at x = 0, n cubes over the depth.
+gfem::Model cantilever(std::size_t n) {
+  const double h = kDepth / double(n);
+  gfem::test::TetMesh m =
+      gfem::test::box_mesh(10 * n, n, n, gfem::Vec3(h, h, h), kSteel, gfem::TetFormulation::linear);
+  for (std::size_t k = 0; k <= n; ++k)
+    for (std::size_t j = 0; j <= n; ++j) m.nodes.fixed[m.node(0, j, k)] = gfem::kAllDofsFixed;
+  return gfem::test::model_of(m);
+}
+
+double euler_bernoulli_omega(double beta_l) {
+  const double area = kDepth * kDepth, inertia = kDepth * kDepth * kDepth * kDepth / 12.0;
+  return beta_l * beta_l * std::sqrt(kSteel.young * inertia / (kSteel.density * area * std::pow(kLength, 4)));
+}
+
+}  // namespace
+
+TEST_CASE("modal, tet cantilever: the first two bending pairs approach (beta_n L)^2 sqrt(E I / rho A L^4) from "
+          "above", "[modal][tet][validation]") {
+  const double expected[2] = {euler_bernoulli_omega(1.875104), euler_bernoulli_omega(4.694091)};
+  std::vector<double> previous(4, INFINITY);  // the last mesh's four bending modes
+  std::vector<double> error_before(4, INFINITY);
+  for (std::size_t n : {1u, 2u, 4u}) {
+    const gfem::ModalAnalysis modal = gfem::modal_analysis(cantilever(n), {8, 0.0});
+    // A bending mode moves mass across the beam (y, z); torsion and
+    // extension do not. The split of the cubes makes the section a little
+    // anisotropic, so a pair's two modes bend about oblique axes: the first
+    // four such modes are the two pairs.
+    std::vector<double> bending;
+    for (Eigen::Index k = 0; k < modal.modes.omega_squared.size(); ++k) {
+      const double across = std::pow(modal.participation(k, 1), 2) + std::pow(modal.participation(k, 2), 2);
+      if (across > 0.02 * modal.mobile_mass[1]) bending.push_back(gfem::signed_omega_rad_s(modal.modes.omega_squared[k]));
+    }
+    REQUIRE(bending.size() >= 4);
+    for (std::size_t mode = 0; mode < 4; ++mode) {
+      const double reference = expected[mode / 2];
+      CAPTURE(n, mode, bending[mode], reference, bending[mode] / reference - 1.0);
+      CHECK(bending[mode] > reference * (mode < 2 ? 0.99 : 0.96));  // less Timoshenko's shear and rotary inertia
+      CHECK(bending[mode] < previous[mode]);
+      // At least first order in h (halving h more than halves the error).
+      const double error = bending[mode] / reference - 1.0;
+      CHECK(error < 0.5 * error_before[mode]);
+      error_before[mode] = error;
+      previous[mode] = bending[mode];
+    }
+  }
+  for (std::size_t mode = 0; mode < 4; ++mode) {
+    CAPTURE(mode, previous[mode] / expected[mode / 2] - 1.0);
+    CHECK(previous[mode] == Approx(expected[mode / 2]).epsilon(0.18));  // 40 x 4 x 4 cubes: +3 % .. +16 %
+  }
+}
+
+TEST_CASE("modal, free tet block: six rigid modes at zero within round-off, then the elastic ones", "[modal][tet]") {
+  const gfem::Model model = gfem::test::model_of(
+      gfem::test::box_mesh(4, 3, 2, gfem::Vec3(0.05, 0.05, 0.05), kSteel, gfem::TetFormulation::linear));
+  const gfem::ModalAnalysis modal = gfem::modal_analysis(model, {8, 0.0});
+  const double first_elastic = gfem::signed_omega_rad_s(modal.modes.omega_squared[6]);
+  CHECK(first_elastic > 0.0);
+  for (Eigen::Index k = 0; k < 6; ++k) {
+    const double omega = gfem::signed_omega_rad_s(modal.modes.omega_squared[k]);
+    CAPTURE(k, omega, first_elastic, modal.modes.method);
+    CHECK(std::abs(omega) < 1e-4 * first_elastic);
+  }
+  CHECK(gfem::signed_omega_rad_s(modal.modes.omega_squared[7]) >= first_elastic);
+}
+
+TEST_CASE("modal: the effective masses of all the modes sum to the mass that moves, per direction", "[modal]") {
+  // A 3 x 2 x 1 block held at its bottom corners' nodes, and a free 3 x 2
+  // plate (rotations too): every mode, from the dense solver.
+  gfem::test::TetMesh block =
+      gfem::test::box_mesh(3, 2, 1, gfem::Vec3(0.1, 0.1, 0.1), kSteel, gfem::TetFormulation::linear);
+  block.nodes.fixed[block.node(0, 0, 0)] = gfem::kAllDofsFixed;
+  block.nodes.fixed[block.node(3, 2, 0)] = 0x01;  // x only
+  const bool plate = GENERATE(false, true);
+  const gfem::Model model = plate ? gfem::test::model_of(gfem::test::rectangular_plate(0.3, 0.2, 3, 2, 0.01, kSteel))
+                                  : gfem::test::model_of(block);
+  const int unknowns = gfem::structural_dofs(model).count();
+  const gfem::ModalAnalysis modal = gfem::modal_analysis(model, {unknowns, 0.0});
+  REQUIRE(modal.modes.omega_squared.size() == unknowns);
+  double supported_mass = 0.0;
+  for (std::size_t v = 0; v < model.nodes.size(); ++v)
+    if (model.nodes.fixed[v] & 0x01) supported_mass += model.nodes.mass[v];
+  for (int d = 0; d < 3; ++d) {
+    const double sum = modal.participation.col(d).squaredNorm();
+    CAPTURE(plate, d, sum, modal.mobile_mass[d], modal.element_mass_kg);
+    CHECK(sum == Approx(modal.mobile_mass[d]).epsilon(1e-10));
+  }
+  // Along x the held nodes' mass does not move; along y and z only one is held.
+  CHECK(modal.mobile_mass[0] == Approx(modal.element_mass_kg - supported_mass).epsilon(1e-12));
+}
+
+TEST_CASE("modal: Spectra's shift-invert Lanczos gives the dense solver's lowest modes, and those nearest a shift",
+          "[modal]") {
+  const gfem::Model model = cantilever(1);
+  const gfem::StructuralDofs dofs = gfem::structural_dofs(model);
+  const Eigen::SparseMatrix<double> k = gfem::unknowns_block(gfem::modal_stiffness(model), dofs);
+  const Eigen::VectorXd mass = gfem::lumped_mass(model, dofs);
+  const gfem::ModalModes all = gfem::solve_modes(k, mass, {dofs.count(), 0.0});
+  REQUIRE(all.method.find("dense") != std::string::npos);
+  // Lowest six; then the two nearest a frequency between modes 4 and 5 (1-based 5 and 6).
+  const double between_hz = 0.5 * (gfem::signed_frequency_hz(all.omega_squared[4]) + gfem::signed_frequency_hz(all.omega_squared[5]));
+  const double shift_hz = GENERATE_COPY(0.0, between_hz);
+  const gfem::ModalModes lanczos = gfem::solve_modes(k, mass, {shift_hz == 0.0 ? 6 : 2, shift_hz});
+  CAPTURE(shift_hz, lanczos.method);
+  REQUIRE(lanczos.method.find("Lanczos") != std::string::npos);
+  const Eigen::Index first = shift_hz == 0.0 ? 0 : 4;
+  for (Eigen::Index m = 0; m < lanczos.omega_squared.size(); ++m) {
+    CAPTURE(m, lanczos.omega_squared[m], all.omega_squared[first + m]);
+    CHECK(lanczos.omega_squared[m] == Approx(all.omega_squared[first + m]).epsilon(1e-9));
+    CHECK(lanczos.shapes.col(m).dot(mass.asDiagonal() * lanczos.shapes.col(m)) == Approx(1.0).epsilon(1e-9));
+  }
+}
