@@ -86,7 +86,8 @@ bool is_gfem_output_name(std::string_view relative) {
   static const std::regex pattern(
       "(series\\.csv|particles\\.csv|" + element_table_names() +
       R"(probe_[0-9]+\.csv|(particles|walls|contacts)\.pvd|)"
-      R"(frames/frame_[0-9]{5,}\.png|vtk/(particles|contacts)_[0-9]{5,}\.vtp|vtk/walls_[0-9]{5,}\.vtu)(\.tmp)?)");
+      R"(frames/frame_[0-9]{5,}\.png|vtk/(particles|contacts)_[0-9]{5,}\.vtp|vtk/walls_[0-9]{5,}\.vtu|)"
+      R"(modes\.csv|mode_(shells|solids)\.pvd|vtk/mode_(shells|solids)_[0-9]{5,}\.vtu)(\.tmp)?)");
   return std::regex_match(relative.begin(), relative.end(), pattern);
 }
 

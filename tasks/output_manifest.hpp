@@ -35,7 +35,9 @@ void write_output_manifest(const std::filesystem::path& dir, const OutputManifes
 // Whether `relative` (to DIR) is named as gfem names its own output:
 // series.csv, particles.csv, shells.csv, probe_N.csv, the three .pvd
 // collections, frames/frame_NNNNN.png, vtk/particles_NNNNN.vtp,
-// vtk/walls_NNNNN.vtu, vtk/contacts_NNNNN.vtp, or one of these + ".tmp".
+// vtk/walls_NNNNN.vtu, vtk/contacts_NNNNN.vtp, a modal run's modes.csv,
+// mode_shells.pvd, mode_solids.pvd, vtk/mode_shells_NNNNN.vtu and
+// vtk/mode_solids_NNNNN.vtu, or one of these + ".tmp".
 bool is_gfem_output_name(std::string_view relative);
 
 // A random, non-zero 64-bit id for a fresh run.
