@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
-#   bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N]
+#   bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|modal|empty|scale|all] [--steps N]
 #
 #   dense         scenarios/dense.toml vs bench/peers/dense.in, 5000 steps
 #   hopper_rigid  scenarios/hopper_rigid.toml vs bench/peers/hopper.in (the same rigid
@@ -12,6 +12,10 @@
 #                 (0.02 s): ns per tetrahedron-step, 1 and 2 threads; with
 #                 GFEM_BENCH_BASELINE=OLD_GFEM it alternates that binary with this
 #                 build's, GFEM_BENCH_ROUNDS times (default 3), and prints the ratio
+#   modal         20 natural modes of hopper.toml's shells (about 33 000 unknowns):
+#                 assembly, eigensolution and the whole modal run (files too), s;
+#                 the hidden [modal_bench] case of tests/test_modal_bench.cpp, until
+#                 `gfem run` reads [analysis] type = "modal"
 #   empty         the step graph on 8 spheres without contacts, 100000 steps: microseconds per step
 #   scale         the dense bed at about 1e4, 1e5 and 1e6 spheres, 200 steps: ns per
 #                 particle-step and peak memory per particle
@@ -37,7 +41,7 @@ peers=${GFEM_PEERS_DIR:-$here/bench/peers}
 dt=1e-5  # every benchmark scenario's dt, and the peers'
 
 usage() {
-  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N] [--no-one-thread]" >&2
+  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|modal|empty|scale|all] [--steps N] [--no-one-thread]" >&2
   exit 2
 }
 
@@ -47,7 +51,7 @@ mode_given=0
 one_thread=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    dense|hopper_rigid|hopper|shells|solids|empty|scale|all)
+    dense|hopper_rigid|hopper|shells|solids|modal|empty|scale|all)
       [ "$mode_given" -eq 0 ] || { echo "compare.sh: give one benchmark, not '$mode' and '$1'" >&2; usage; }
       mode=$1; mode_given=1; shift ;;
     --steps)
@@ -55,7 +59,7 @@ while [ $# -gt 0 ]; do
       steps_override=$2; shift 2 ;;
     --steps=*) steps_override=${1#--steps=}; shift ;;
     --no-one-thread) one_thread=0; shift ;;
-    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,30p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
@@ -326,6 +330,18 @@ bench_shells() {
   done
 }
 
+# The modal analysis of the hopper's shells: 20 modes, three rounds (the
+# machine is shared: the least of each stage is the one to quote).
+bench_modal() {
+  cmake --build "$build_dir" -j "$(nproc)" --target gfem_tests >&2
+  echo "== modal: 20 modes of hopper.toml's shells, ${GFEM_BENCH_ROUNDS:-3} rounds =="
+  local r
+  for r in $(seq "${GFEM_BENCH_ROUNDS:-3}"); do
+    "$build_dir/tests/gfem_tests" "[modal_bench]" 2>/dev/null | grep '^modal_bench:' ||
+      { echo "compare.sh: the [modal_bench] case failed" >&2; exit 1; }
+  done
+}
+
 # The solid block: the tetrahedra's element stage, ns per tetrahedron-step
 # (stage wall / (elements x steps)), 1 and 2 threads; old and new binaries
 # alternate so that the shared machine's load falls on both alike.
@@ -371,6 +387,7 @@ case "$mode" in
   empty) bench_empty ;;
   shells) bench_shells ;;
   solids) bench_solids ;;
+  modal) bench_modal ;;
   scale) bench_scale ;;
-  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_solids; bench_empty; bench_scale ;;
+  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_solids; bench_modal; bench_empty; bench_scale ;;
 esac
