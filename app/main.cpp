@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -21,6 +22,8 @@
 #include "scenarios/scenario.hpp"
 #include "scenarios/solid_quality.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
+#include "solver/structure/highest_mode.hpp"
+#include "solver/structure/structural_dofs.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/output_folder.hpp"
 #include "tasks/output_lock.hpp"
@@ -59,6 +62,31 @@ gfem::Scenario load(const std::string& file) {
   gfem::Scenario s = in_stage("'loading the scenario'", [&] { return gfem::load_scenario(file); });
   for (const auto& w : s.warnings) fmt::print(stderr, "{}\n", w);
   return s;
+}
+
+// The elements' exact stable step, 2 / omega_max of the assembled K and the
+// lumped M (undamped central difference), beside dt and the element-wise
+// estimate, for a model small enough to solve in about a second.
+void print_highest_mode(const gfem::Scenario& s) {
+  double element_step = 0.0;  // the smallest of the kinds' steps
+  for (const double step : s.time_step.element_step)
+    if (step > 0.0 && (element_step == 0.0 || step < element_step)) element_step = step;
+  if (element_step == 0.0) return;  // no finite elements
+  const int unknowns = gfem::structural_dofs(s.model).count();
+  if (unknowns > gfem::kCheckHighestModeUnknowns) {
+    fmt::print("highest_mode: not computed ({} unknowns, above {})\n", unknowns, gfem::kCheckHighestModeUnknowns);
+    return;
+  }
+  const std::optional<gfem::HighestMode> mode = gfem::highest_mode(s.model, gfem::kCheckHighestModeUnknowns);
+  if (!mode) {
+    fmt::print("highest_mode: not computed (the Lanczos iteration did not converge on {} unknowns)\n", unknowns);
+    return;
+  }
+  fmt::print("highest_frequency_hz: {:.6g} (omega_max {:.6g} 1/s of the assembled K and M, {} unknowns)\n",
+             mode->omega_rad_s / (2.0 * std::numbers::pi), mode->omega_rad_s, mode->unknowns);
+  fmt::print("highest_mode_step_s: {:.6g} (2 / omega_max, undamped; dt is {:.3g} of it, the smallest element step "
+             "{:.6g} s is {:.3g} of it)\n",
+             mode->stable_step_s(), s.run.dt / mode->stable_step_s(), element_step, element_step / mode->stable_step_s());
 }
 
 int check(const std::string& file) {
@@ -115,6 +143,7 @@ int check(const std::string& file) {
   for (const auto& [t, how] : {std::pair{&ts.tangential_exact, ""}, std::pair{&ts.tangential_estimated, "estimated: "}})
     if (t->step > 0.0)
       fmt::print("tangential_step_s: {:.6g} (dt is {:.3g} of it; {}{})\n", t->step, s.run.dt / t->step, how, t->source);
+  print_highest_mode(s);
   fmt::print("skin_m: {}\n", s.run.skin);
   fmt::print("memory_estimate_mb: {:.1f}\n", static_cast<double>(gfem::estimated_memory_bytes(s)) / 1048576.0);
   return kExitOk;
