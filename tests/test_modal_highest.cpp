@@ -4,12 +4,17 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fmt/format.h>
+#include <numbers>
 
 #include "solver/elements/shell_kind.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/structure/highest_mode.hpp"
 #include "solver/structure/stiffness_assembly.hpp"
 #include "support/modal.hpp"
+#include "support/program.hpp"
+#include "support/scenario_texts.hpp"
+#include "support/scenarios.hpp"
 
 namespace {
 
@@ -56,4 +61,21 @@ TEST_CASE("highest mode: omega_max of a tet block and a shell plate is the dense
   CAPTURE(element_step, mode->stable_step_s());
   CHECK(mode->stable_step_s() >= fraction * element_step);
   CHECK_FALSE(gfem::highest_mode(model, 10));  // above the limit: not computed
+}
+
+TEST_CASE("gfem check prints the elements' highest frequency and its step against dt and the element estimate",
+          "[modal][check][cli]") {
+  const std::string toml = "[run]\ndt = 1e-4\nend_time = 0.02\n" + test_scenarios::kRubberColumn;
+  const gfem_test::TempDir dir("modal_check");
+  gfem_test::write_file(dir / "column.toml", toml);
+  const gfem_test::Result r = gfem_test::gfem(dir, "check column.toml");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const std::optional<gfem::HighestMode> mode =
+      gfem::highest_mode(gfem::test::scenario_from(toml).model, gfem::kCheckHighestModeUnknowns);
+  REQUIRE(mode);
+  CHECK_THAT(r.out, Catch::Matchers::Contains(fmt::format("highest_frequency_hz: {:.6g} (omega_max {:.6g} 1/s",
+                                                          mode->omega_rad_s / (2.0 * std::numbers::pi), mode->omega_rad_s)));
+  CHECK_THAT(r.out, Catch::Matchers::Contains(fmt::format("highest_mode_step_s: {:.6g} (2 / omega_max, undamped; dt is {:.3g} of it",
+                                                          mode->stable_step_s(), 1e-4 / mode->stable_step_s())));
 }

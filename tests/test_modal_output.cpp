@@ -85,3 +85,11 @@ TEST_CASE("modal run: a failed solve leaves the folder as it was", "[modal][outp
   CHECK_FALSE(std::filesystem::exists(dir / "modes.csv"));
   CHECK_FALSE(gfem::read_output_manifest(dir.path()));
 }
+
+TEST_CASE("modal run: the same model gives the same bits, run after run", "[modal][output][determinism]") {
+  const gfem::Scenario s = gfem::test::scenario_from(test_scenarios::kPlateAndColumn);
+  const gfem::ModalAnalysis first = gfem::modal_analysis(s.model, {6, 0.0});
+  const gfem::ModalAnalysis second = gfem::modal_analysis(s.model, {6, 0.0});
+  CHECK(gfem::modes_csv_text(first) == gfem::modes_csv_text(second));
+  CHECK((first.modes.shapes.array() == second.modes.shapes.array()).all());
+}
