@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "solver/structure/modal_solve.hpp"
@@ -129,4 +130,25 @@ TEST_CASE("modal: Spectra's shift-invert Lanczos gives the dense solver's lowest
     CHECK(lanczos.omega_squared[m] == Approx(all.omega_squared[first + m]).epsilon(1e-9));
     CHECK(lanczos.shapes.col(m).dot(mass.asDiagonal() * lanczos.shapes.col(m)) == Approx(1.0).epsilon(1e-9));
   }
+}
+
+TEST_CASE("modal: a request the solver cannot meet is refused with a ModalSolveError naming why", "[modal]") {
+  const gfem::Model model = cantilever(1);
+  const gfem::StructuralDofs dofs = gfem::structural_dofs(model);
+  const Eigen::SparseMatrix<double> k = gfem::unknowns_block(gfem::modal_stiffness(model), dofs);
+  Eigen::VectorXd mass = gfem::lumped_mass(model, dofs);
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(gfem::solve_modes(k, mass, {0, 0.0}), Contains("0 modes asked for"));
+  CHECK_THROWS_WITH(gfem::solve_modes(k, mass, {4, -1.0}), Contains("shift_hz = -1"));
+  CHECK_THROWS_WITH(gfem::solve_modes(k, mass, {4, std::numeric_limits<double>::quiet_NaN()}), Contains("must be finite"));
+  // Lanczos stopped after one restart (24 modes of a free block need three):
+  const gfem::Model block = gfem::test::model_of(
+      gfem::test::box_mesh(6, 4, 4, gfem::Vec3(0.05, 0.05, 0.05), kSteel, gfem::TetFormulation::linear));
+  CHECK_NOTHROW(gfem::modal_analysis(block, {24, 0.0, 3}));
+  CHECK_THROWS_WITH(gfem::modal_analysis(block, {24, 0.0, 1}), Contains("did not converge") && Contains("of 24 modes after"));
+  mass[7] = 0.0;
+  CHECK_THROWS_AS(gfem::solve_modes(k, mass, {4, 0.0}), gfem::ModalSolveError);
+  CHECK_THROWS_WITH(gfem::solve_modes(k, mass, {4, 0.0}), Contains("unknown 7 has mass 0"));
+  CHECK_THROWS_WITH(gfem::solve_modes(Eigen::SparseMatrix<double>(0, 0), Eigen::VectorXd(), {4, 0.0}),
+                    Contains("no unknowns"));
 }

@@ -114,13 +114,18 @@ ModalModes dense_modes(const SparseMatrix& stiffness, const Eigen::VectorXd& mas
 ModalModes lanczos_modes(const SparseMatrix& stiffness, const Eigen::VectorXd& mass, const ModalRequest& request) {
   const Eigen::Index n = stiffness.rows(), wanted = request.modes;
   const Eigen::Index subspace = std::min(n, std::max(2 * wanted + 1, wanted + 20));
+  // Spectra keeps the subspace's basis, n x subspace doubles.
+  constexpr double kLargestBasisBytes = 4.0 * 1024 * 1024 * 1024;
+  if (8.0 * static_cast<double>(n) * static_cast<double>(subspace) > kLargestBasisBytes)
+    throw ModalSolveError(fmt::format("modal analysis: {} modes of {} unknowns need a Lanczos basis of {:.1f} GB "
+                                      "(n x {} values); ask for fewer modes, or for those near a shift_hz",
+                                      wanted, n, 8.0 * double(n) * double(subspace) / 1e9, subspace));
   const double sigma = shift_below(stiffness, mass, request);
   ShiftInvertOperator op(stiffness, mass);
   Spectra::SymEigsShiftSolver<ShiftInvertOperator> solver(op, wanted, subspace, sigma);
   solver.init();
-  constexpr Eigen::Index kMaxRestarts = 1000;
   constexpr double kTolerance = 1e-10;  // Spectra's relative residual of each Ritz value
-  const Eigen::Index converged = solver.compute(Spectra::SortRule::LargestMagn, kMaxRestarts, kTolerance);
+  const Eigen::Index converged = solver.compute(Spectra::SortRule::LargestMagn, request.max_restarts, kTolerance);
   if (solver.info() != Spectra::CompInfo::Successful || converged < wanted)
     throw ModalSolveError(fmt::format(
         "modal analysis: Spectra's shift-invert Lanczos did not converge: {} of {} modes after {} restarts "

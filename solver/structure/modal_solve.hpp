@@ -20,6 +20,7 @@ namespace gfem {
 struct ModalRequest {
   int modes = 10;         // how many pairs
   double shift_hz = 0.0;  // those with omega^2 nearest (2 pi shift_hz)^2; 0: the lowest
+  int max_restarts = 1000;  // of the Lanczos iteration, before ModalSolveError
 };
 
 // The eigensolver did not converge, or the problem cannot be posed (no
