@@ -31,9 +31,12 @@ class ShiftInvertOperator {
   Eigen::Index rows() const { return stiffness_.rows(); }
   Eigen::Index cols() const { return stiffness_.cols(); }
   void set_shift(double sigma) {
-    SparseMatrix shifted = stiffness_;
-    shifted.diagonal() -= sigma * mass_;  // every unknown carries a stiffness entry on its diagonal
-    factor_.compute(shifted);
+    std::vector<Eigen::Triplet<double>> diagonal;
+    diagonal.reserve(static_cast<std::size_t>(rows()));
+    for (Eigen::Index u = 0; u < rows(); ++u) diagonal.emplace_back(u, u, sigma * mass_[u]);
+    SparseMatrix shift(rows(), cols());
+    shift.setFromTriplets(diagonal.begin(), diagonal.end());
+    factor_.compute(SparseMatrix(stiffness_ - shift));
     if (factor_.info() != Eigen::Success)
       throw ModalSolveError(fmt::format("modal analysis: K - sigma M (sigma = {:.6g} 1/s2, {} unknowns) cannot be "
                                         "factorised: a shift on an eigenvalue, or a non-finite stiffness",
