@@ -194,6 +194,25 @@ void check_element_steps(const Model& model, TimeStepEstimate& est, const Check&
   }
 }
 
+// m/s: the fastest point of a moving wall that a sphere may meet: a rigid
+// mesh's or support's nodes, a rotating plane's points as far from its axis
+// as the farthest sphere (a plane has no edge).
+double fastest_wall_speed(const Model& model) {
+  const auto reach = [](const WallMotion& m, const Vec3& x) { return m.axis.cross(x - m.axis_point).norm(); };
+  double fastest = 0.0;
+  for (const MovingNodes& set : model.motions.node_sets) {
+    double far = 0.0;  // m
+    for (const Vec3& x : set.reference) far = std::max(far, reach(set.motion, x));
+    fastest = std::max(fastest, set.motion.largest_speed(far));
+  }
+  for (const MovingPlane& p : model.motions.planes) {
+    double far = 0.0;
+    for (const std::uint32_t node : model.spheres.node) far = std::max(far, reach(p.motion, model.nodes.position[node]));
+    fastest = std::max(fastest, p.motion.largest_speed(far));
+  }
+  return fastest;
+}
+
 }  // namespace
 
 void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
@@ -210,6 +229,9 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
     }
     fastest = std::max(fastest, model.nodes.velocity[model.spheres.node[i]].norm());
   }
+  // A moving wall meets spheres at rest at its own speed: it counts as the
+  // fastest sphere would (docs/scenarios.md, "Moving walls").
+  fastest = std::max(fastest, fastest_wall_speed(model));
 
   // Per material: the lightest and smallest sphere, and whether a wall has it.
   const std::size_t nm = model.materials.size();

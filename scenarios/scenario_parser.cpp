@@ -11,6 +11,7 @@
 
 #include "scenarios/contact_law_input.hpp"
 #include "scenarios/model_checks.hpp"
+#include "scenarios/motion_input.hpp"
 #include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/scenario.hpp"
@@ -215,7 +216,8 @@ struct Parser {
     if (!array) return;
     int number = 0;
     for (const auto& node : *array) {
-      TableReader t(*node.as_table(), fmt::format("[[plane]] #{}", ++number), file, {"material", "point", "normal"});
+      TableReader t(*node.as_table(), fmt::format("[[plane]] #{}", ++number), file,
+                    {"material", "point", "normal", "motion"});
       Plane p;
       p.material = material(t, "material");
       p.point = t.vector("point");
@@ -227,6 +229,8 @@ struct Parser {
         if (!out.model.interactions.has(s, p.material))
           t.fail("material", fmt::format("no [[interaction]] for materials ('{}', '{}')",
                                          out.model.materials[s].name, out.model.materials[p.material].name));
+      if (const std::optional<WallMotion> motion = read_motion(*node.as_table(), t, file))
+        out.model.motions.planes.push_back({*motion, static_cast<std::uint32_t>(out.model.planes.size()), p});
       out.model.planes.push_back(p);
     }
   }

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "scenarios/imported_wall.hpp"
+#include "scenarios/motion_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/shell_mesh.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -120,19 +121,27 @@ std::vector<std::uint32_t> nodes_chosen(const TableReader& t, const ShellMesh& m
 }
 
 void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
-                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only) {
+                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only,
+                   bool rigid_wall) {
   const toml::array* supports = array_of_tables(table, "support", file);
   if (!supports) return;
   int number = 0;
   for (const auto& node : *supports) {
     TableReader t(*node.as_table(), fmt::format("{}.support #{}", mesh_reader.name(), ++number), file,
-                  {"node_set", "min", "max", "fix"});
+                  {"node_set", "min", "max", "fix", "motion"});
     const DofMask mask = parse_fixity(t, "fix");
     if (translations_only && (mask & ~DofMask{0x07}) != 0)
       t.fail("fix", "names a rotation, and a solid's nodes have none: fix translations only (\"pinned\" or "
                     "names among x y z)");
     const std::vector<std::uint32_t> chosen = nodes_chosen(t, mesh);
     for (const std::uint32_t p : chosen) model.nodes.fixed[first_node + p] |= mask;
+    // A driven support: the DOFs it fixes follow the motion instead of staying put.
+    if (const std::optional<WallMotion> motion = read_motion(*node.as_table(), t, file)) {
+      if (rigid_wall) t.fail("motion", "a rigid wall moves as a whole: give its [[shell_mesh]] the motion");
+      std::vector<std::uint32_t> driven;
+      for (const std::uint32_t p : chosen) driven.push_back(first_node + p);
+      add_moving_nodes(model, *motion, mask, std::move(driven));
+    }
   }
 }
 
@@ -191,7 +200,7 @@ namespace {
 // are refused as unknown).
 std::vector<std::string_view> shell_mesh_keys(const std::string& shape) {
   std::vector<std::string_view> keys = {"name", "shape", "material", "thickness", "element_size", "rigid", "support",
-                                        "load"};
+                                        "load", "motion"};
   if (shape != "file") keys.push_back("facets");
   if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
   if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
@@ -206,7 +215,7 @@ std::vector<std::string_view> shell_mesh_keys(const std::string& shape) {
 std::string shell_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
   const TableReader probe(table, entry, file,
                           {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "load",
-                           "facets", "corner", "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height",
+                           "motion", "facets", "corner", "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height",
                            "outlet_centre", "top_width", "outlet_width", "file", "scale", "translate"});
   std::string shape = probe.string("shape");
   if (shape != "plate" && shape != "open_box" && shape != "hopper" && shape != "file")
@@ -261,6 +270,13 @@ void add_quad_wall(const ShellMesh& mesh, double thickness, std::uint16_t materi
   wall.facet_count = static_cast<std::uint32_t>(model.facets.size()) - wall.first_facet;
 }
 
+// A rigid wall's motion drives all of its nodes, every DOF.
+void add_wall_motion(Model& model, const WallMotion& motion, const WallSource& wall) {
+  std::vector<std::uint32_t> nodes(wall.node_count);
+  for (std::uint32_t k = 0; k < wall.node_count; ++k) nodes[k] = wall.first_node + k;
+  add_moving_nodes(model, motion, kAllDofsFixed, std::move(nodes));
+}
+
 }  // namespace
 
 void read_shell_meshes(const toml::table& root, const std::string& file,
@@ -290,6 +306,9 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     const double thickness = t.positive("thickness");
     wall.rigid = t.boolean("rigid", false);
     const bool triangulated = shape != "file" && wants_triangles(t, wall.rigid);
+    const std::optional<WallMotion> motion = read_motion(table, t, file);
+    if (motion && !wall.rigid)
+      t.fail("motion", "moves a rigid wall (rigid = true); a shell mesh moves through a [[shell_mesh.support]]'s motion");
     // The key a model check names when this wall's sizes come out unusable.
     wall.size_key = shape == "file" ? (t.has("scale") ? "scale" : "file") : triangulated ? "facets" : "element_size";
     wall.size_where = t.where(wall.size_key);
@@ -299,7 +318,8 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (imported.triangles) {  // STL or triangulated faces: rigid triangles, a path of their own
       if (t.has("load")) t.fail("load", "a wall of rigid triangles takes no loads: its nodes are fixed");
       const ShellMesh points = add_rigid_triangle_wall(*imported.triangles, thickness, material, model, wall);
-      read_supports(table, t, file, points, wall.first_node, model, false);
+      read_supports(table, t, file, points, wall.first_node, model, false, wall.rigid);
+      if (motion) add_wall_motion(model, *motion, wall);
       out.walls.push_back(std::move(wall));
       continue;
     }
@@ -309,8 +329,9 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (mesh.points.size() > kMaxMeshNodes)
       t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));
     add_quad_wall(mesh, thickness, material, model, wall);
-    read_supports(table, t, file, mesh, wall.first_node, model, false);
+    read_supports(table, t, file, mesh, wall.first_node, model, false, wall.rigid);
     read_loads(table, t, file, mesh, wall, out);
+    if (motion) add_wall_motion(model, *motion, wall);
     out.walls.push_back(std::move(wall));
   }
 }

@@ -24,9 +24,12 @@ std::vector<std::uint32_t> nodes_chosen(const TableReader& t, const ShellMesh& m
 
 // [[<mesh>.support]] of one mesh: fixities on node sets by name, or on the
 // nodes in a box, of a mesh whose nodes start at first_node. A solid's
-// supports (translations_only) refuse rotations: its nodes have none.
+// supports (translations_only) refuse rotations: its nodes have none. A
+// support with a `motion` drives the DOFs it fixes (not on a rigid wall,
+// which moves as a whole).
 void read_supports(const toml::table& table, const TableReader& mesh_reader, const std::string& file,
-                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only);
+                   const ShellMesh& mesh, std::uint32_t first_node, Model& model, bool translations_only,
+                   bool rigid_wall = false);
 
 // Sizes the per-element pressure to every shell element once all meshes are read.
 void finish_shell_loads(Model& model);

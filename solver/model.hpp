@@ -11,6 +11,7 @@
 #include "solver/material.hpp"
 #include "solver/node_store.hpp"
 #include "solver/plane.hpp"
+#include "solver/wall_motion.hpp"
 #include "solver/elements/element_kinds.hpp"
 #include "solver/elements/sphere_elements.hpp"
 
@@ -35,6 +36,9 @@ struct Model {
   };
   std::vector<PointLoad> point_loads;
   double mass_damping = 0.0;    // alpha of C = alpha M, 1/s
+  // Prescribed motion of rigid walls, planes and support nodes (their nodes
+  // are fixed: the integrator leaves them to the move-walls stage).
+  WallMotions motions;
 
   // Adds a sphere element with its own node, each with a new global id;
   // returns the sphere's index (its position in the arrays).

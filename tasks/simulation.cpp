@@ -11,10 +11,12 @@ Simulation::Simulation(Model model, double dt_s, double skin_m)
     : model_(std::move(model)),
       update_{dt_s, model_.gravity, model_.mass_damping},
       contacts_(make_contact_state(model_, skin_m)),
-      graph_(model_, contacts_, update_) {}
+      graph_(model_, contacts_, update_) {
+  start_moving_walls(model_.motions, model_.nodes, model_.planes);
+}
 
 void Simulation::step() {
-  graph_.run_step(steps_ == 0);
+  graph_.run_step(steps_);
   ++steps_;
 }
 
@@ -32,6 +34,13 @@ void Simulation::restore_state(std::uint64_t steps, const std::vector<Vec3>& pos
   facet_contacts.pairs.record.assign(facet_contacts.size(), ForceRecord{});
   contacts_.facet_contacts = std::move(facet_contacts);
   contacts_.rebuild_due = true;
+  // The moving walls' nodes came with the state; the planes are placed by
+  // the step count, as the step that ended at it placed them.
+  if (steps > 0)
+    place_moving_walls(model_.motions, static_cast<double>(steps - 1) * dt(), static_cast<double>(steps) * dt(),
+                       model_.nodes, model_.planes);
+  else
+    start_moving_walls(model_.motions, model_.nodes, model_.planes);
 }
 
 void Simulation::restore_node_contacts(const PairList& pairs) {

@@ -26,6 +26,7 @@ std::string_view stage_name(Stage s) {
     case Stage::element_forces: return "element internal forces";
     case Stage::gather: return "gather";
     case Stage::update_nodes: return "update nodes";
+    case Stage::move_walls: return "move walls";
   }
   return "?";
 }
@@ -33,7 +34,7 @@ std::string_view stage_name(Stage s) {
 struct StepGraph::Graph {
   tbb::flow::graph graph;
   tbb::flow::broadcast_node<continue_msg> start{graph};
-  continue_node<continue_msg> bin, detect, contact, elements, gather, update;
+  continue_node<continue_msg> bin, detect, contact, elements, gather, update, move;
 
   template <void (StepGraph::*Stage)()>
   static auto body(StepGraph& s) {
@@ -46,7 +47,8 @@ struct StepGraph::Graph {
         contact(graph, body<&StepGraph::compute_contact_forces>(s)),
         elements(graph, body<&StepGraph::compute_element_forces>(s)),
         gather(graph, body<&StepGraph::gather>(s)),
-        update(graph, body<&StepGraph::update>(s)) {
+        update(graph, body<&StepGraph::update>(s)),
+        move(graph, body<&StepGraph::move_walls>(s)) {
     make_edge(start, bin);
     make_edge(bin, detect);
     make_edge(detect, contact);
@@ -54,6 +56,7 @@ struct StepGraph::Graph {
     make_edge(contact, gather);
     make_edge(elements, gather);
     make_edge(gather, update);
+    make_edge(update, move);
   }
 };
 
@@ -80,8 +83,9 @@ StepGraph::StepGraph(Model& model, ContactState& contacts, const UpdateParameter
 
 StepGraph::~StepGraph() = default;
 
-void StepGraph::run_step(bool first) {
-  update_.half_kick = first;
+void StepGraph::run_step(std::uint64_t step) {
+  update_.half_kick = step == 0;
+  step_ = step;
   for (auto& message : report_.stage_errors) message.clear();
   graph_->start.try_put(continue_msg{});
   graph_->graph.wait_for_all();
@@ -120,7 +124,8 @@ void StepGraph::bin_cells() {
     // shell or solid structure alone) keeps its first, empty lists: with
     // its skin of 0 it would rebuild at every step it moves.
     const bool can_touch = n > 0 || !model_.contact_nodes.empty();
-    report_.rebuilt = contacts_.rebuild_due || (can_touch && moved_sq > half_skin * half_skin);
+    report_.rebuilt = contacts_.rebuild_due || (can_touch && (moved_sq > half_skin * half_skin ||
+                                                              moving_plane_shift() > half_skin));
     if (!report_.rebuilt) return;
 
     const auto& x = model_.nodes.position;
@@ -143,6 +148,20 @@ void StepGraph::bin_cells() {
     parallel_over(n, grains_.spheres, [&](std::size_t b, std::size_t e) { assign_cells(contacts_.grid, x, node, b, e); });
     sort_into_cells(contacts_.grid);
   });
+}
+
+double StepGraph::moving_plane_shift() const {
+  if (model_.motions.planes.empty() || contacts_.planes_at_build.size() != model_.planes.size()) return 0.0;
+  const auto& x = model_.nodes.position;
+  const auto shift_over = [&](const std::vector<std::uint32_t>& nodes) {
+    return reduce_over(
+        nodes.size(), grains_.nodes, 0.0,
+        [&](std::size_t b, std::size_t e) {
+          return max_plane_shift(model_.planes, contacts_.planes_at_build, x, nodes, b, e);
+        },
+        [](double a, double b) { return std::max(a, b); });
+  };
+  return std::max(shift_over(model_.spheres.node), shift_over(model_.contact_nodes.node));
 }
 
 void StepGraph::detect_pairs() {
@@ -223,6 +242,18 @@ void StepGraph::update() {
         [&](std::size_t b, std::size_t e) { return update_nodes_checked(model_.nodes, update_, b, e); },
         [](std::size_t a, std::size_t b) { return std::min(a, b); });
     report_.finite = report_.first_non_finite_node == kAllNodesFinite;
+  });
+}
+
+void StepGraph::move_walls() {
+  // After the update, which left the driven DOFs alone (they are fixed): the
+  // formula at t(n + 1), from the step count, so that a restart at step n
+  // computes the same bits (solver/wall_motion.hpp). Serial: a few walls.
+  timed(Stage::move_walls, [&] {
+    if (model_.motions.empty()) return;
+    const double dt = update_.dt;
+    place_moving_walls(model_.motions, static_cast<double>(step_) * dt, static_cast<double>(step_ + 1) * dt,
+                       model_.nodes, model_.planes);
   });
 }
 

@@ -5,7 +5,7 @@
 // parallel_for over a solver kernel:
 //
 //            +-> bin cells -> detect pairs -> contact forces -+
-//   start ---+                                                +-> gather -> update nodes
+//   start ---+                                                +-> gather -> update nodes -> move walls
 //            +-> element internal forces --------------------+
 //
 // Stages never throw: trouble is recorded in the StepReport, which the
@@ -29,8 +29,8 @@
 
 namespace gfem {
 
-enum class Stage { bin_cells, detect_pairs, contact_forces, element_forces, gather, update_nodes };
-inline constexpr std::size_t kStageCount = 6;
+enum class Stage { bin_cells, detect_pairs, contact_forces, element_forces, gather, update_nodes, move_walls };
+inline constexpr std::size_t kStageCount = 7;
 std::string_view stage_name(Stage s);
 
 // Items per task of each stage's parallel_for.
@@ -79,8 +79,9 @@ class StepGraph {
   StepGraph(const StepGraph&) = delete;
   StepGraph& operator=(const StepGraph&) = delete;
 
-  // Moves every node from step n to n + 1; `first` for step 0 (half kick).
-  void run_step(bool first);
+  // Moves every node from step n to n + 1 (`step` is n; 0: the half kick),
+  // the moving walls to their place at t(n + 1) = (n + 1) dt.
+  void run_step(std::uint64_t step);
 
   const StepReport& report() const { return report_; }
   // Wall seconds spent in each stage so far.
@@ -94,12 +95,15 @@ class StepGraph {
   void compute_element_forces();
   void gather();
   void update();
+  void move_walls();
+  double moving_plane_shift() const;  // m, the largest since the last build (0: no moving plane)
   template <class Body>
   void timed(Stage stage, Body&& body);
 
   Model& model_;
   ContactState& contacts_;
   UpdateParameters update_;
+  std::uint64_t step_ = 0;  // n, of the step being taken
   GrainSizes grains_;
   StepReport report_;
   std::array<double, kStageCount> stage_seconds_{};

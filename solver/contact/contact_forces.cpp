@@ -237,13 +237,17 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     k.lever_second = 0.0;
     k.relative_velocity = n.velocity[ni] + n.angular_velocity[ni].cross(k.lever_first * k.normal);
     k.twist_rate = 0.5 * n.angular_velocity[ni].dot(k.normal);  // mean with the wall at rest
+    if (plane.moving) {  // the wall's velocity at the contact point (mid-overlap), and its spin
+      k.relative_velocity -= plane.velocity_at(n.position[ni] + k.lever_first * k.normal);
+      k.twist_rate += 0.5 * plane.spin.dot(k.normal);
+    }
     k.r_eff = ri;
     k.m_eff = n.mass[ni];
     k.r1 = ri;
     k.r2 = 0.0;
     const ContactLaw& law = model.interactions.get(s.material[i], plane.material);
-    if (law.rolling.model != RollingModel::none) {  // the plane is at rest and infinitely heavy
-      k.relative_spin = n.angular_velocity[ni];
+    if (law.rolling.model != RollingModel::none) {  // the plane is infinitely heavy
+      k.relative_spin = plane.moving ? Vec3(n.angular_velocity[ni] - plane.spin) : n.angular_velocity[ni];
       k.spin_inertia = n.rotary_inertia[ni];
       k.rolling_inertia = rolling_inertia(n, ni, ri);
     }

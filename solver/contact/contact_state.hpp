@@ -41,6 +41,10 @@ struct ContactState {
   // Per node (spheres' and walls' alike): the lists hold while no node has
   // moved more than half the skin since they were built.
   std::vector<Vec3> position_at_build;
+  // The planes as they were placed at the last build: a moving plane that
+  // came more than half the skin towards a sphere or contact node since
+  // rebuilds the lists too (solver/wall_motion.hpp).
+  std::vector<Plane> planes_at_build;
   bool rebuild_due = true;
   std::uint64_t rebuild_count = 0;
 

@@ -1,6 +1,7 @@
 #include "solver/detection/pair_detection.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace gfem {
@@ -98,6 +99,20 @@ double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>&
                                 std::size_t begin, std::size_t end) {
   double largest = 0.0;
   for (std::size_t v = begin; v < end; ++v) largest = std::max(largest, (nodes.position[v] - reference[v]).squaredNorm());
+  return largest;
+}
+
+double max_plane_shift(const std::vector<Plane>& planes, const std::vector<Plane>& at_build,
+                       const std::vector<Vec3>& position, const std::vector<std::uint32_t>& nodes,
+                       std::size_t begin, std::size_t end) {
+  double largest = 0.0;
+  for (std::size_t p = 0; p < planes.size(); ++p) {
+    if (!planes[p].moving) continue;
+    for (std::size_t k = begin; k < end; ++k) {
+      const Vec3& x = position[nodes[k]];
+      largest = std::max(largest, std::abs(planes[p].signed_distance(x) - at_build[p].signed_distance(x)));
+    }
+  }
   return largest;
 }
 

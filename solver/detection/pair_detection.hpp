@@ -57,6 +57,15 @@ std::vector<std::uint32_t> spheres_by_id(const SphereElements& spheres);
 double max_displacement_squared(const NodeStore& nodes, const std::vector<Vec3>& reference,
                                 std::size_t begin, std::size_t end);
 
+// Largest change (m) of a moving plane's signed distance, from its placement
+// at the last build (`at_build`, planes in model order) to its placement
+// now, at nodes[begin, end) (the spheres' or the contact nodes' nodes): how
+// far a moving wall came towards (or went from) any of them. Planes at rest
+// add 0; max is exact, so splitting the range changes nothing.
+double max_plane_shift(const std::vector<Plane>& planes, const std::vector<Plane>& at_build,
+                       const std::vector<Vec3>& position, const std::vector<std::uint32_t>& nodes,
+                       std::size_t begin, std::size_t end);
+
 // Whether sphere i and j (radii ri, rj) are within the skin of touching.
 inline bool within_range(const Vec3& xi, double ri, const Vec3& xj, double rj, double skin) {
   const double range = ri + rj + skin;

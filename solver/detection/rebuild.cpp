@@ -90,6 +90,7 @@ void rebuild_contact_lists(ContactState& c, const Model& model, const RangeLoop&
   if (model.facets.size() > 0) rebuild_facet_list(c, model, in, over_spheres);
   if (!model.contact_nodes.empty()) rebuild_node_contact_list(c, model, over_spheres);
   c.position_at_build = model.nodes.position;
+  c.planes_at_build = model.planes;
   c.rebuild_due = false;
   ++c.rebuild_count;
 }

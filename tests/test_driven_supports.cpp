@@ -1,0 +1,127 @@
+// Driven supports ([[solid_mesh.support]] with a motion): a tetrahedral bar
+// pulled at one end at a constant velocity. Slowly (the waves damped), the
+// reaction follows E A v t / L; suddenly, the stress wave E v / c reaches
+// the far end at t = L / c, c = sqrt(E / rho).
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "support/input.hpp"
+#include "support/scenarios.hpp"
+
+namespace {
+
+using gfem::Vec3;
+
+// A bar 0.5 x 0.05 x 0.05 m along x of E 1e7 Pa, rho 1000 kg/m3, nu 0 (a
+// rod: no lateral strain, the wave speed c = sqrt(E / rho) = 100 m/s), on
+// rollers at x = 0 (and y0, z0), its x = L face driven along x at v.
+constexpr double kYoung = 1e7, kDensity = 1000.0, kLength = 0.5, kArea = 0.05 * 0.05;  // Pa, kg/m3, m, m2
+constexpr double kPull = 0.01;  // m/s
+
+std::string pulled_bar(double mass_damping, double element_size, const std::string& end_time) {
+  return fmt::format(R"([run]
+dt = 2e-5
+end_time = {}
+gravity = [0.0, 0.0, 0.0]
+mass_damping = {}
+
+[[material]]
+name = "rubber"
+young = {}
+poisson = 0.0
+density = {}
+
+[[solid_mesh]]
+name = "bar"
+shape = "box"
+material = "rubber"
+corner = [0.0, 0.0, 0.0]
+size = [{}, 0.05, 0.05]
+element_size = {}
+
+[[solid_mesh.support]]
+node_set = "x0"
+fix = "x"
+
+[[solid_mesh.support]]
+node_set = "y0"
+fix = "y"
+
+[[solid_mesh.support]]
+node_set = "z0"
+fix = "z"
+
+[[solid_mesh.support]]
+node_set = "x1"
+fix = "x"
+motion = {{ kind = "translate", velocity = [{}, 0.0, 0.0] }}
+)", end_time, mass_damping, kYoung, kDensity, kLength, element_size, kPull);
+}
+
+// N: the x force the elements put on the nodes whose x is `at` (m) as given.
+double end_force(const gfem::Simulation& sim, const std::vector<Vec3>& given, double at) {
+  double sum = 0.0;
+  for (std::size_t v = 0; v < given.size(); ++v)
+    if (given[v].x() == at) sum += sim.model().nodes.force[v].x();
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("a bar pulled slowly at one end carries E A v t / L", "[moving_walls][solid][support]") {
+  // Mass damping alpha (1/s) damps the waves (e^-(alpha t / 2)) and adds the
+  // body force alpha rho v x / L along the bar, whose static balance gives
+  // sigma(x) = E v t / L + alpha rho v (x^2 / (2 L) - L / 6): at the pulled
+  // end alpha rho v L / 3 more, at the fixed end alpha rho v L / 6 less.
+  constexpr double kAlpha = 200.0, kEnd = 0.1;
+  const gfem::Scenario s = gfem::test::input::accepted(pulled_bar(kAlpha, 0.05, "0.1"));
+  REQUIRE(s.model.motions.node_sets.size() == 1);
+  REQUIRE(s.model.motions.node_sets[0].nodes.size() == 9);
+  const std::vector<Vec3> given = s.model.nodes.position;
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  while (sim.time() < kEnd - 0.5 * sim.dt()) sim.step();
+  const double t = sim.time() - sim.dt();  // s, of the forces of the last step
+  const double stretch = kYoung * kPull * t / kLength;  // Pa
+  const double pulled = stretch + kAlpha * kDensity * kPull * kLength / 3.0;
+  const double fixed = stretch - kAlpha * kDensity * kPull * kLength / 6.0;
+  const double reaction_pulled = -end_force(sim, given, kLength), reaction_fixed = end_force(sim, given, 0.0);
+  CAPTURE(t, stretch * kArea, pulled * kArea, reaction_pulled, fixed * kArea, reaction_fixed);
+  CHECK(reaction_pulled == Approx(pulled * kArea).epsilon(2e-3));
+  CHECK(reaction_fixed == Approx(fixed * kArea).epsilon(2e-3));
+  // The pulled end is where the motion puts it, to round-off.
+  for (const std::uint32_t v : s.model.motions.node_sets[0].nodes)
+    CHECK(sim.model().nodes.position[v].x() == Approx(kLength + kPull * sim.time()).epsilon(1e-14));
+}
+
+TEST_CASE("a bar pulled suddenly at one end feels it at the other at t = L / c", "[moving_walls][solid][support]") {
+  // The pulled end starts at v at once: a step of stress rho c v = E v / c
+  // runs down the bar and doubles as it reflects from the fixed end, whose
+  // reaction goes from 0 to 2 E A v / c as the front arrives.
+  const double c = std::sqrt(kYoung / kDensity);  // m/s
+  const double arrival = kLength / c;              // s
+  const double front = kYoung * kArea * kPull / c;  // N
+  const gfem::Scenario s = gfem::test::input::accepted(pulled_bar(0.0, 0.025, "0.0075"));
+  const std::vector<Vec3> given = s.model.nodes.position;
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  double first_half = -1.0;         // s: the fixed end's reaction first past E A v / c
+  double quiet = 0.0;               // N: the largest there before 0.8 L / c
+  double pulled_sum = 0.0;          // N s over [0.2, 1.8] L / c at the pulled end
+  double pulled_time = 0.0;         // s
+  while (sim.time() < 1.5 * arrival) {
+    sim.step();
+    const double t = sim.time() - sim.dt();
+    const double at_fixed = end_force(sim, given, 0.0);
+    if (t < 0.8 * arrival) quiet = std::max(quiet, std::abs(at_fixed));
+    if (first_half < 0.0 && at_fixed > front) first_half = t;
+    if (t > 0.2 * arrival && t < 1.4 * arrival) {
+      pulled_sum += -end_force(sim, given, kLength) * sim.dt();
+      pulled_time += sim.dt();
+    }
+  }
+  CAPTURE(arrival, first_half, quiet, front, pulled_sum / pulled_time);
+  CHECK(first_half == Approx(arrival).epsilon(0.05));
+  CHECK(quiet < 0.05 * front);
+  CHECK(pulled_sum / pulled_time == Approx(front).epsilon(0.05));
+}
