@@ -16,6 +16,7 @@ std::vector<std::string_view> motion_keys(std::string_view kind) {
   if (kind == "translate") keys.push_back("velocity");
   if (kind == "rotate") keys.insert(keys.end(), {"axis_point", "axis", "angular_velocity"});
   if (kind == "vibrate") keys.insert(keys.end(), {"direction", "amplitude", "frequency", "phase"});
+  if (kind == "history") keys.insert(keys.end(), {"times", "displacements"});
   return keys;
 }
 
@@ -24,7 +25,32 @@ MotionKind motion_kind(const TableReader& probe) {
   if (kind == "translate") return MotionKind::translate;
   if (kind == "rotate") return MotionKind::rotate;
   if (kind == "vibrate") return MotionKind::vibrate;
-  probe.fail("kind", fmt::format("unknown motion '{}': expected \"translate\", \"rotate\" or \"vibrate\"", kind));
+  if (kind == "history") return MotionKind::history;
+  probe.fail("kind", fmt::format("unknown motion '{}': expected \"translate\", \"rotate\", \"vibrate\" or "
+                                 "\"history\"", kind));
+}
+
+// A displacement history: times ascending from >= 0, one displacement each;
+// a point at t = 0 must have none (the nodes start where they were given).
+void read_history(const TableReader& t, WallMotion& m) {
+  m.times = t.numbers("times");
+  m.displacements = t.vectors("displacements");
+  if (m.times.empty()) t.fail("times", "expected at least one time");
+  if (m.displacements.size() != m.times.size())
+    t.fail("displacements", fmt::format("expected one displacement per time: {} times, {} displacements",
+                                        m.times.size(), m.displacements.size()));
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    const double before = k == 0 ? 0.0 : m.times[k - 1];
+    if (m.times[k] < 0.0) t.fail_at("times", k, "expected a time >= 0 s");
+    if (k > 0 && !(m.times[k] > before)) t.fail_at("times", k, "expected times in ascending order");
+    if (m.times[k] == 0.0 && !m.displacements[k].isZero())
+      t.fail_at("displacements", k, "must be [0, 0, 0] at t = 0: the nodes start where they were given");
+  }
+  if (m.times[0] == 0.0) {  // the point at 0 is the implied start: drop it
+    m.times.erase(m.times.begin());
+    m.displacements.erase(m.displacements.begin());
+    if (m.times.empty()) t.fail("times", "a history at t = 0 alone never moves");
+  }
 }
 
 Vec3 unit_vector(const TableReader& t, std::string_view key) {
@@ -44,7 +70,7 @@ std::optional<WallMotion> read_motion(const toml::table& owner_table, const Tabl
   const std::string name = owner.name() + ".motion";
   const TableReader probe(*table, name, file,
                           {"kind", "start", "stop", "velocity", "axis_point", "axis", "angular_velocity", "direction",
-                           "amplitude", "frequency", "phase"});
+                           "amplitude", "frequency", "phase", "times", "displacements"});
   WallMotion m;
   m.kind = motion_kind(probe);
   const std::vector<std::string_view> keys = motion_keys(probe.string("kind"));
@@ -62,6 +88,7 @@ std::optional<WallMotion> read_motion(const toml::table& owner_table, const Tabl
       m.frequency = t.positive("frequency");
       m.phase = t.optional_number("phase").value_or(0.0);
       break;
+    case MotionKind::history: read_history(t, m); break;
   }
   constexpr double kForever = std::numeric_limits<double>::infinity();
   m.start = t.optional_number_in("start", 0.0, std::numeric_limits<double>::max()).value_or(0.0);

@@ -162,6 +162,24 @@ std::vector<double> TableReader::numbers(std::string_view key) const {
   return out;
 }
 
+std::vector<Vec3> TableReader::vectors(std::string_view key) const {
+  const toml::array* array = require(key).as_array();
+  if (!array) fail(key, fmt::format("expected an array of vectors [x, y, z], found {}", type_name(*table_.get(key))));
+  std::vector<Vec3> out;
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const toml::array* v = array->get(k)->as_array();
+    if (!v || v->size() != 3) fail_at(key, k, "expected a vector [x, y, z]");
+    Vec3 x;
+    for (std::size_t d = 0; d < 3; ++d) {
+      const toml::node& item = *v->get(d);
+      if (!item.is_number() || !std::isfinite(*item.value<double>())) fail_at(key, k, "expected finite numbers");
+      x[static_cast<Eigen::Index>(d)] = *item.value<double>();
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
 std::vector<std::int64_t> TableReader::integers(std::string_view key, std::size_t count) const {
   const toml::array* array = require(key).as_array();
   if (!array || array->size() != count) fail(key, fmt::format("expected an array of {} integers", count));

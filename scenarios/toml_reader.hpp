@@ -42,6 +42,7 @@ class TableReader {
   bool boolean(std::string_view key, bool fallback) const;
   std::vector<std::string> strings(std::string_view key, std::size_t count) const;
   std::vector<double> numbers(std::string_view key) const;  // required, an array of any length
+  std::vector<Vec3> vectors(std::string_view key) const;    // required, an array of [x, y, z] of any length
   std::vector<std::int64_t> integers(std::string_view key, std::size_t count) const;  // required, exactly count
 
   // Where the key's value (or, if absent, the table) is, for later errors.

@@ -8,6 +8,32 @@ namespace gfem {
 
 double WallMotion::elapsed(double t_s) const { return std::clamp(t_s, start, stop) - start; }
 
+namespace {
+
+// The segment of the history that holds tau: [times[k-1], times[k]] (k = 0:
+// from (0, 0) to the first point), or times.size() past the last.
+std::size_t history_segment(const std::vector<double>& times, double tau) {
+  return static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tau) - times.begin());
+}
+
+Vec3 history_displacement(const WallMotion& m, double tau) {
+  const std::size_t k = history_segment(m.times, tau);
+  if (k == m.times.size()) return m.displacements.back();
+  const double t0 = k == 0 ? 0.0 : m.times[k - 1];
+  const Vec3 u0 = k == 0 ? Vec3::Zero() : m.displacements[k - 1];
+  return u0 + ((tau - t0) / (m.times[k] - t0)) * (m.displacements[k] - u0);
+}
+
+Vec3 history_velocity(const WallMotion& m, double tau) {
+  const std::size_t k = history_segment(m.times, tau);
+  if (k == m.times.size()) return Vec3::Zero();
+  const double t0 = k == 0 ? 0.0 : m.times[k - 1];
+  const Vec3 u0 = k == 0 ? Vec3::Zero() : m.displacements[k - 1];
+  return (m.displacements[k] - u0) / (m.times[k] - t0);
+}
+
+}  // namespace
+
 WallMotion::Placement WallMotion::placement(double t_s) const {
   const double tau = elapsed(t_s);
   Placement p;
@@ -24,6 +50,7 @@ WallMotion::Placement WallMotion::placement(double t_s) const {
       p.shift = amplitude * (std::sin(omega * tau + phase) - std::sin(phase)) * direction;
       break;
     }
+    case MotionKind::history: p.shift = history_displacement(*this, tau); break;
   }
   return p;
 }
@@ -44,6 +71,7 @@ Vec3 WallMotion::velocity_at(double t_s, const Vec3& x) const {
       const double omega = 2.0 * std::numbers::pi * frequency;
       return amplitude * omega * std::cos(omega * elapsed(t_s) + phase) * direction;
     }
+    case MotionKind::history: return history_velocity(*this, elapsed(t_s));
   }
   return Vec3::Zero();
 }
@@ -58,6 +86,15 @@ double WallMotion::largest_speed(double reach_m) const {
     case MotionKind::translate: return velocity.norm();
     case MotionKind::rotate: return std::abs(angular_velocity) * reach_m;
     case MotionKind::vibrate: return std::abs(amplitude) * 2.0 * std::numbers::pi * frequency;
+    case MotionKind::history: {
+      double fastest = 0.0;
+      for (std::size_t k = 0; k < times.size(); ++k) {  // each segment's slope, from (0, 0) to the first
+        const double t0 = k == 0 ? 0.0 : times[k - 1];
+        const Vec3 u0 = k == 0 ? Vec3::Zero() : displacements[k - 1];
+        fastest = std::max(fastest, (displacements[k] - u0).norm() / (times[k] - t0));
+      }
+      return fastest;
+    }
   }
   return 0.0;
 }

@@ -15,7 +15,7 @@
 
 namespace gfem {
 
-enum class MotionKind { translate, rotate, vibrate };
+enum class MotionKind { translate, rotate, vibrate, history };
 
 struct WallMotion {
   MotionKind kind = MotionKind::translate;
@@ -27,6 +27,11 @@ struct WallMotion {
   double amplitude = 0.0;          // m, vibrate
   double frequency = 0.0;          // Hz, vibrate
   double phase = 0.0;              // rad, vibrate
+  // history: the displacement (m) at times (s, ascending, the first > 0 or
+  // with a zero displacement), linear between them, from (0, 0) to the
+  // first, held after the last.
+  std::vector<double> times;
+  std::vector<Vec3> displacements;
   // s: the motion runs between start and stop; before, the wall is where it
   // was given; after, it stays where the motion left it.
   double start = 0.0;

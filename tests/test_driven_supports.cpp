@@ -125,3 +125,40 @@ TEST_CASE("a bar pulled suddenly at one end feels it at the other at t = L / c",
   CHECK(quiet < 0.05 * front);
   CHECK(pulled_sum / pulled_time == Approx(front).epsilon(0.05));
 }
+
+TEST_CASE("a support given a displacement history follows it, linear between its points",
+          "[moving_walls][solid][support][input]") {
+  // 0.1 mm in 1 ms, held to 2 ms, back to 0 at 4 ms; the chord velocity of
+  // each step is the segment's slope.
+  std::string text = pulled_bar(0.0, 0.05, "0.005");
+  text = gfem::test::input::with(
+      text, "motion = { kind = \"translate\", velocity = [0.01, 0.0, 0.0] }",
+      "motion = { kind = \"history\", times = [0.001, 0.002, 0.004], displacements = [[1e-4, 0.0, 0.0], "
+      "[1e-4, 0.0, 0.0], [0.0, 0.0, 0.0]] }");
+  const gfem::Scenario s = gfem::test::input::accepted(text);
+  const gfem::MovingNodes& end = s.model.motions.node_sets.at(0);
+  gfem::Simulation sim = gfem::test::simulation_from(s);
+  const auto expected = [](double t) {  // m, by hand
+    if (t <= 0.001) return 1e-4 * t / 0.001;
+    if (t <= 0.002) return 1e-4;
+    if (t <= 0.004) return 1e-4 * (0.004 - t) / 0.002;
+    return 0.0;
+  };
+  double worst = 0.0, worst_slope = 0.0;  // m, m/s
+  while (sim.time() < 0.005 - 0.5 * sim.dt()) {
+    sim.step();
+    const double t = sim.time();
+    const double slope = (expected(t) - expected(t - sim.dt())) / sim.dt();
+    for (const std::uint32_t v : end.nodes) {
+      worst = std::max(worst, std::abs(sim.model().nodes.position[v].x() - (kLength + expected(t))));
+      worst_slope = std::max(worst_slope, std::abs(sim.model().nodes.velocity[v].x() - slope));
+    }
+  }
+  CAPTURE(worst, worst_slope);
+  CHECK(worst < 1e-15);
+  CHECK(worst_slope < 1e-9);
+  // A history that starts away from the given place is refused at its point.
+  const std::string jump = gfem::test::input::with(text, "times = [0.001", "times = [0.0, 0.001");
+  const std::string bad = gfem::test::input::with(jump, "displacements = [[1e-4", "displacements = [[1e-3, 0.0, 0.0], [1e-4");
+  gfem::test::input::require_refused(bad, gfem::test::input::spot_of(bad, "[1e-3"), {"displacements[0]", "[0, 0, 0] at t = 0"});
+}
