@@ -45,6 +45,7 @@ NodeTarget plane_target(const Model& model, std::uint32_t plane, const Vec3& x) 
   t.gap = p.signed_distance(x);
   t.normal = p.normal;
   t.closest.point = x - t.gap * p.normal;
+  if (p.moving) t.velocity = p.velocity_at(t.closest.point);  // a moving wall's, at the node's foot
   t.penetrated = t.gap < 0.0;
   t.over = true;
   t.group = kPlaneTarget | plane;
