@@ -16,7 +16,9 @@ using gfem::Vec3;
 
 // A bar 0.5 x 0.05 x 0.05 m along x of E 1e7 Pa, rho 1000 kg/m3, nu 0 (a
 // rod: no lateral strain, the wave speed c = sqrt(E / rho) = 100 m/s), on
-// rollers at x = 0 (and y0, z0), its x = L face driven along x at v.
+// rollers at x = 0 (and y0, z0), its x = L face driven along x at v. The
+// linear (small-strain) formulation: the rate forms carry the logarithmic
+// strain, E ln(1 + v t / L), 1e-3 less at the 2e-3 stretch reached here.
 constexpr double kYoung = 1e7, kDensity = 1000.0, kLength = 0.5, kArea = 0.05 * 0.05;  // Pa, kg/m3, m, m2
 constexpr double kPull = 0.01;  // m/s
 
@@ -37,6 +39,7 @@ density = {}
 name = "bar"
 shape = "box"
 material = "rubber"
+formulation = "linear"
 corner = [0.0, 0.0, 0.0]
 size = [{}, 0.05, 0.05]
 element_size = {}
@@ -71,25 +74,33 @@ double end_force(const gfem::Simulation& sim, const std::vector<Vec3>& given, do
 }  // namespace
 
 TEST_CASE("a bar pulled slowly at one end carries E A v t / L", "[moving_walls][solid][support]") {
-  // Mass damping alpha (1/s) damps the waves (e^-(alpha t / 2)) and adds the
-  // body force alpha rho v x / L along the bar, whose static balance gives
-  // sigma(x) = E v t / L + alpha rho v (x^2 / (2 L) - L / 6): at the pulled
-  // end alpha rho v L / 3 more, at the fixed end alpha rho v L / 6 less.
-  constexpr double kAlpha = 200.0, kEnd = 0.1;
-  const gfem::Scenario s = gfem::test::input::accepted(pulled_bar(kAlpha, 0.05, "0.1"));
+  // Mass damping alpha (1/s) damps the waves (e^-(alpha t / 2): e^-10 by the
+  // end) and drags on the bar's nodes, moving at v x / L, with alpha m v x / L.
+  // Lumped on the N + 1 stations x_i = i h (rho A h each inside the bar: the
+  // six tetrahedra of a cell put half of its mass on either face), the
+  // tension T between stations grows by the drag of each inner one, and
+  // the stretches T h / (E A) add up to v t: at the fixed end
+  //   T_0 = E A v t / L - alpha rho A v L (N^2 - 1) / (6 N^2),
+  // at the pulled end alpha rho A v L (N - 1) / (2 N) more (the driven end's
+  // own mass drags on nothing: it moves by the formula). As N grows these
+  // tend to the bar's continuous balance, -1/6 and +1/3 of alpha rho A v L.
+  constexpr double kAlpha = 200.0, kEnd = 0.1, kElement = 0.05;
+  const double stations = kLength / kElement;  // N
+  const gfem::Scenario s = gfem::test::input::accepted(pulled_bar(kAlpha, kElement, "0.1"));
   REQUIRE(s.model.motions.node_sets.size() == 1);
-  REQUIRE(s.model.motions.node_sets[0].nodes.size() == 9);
+  REQUIRE(s.model.motions.node_sets[0].nodes.size() == 4);  // 2 x 2 on the x = L face
   const std::vector<Vec3> given = s.model.nodes.position;
   gfem::Simulation sim = gfem::test::simulation_from(s);
   while (sim.time() < kEnd - 0.5 * sim.dt()) sim.step();
   const double t = sim.time() - sim.dt();  // s, of the forces of the last step
-  const double stretch = kYoung * kPull * t / kLength;  // Pa
-  const double pulled = stretch + kAlpha * kDensity * kPull * kLength / 3.0;
-  const double fixed = stretch - kAlpha * kDensity * kPull * kLength / 6.0;
+  const double stretch = kYoung * kArea * kPull * t / kLength;  // N
+  const double drag = kAlpha * kDensity * kArea * kPull * kLength;  // N
+  const double fixed = stretch - drag * (stations * stations - 1.0) / (6.0 * stations * stations);
+  const double pulled = fixed + drag * (stations - 1.0) / (2.0 * stations);
   const double reaction_pulled = -end_force(sim, given, kLength), reaction_fixed = end_force(sim, given, 0.0);
-  CAPTURE(t, stretch * kArea, pulled * kArea, reaction_pulled, fixed * kArea, reaction_fixed);
-  CHECK(reaction_pulled == Approx(pulled * kArea).epsilon(2e-3));
-  CHECK(reaction_fixed == Approx(fixed * kArea).epsilon(2e-3));
+  CAPTURE(t, stretch, pulled, reaction_pulled, fixed, reaction_fixed);
+  CHECK(reaction_pulled == Approx(pulled).epsilon(1e-4));
+  CHECK(reaction_fixed == Approx(fixed).epsilon(1e-4));
   // The pulled end is where the motion puts it, to round-off.
   for (const std::uint32_t v : s.model.motions.node_sets[0].nodes)
     CHECK(sim.model().nodes.position[v].x() == Approx(kLength + kPull * sim.time()).epsilon(1e-14));

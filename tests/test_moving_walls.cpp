@@ -160,14 +160,26 @@ TEST_CASE("a sphere on a belt accelerates at mu g until it rolls, at 2/7 of the 
       worst_sliding = std::max(worst_sliding, std::abs(track.v[n].x() - kMu * kGravity * tau));
     if (tau <= t_star) at_t_star = n;
   }
-  const Vec3 v_end = track.v.back(), w_end = track.w.back();
+  // Rolling, the contact's tangential spring rings about the rolling state
+  // (undamped): its mean over the last 10 ms, from 10 ms after t*.
+  Vec3 v_end = Vec3::Zero(), w_end = Vec3::Zero();
+  std::size_t rolling = 0;
+  for (std::size_t n = 0; n < track.t.size(); ++n)
+    if (track.t[n] > kStart + t_star + 0.01) {
+      v_end += track.v[n];
+      w_end += track.w[n];
+      ++rolling;
+    }
+  REQUIRE(rolling > 0);
+  v_end /= static_cast<double>(rolling);
+  w_end /= static_cast<double>(rolling);
   const double travelled = track.x[at_t_star].x() - track.x[0].x();
   CAPTURE(t_star, worst_sliding, v_end, w_end, travelled);
-  CHECK(worst_sliding < 0.01 * kMu * kGravity * t_star);
-  CHECK(v_end.x() == Approx(2.0 * kBelt / 7.0).epsilon(0.01));
+  CHECK(worst_sliding < 1e-3 * kMu * kGravity * t_star);
+  CHECK(v_end.x() == Approx(2.0 * kBelt / 7.0).epsilon(2e-3));
   // Rolling without slip on the belt: v - omega_y r = V (omega_y < 0).
-  CHECK(v_end.x() - w_end.y() * kRadius == Approx(kBelt).epsilon(0.01));
-  CHECK(travelled == Approx(0.5 * kMu * kGravity * t_star * t_star).epsilon(0.02));
+  CHECK(v_end.x() - w_end.y() * kRadius == Approx(kBelt).epsilon(2e-3));
+  CHECK(travelled == Approx(0.5 * kMu * kGravity * t_star * t_star).epsilon(5e-3));
 }
 
 TEST_CASE("a plane that comes towards a sphere faster than the skin allows rebuilds the lists and pushes it",
@@ -241,18 +253,21 @@ motion = { kind = "vibrate", direction = [0.0, 0.0, 1.0], amplitude = 0.002, fre
 
 TEST_CASE("gfem check counts a moving wall's speed as a sphere's in the contact-time estimate", "[moving_walls][check]") {
   // A belt at 2 m/s under a sphere at rest is estimated as the same sphere
-  // thrown at 2 m/s on a plane at rest.
+  // thrown at 2 m/s on a plane at rest, and as a shorter contact than at
+  // 0.5 m/s (Hertz: t_c ~ v^-1/5).
   const std::string belt = sphere_on_belt(2.0, "0.02");
   const gfem::Scenario moving = accepted(belt);
   std::string thrown = gfem::test::input::with(belt, "position = [0.0, 0.0, 0.01]",
                                                "position = [0.0, 0.0, 0.01]\nvelocity = [2.0, 0.0, 0.0]");
   thrown = gfem::test::input::with(thrown, "velocity = [2, 0.0, 0.0]", "velocity = [0.0, 0.0, 0.0]");
   const gfem::Scenario still = accepted(thrown);
-  const gfem::Scenario slow = accepted(sphere_on_belt(0.0, "0.02"));
+  const gfem::Scenario slow = accepted(sphere_on_belt(0.5, "0.02"));
   CAPTURE(moving.time_step.smallest_contact_time, still.time_step.smallest_contact_time,
           slow.time_step.smallest_contact_time);
   CHECK(moving.time_step.smallest_contact_time == still.time_step.smallest_contact_time);
-  CHECK(moving.time_step.smallest_contact_time < slow.time_step.smallest_contact_time);
+  REQUIRE(moving.time_step.smallest_contact_time > 0.0);
+  CHECK(moving.time_step.smallest_contact_time / slow.time_step.smallest_contact_time ==
+        Approx(std::pow(2.0 / 0.5, -0.2)).epsilon(1e-9));
 }
 
 TEST_CASE("a motion is refused where it is wrong", "[moving_walls][input]") {
