@@ -76,6 +76,10 @@ int check(const std::string& file) {
                s.run.dt / ts.rayleigh_step);
   else
     fmt::print("rayleigh_step_s: none (no spheres)\n");
+  if (!s.model.motions.empty())
+    fmt::print("moving_walls: {} ({} planes; fastest point {:.4g} m/s)\n",
+               s.model.motions.node_sets.size() + s.model.motions.planes.size(), s.model.motions.planes.size(),
+               ts.fastest_wall_speed);
   if (ts.smallest_contact_time > 0.0)
     fmt::print("contact_time_s: {:.6g} ({}; {:.0f} steps)\n", ts.smallest_contact_time, ts.contact_time_source,
                ts.smallest_contact_time / s.run.dt);

@@ -57,6 +57,9 @@ struct TimeStepEstimate {
   double smallest_contact_time = 0.0;  // s, over hooke laws and Hertz at the fastest initial speed; 0: none
   std::string contact_time_source;     // what sets it
   double critical_contact_step = 0.0;  // s, stable step of the stiffest hooke spring; 0: none
+  // m/s, the fastest point of a moving wall or driven support (counted as
+  // the fastest sphere in the contact-time estimates); 0: none moves.
+  double fastest_wall_speed = 0.0;
   // s, per element kind (kind_index): the stable step of its smallest
   // element (Kind::stable_step); 0: none of that kind.
   std::array<double, kElementKindCount> element_step{};

@@ -231,7 +231,8 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   }
   // A moving wall meets spheres at rest at its own speed: it counts as the
   // fastest sphere would (docs/scenarios.md, "Moving walls").
-  fastest = std::max(fastest, fastest_wall_speed(model));
+  est.fastest_wall_speed = fastest_wall_speed(model);
+  fastest = std::max(fastest, est.fastest_wall_speed);
 
   // Per material: the lightest and smallest sphere, and whether a wall has it.
   const std::size_t nm = model.materials.size();

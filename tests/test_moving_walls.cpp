@@ -266,6 +266,7 @@ TEST_CASE("gfem check counts a moving wall's speed as a sphere's in the contact-
           slow.time_step.smallest_contact_time);
   CHECK(moving.time_step.smallest_contact_time == still.time_step.smallest_contact_time);
   REQUIRE(moving.time_step.smallest_contact_time > 0.0);
+  CHECK(moving.time_step.fastest_wall_speed == 2.0);
   CHECK(moving.time_step.smallest_contact_time / slow.time_step.smallest_contact_time ==
         Approx(std::pow(2.0 / 0.5, -0.2)).epsilon(1e-9));
 }
