@@ -109,6 +109,26 @@ namespace {
 // A sphere (r 10 mm) resting on a belt: a plane that starts moving along x
 // at belt_speed at t = 0.01 s (a window: a gate's start). Hertz with e 0.2,
 // mu 0.5.
+std::string sphere_on_belt(double belt_speed, const std::string& end_time);
+
+// The same belt as a rigid plate of two triangles, 1 m square, its upper
+// face (half its 2 mm thickness above its mid-surface) at z = 0.
+std::string sphere_on_plate_belt(double belt_speed, const std::string& end_time) {
+  const std::string plane_belt = sphere_on_belt(belt_speed, end_time);
+  return plane_belt.substr(0, plane_belt.find("[[plane]]")) + fmt::format(R"([[shell_mesh]]
+name = "belt"
+shape = "plate"
+corner = [-0.5, -0.5, -0.001]
+edge_a = [1.0, 0.0, 0.0]
+edge_b = [0.0, 1.0, 0.0]
+facets = "triangles"
+material = "grain"
+thickness = 0.002
+rigid = true
+motion = {{ kind = "translate", velocity = [{}, 0.0, 0.0], start = 0.01 }}
+)", belt_speed);
+}
+
 std::string sphere_on_belt(double belt_speed, const std::string& end_time) {
   return fmt::format(R"([run]
 dt = 1e-5
@@ -143,14 +163,17 @@ motion = {{ kind = "translate", velocity = [{}, 0.0, 0.0], start = 0.01 }}
 }  // namespace
 
 TEST_CASE("a sphere on a belt accelerates at mu g until it rolls, at 2/7 of the belt's speed",
-          "[moving_walls][friction]") {
+          "[moving_walls][friction][facet]") {
   // Sliding, friction mu m g drives the centre (a = mu g) and spins the
   // sphere (alpha = 5 mu g / (2 r)); the contact point's slip V - v - omega r
   // ends when 7/2 mu g t = V: at t* = 2 V / (7 mu g), v = 2 V / 7, the
   // centre having gone mu g t*^2 / 2 on the belt's way.
   constexpr double kBelt = 0.35, kMu = 0.5, kRadius = 0.01, kStart = 0.01;  // m/s, -, m, s
   const double t_star = 2.0 * kBelt / (7.0 * kMu * kGravity);
-  gfem::Simulation sim = gfem::test::simulation_from(accepted(sphere_on_belt(kBelt, "0.06")));
+  const std::string belt = GENERATE(as<std::string>(), "plane", "rigid plate");
+  CAPTURE(belt);
+  gfem::Simulation sim = gfem::test::simulation_from(
+      accepted(belt == "plane" ? sphere_on_belt(kBelt, "0.06") : sphere_on_plate_belt(kBelt, "0.06")));
   const gfem::test::Track track = gfem::test::track_sphere(sim, 0, kStart + t_star + 0.02);
   double worst_sliding = 0.0;  // m/s, against mu g t while it slides
   std::size_t at_t_star = 0;
