@@ -6,7 +6,6 @@
 // motions are refused where they are written.
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,8 @@
 
 #include "solver/state_hash.hpp"
 #include "support/input.hpp"
+#include "support/paths.hpp"
+#include "support/program.hpp"
 #include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
 
@@ -227,20 +228,6 @@ motion = { kind = "translate", velocity = [-1.0, 0.0, 0.0], stop = 0.12 }
   CHECK(track.v.back().x() < -0.5 * kSpeed);  // carried along
 }
 
-namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / fmt::format("gfem_test_{}_{}", name, ::getpid())) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-}  // namespace
-
 TEST_CASE("a restart in the middle of a run with moving walls ends in the same bits", "[moving_walls][checkpoint]") {
   // The square drum turning, on a vibrating floor plane below it: nodes and
   // a plane driven, contacts with history on both.
@@ -257,8 +244,8 @@ motion = { kind = "vibrate", direction = [0.0, 0.0, 1.0], amplitude = 0.002, fre
   gfem::Simulation whole = gfem::test::simulation_from(s);
   while (whole.steps() < kEnd) whole.step();
 
-  const TempDir dir("moving_walls_restart");
-  const fs::path file = dir.path / "checkpoint.gfem";
+  const gfem_test::TempDir dir("moving_walls_restart");
+  const fs::path file = dir / "checkpoint.gfem";
   gfem::CheckpointIdentity identity;
   identity.scenario_crc = s.source_crc;
   {
@@ -292,6 +279,16 @@ TEST_CASE("gfem check counts a moving wall's speed as a sphere's in the contact-
   CHECK(moving.time_step.fastest_wall_speed == 2.0);
   CHECK(moving.time_step.smallest_contact_time / slow.time_step.smallest_contact_time ==
         Approx(std::pow(2.0 / 0.5, -0.2)).epsilon(1e-9));
+}
+
+TEST_CASE("gfem check takes the shipped rotating drum and names its wall's fastest point", "[moving_walls][cli]") {
+  // drum.stl's rim vertices lie on R = 0.1 m; omega = 1 rad/s.
+  const gfem_test::TempDir dir("moving_walls_check");
+  const fs::path scenario = fs::path(gfem_test::gfem_source_dir()) / "scenarios" / "rotating_drum.toml";
+  const gfem_test::Result r = gfem_test::gfem(dir, "check " + gfem_test::quoted(scenario));
+  CAPTURE(r.out, r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Catch::Matchers::Contains(fmt::format("moving_walls: 1 (0 planes; fastest point {:.4g} m/s)", 1.0 * 0.1)));
 }
 
 TEST_CASE("a motion is refused where it is wrong", "[moving_walls][input]") {
