@@ -261,6 +261,20 @@ motion = { kind = "vibrate", direction = [0.0, 0.0, 1.0], amplitude = 0.002, fre
   CHECK(resumed.model().planes[0].point == whole.model().planes[0].point);
 }
 
+TEST_CASE("a run with moving walls gives the same bits on 1 and 2 threads", "[moving_walls][determinism]") {
+  // The drum's nodes and a vibrating plane, rebuilds triggered by both.
+  const gfem::Scenario s = accepted(square_drum(8.0) + R"(
+[[plane]]
+material = "steel"
+point = [0.0, 0.0, -0.006]
+normal = [0.0, 0.0, 1.0]
+motion = { kind = "vibrate", direction = [0.0, 0.0, 1.0], amplitude = 0.004, frequency = 80.0 }
+)");
+  const gfem::RunSummary one = gfem::test::run_on_threads(s, 1, 0.01);
+  const gfem::RunSummary two = gfem::test::run_on_threads(s, 2, 0.01);
+  CHECK(one.state_hash == two.state_hash);
+}
+
 TEST_CASE("gfem check counts a moving wall's speed as a sphere's in the contact-time estimate", "[moving_walls][check]") {
   // A belt at 2 m/s under a sphere at rest is estimated as the same sphere
   // thrown at 2 m/s on a plane at rest, and as a shorter contact than at
