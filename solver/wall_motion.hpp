@@ -49,11 +49,11 @@ struct WallMotion {
   };
   Placement placement(double t_s) const;
   // The velocity field at time t (m/s at x, and the spin in rad/s): zero
-  // outside (start, stop).
+  // outside [start, stop).
   Vec3 velocity_at(double t_s, const Vec3& x) const;
   Vec3 spin_at(double t_s) const;
   // m/s: the largest speed of a point within `reach` m of the axis (rotate)
-  // or of any point (translate, vibrate) while the motion runs.
+  // or of any point (translate, vibrate, history) while the motion runs.
   double largest_speed(double reach_m) const;
 };
 
