@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 
 #include "solver/state_hash.hpp"
@@ -337,4 +338,66 @@ TEST_CASE("a motion is refused where it is wrong", "[moving_walls][input]") {
                                               "motion = { kind = \"translate\", velocity = [0.1, 0.0, 0.0] }");
     require_refused(text, spot_of(text, "{ kind = \"translate\""), {"moves as a whole"});
   }
+}
+
+TEST_CASE("each kind of motion places a point by its formula, held before start and after stop", "[moving_walls]") {
+  // Inside its window [0.1, 0.3] s a motion moves X by its closed form of
+  // tau = t - 0.1; its velocity is the time derivative of that place (a
+  // central difference, to (h / T)^2); outside, the place is that of the
+  // nearer end and the velocity zero.
+  const Vec3 X(0.3, -0.2, 0.5);
+  gfem::WallMotion m;
+  m.start = 0.1;
+  m.stop = 0.3;
+  const std::string kind = GENERATE(as<std::string>(), "translate", "rotate", "vibrate", "history");
+  CAPTURE(kind);
+  std::function<Vec3(double)> expected;  // m, at tau
+  if (kind == "translate") {
+    m.kind = gfem::MotionKind::translate;
+    m.velocity = Vec3(1.0, -2.0, 0.5);
+    expected = [&](double tau) { return Vec3(X + tau * m.velocity); };
+  } else if (kind == "rotate") {
+    m.kind = gfem::MotionKind::rotate;
+    m.axis_point = Vec3(0.1, 0.1, 0.0);
+    m.axis = Vec3(1.0, 2.0, 2.0) / 3.0;
+    m.angular_velocity = 5.0;
+    expected = [&](double tau) { return rotated(X, m.axis_point, m.axis, 5.0 * tau); };
+  } else if (kind == "vibrate") {
+    m.kind = gfem::MotionKind::vibrate;
+    m.direction = Vec3::UnitZ();
+    m.amplitude = 0.01;
+    m.frequency = 20.0;
+    m.phase = 0.7;
+    expected = [&](double tau) {
+      return Vec3(X + 0.01 * (std::sin(2.0 * std::numbers::pi * 20.0 * tau + 0.7) - std::sin(0.7)) * Vec3::UnitZ());
+    };
+  } else {
+    m.kind = gfem::MotionKind::history;
+    m.times = {0.05, 0.15};
+    m.displacements = {Vec3(0.01, 0.0, 0.0), Vec3(0.01, 0.02, 0.0)};
+    expected = [&](double tau) {
+      const Vec3 u = tau <= 0.05 ? Vec3(0.01 * tau / 0.05, 0.0, 0.0)
+                     : tau <= 0.15 ? Vec3(0.01, 0.02 * (tau - 0.05) / 0.1, 0.0)
+                                   : Vec3(0.01, 0.02, 0.0);
+      return Vec3(X + u);
+    };
+  }
+  for (const double t : {0.0, 0.05, 0.1, 0.12, 0.17, 0.2, 0.26, 0.3, 0.5}) {
+    const double tau = std::clamp(t, 0.1, 0.3) - 0.1;
+    const Vec3 x = m.placement(t).place(X);
+    CAPTURE(t, x, expected(tau));
+    CHECK((x - expected(tau)).norm() < 1e-15);
+    const bool moving = t >= 0.1 && t < 0.3;
+    const Vec3 v = m.velocity_at(t, x);
+    if (!moving) {
+      CHECK(v.isZero());
+      continue;
+    }
+    constexpr double h = 1e-6;  // s
+    const Vec3 slope = (expected(tau + h) - expected(tau - h)) / (2.0 * h);
+    CAPTURE(v, slope);
+    CHECK((v - slope).norm() < 1e-6 * std::max(1.0, slope.norm()));  // (no time is at a history's kink)
+  }
+  // Before its start the place is the given one, bit for bit.
+  CHECK(m.placement(0.05).place(X) == X);
 }
