@@ -50,6 +50,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
+# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) for the static analysis's
+# sparse Cholesky; Debian ships no CMake package for it.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # Mesh import (scenarios/mesh_import.cpp) only. The modules must be named:
 # without COMPONENTS, Debian 12's VTK config looks for every module's
 # dependencies, Qt5 among them, which libvtk9-dev does not install, and

@@ -4,7 +4,8 @@ file(GLOB_RECURSE solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(gfem_solver ${solver_sources})
 add_library(gfem::solver ALIAS gfem_solver)
 target_include_directories(gfem_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gfem_solver PUBLIC Eigen3::Eigen)
+target_link_libraries(gfem_solver PUBLIC Eigen3::Eigen PRIVATE fmt::fmt ${CHOLMOD_LIBRARY})
+target_include_directories(gfem_solver PRIVATE ${CHOLMOD_INCLUDE_DIR})
 # The kernels never read errno: without it std::sqrt is one instruction,
 # which the shell kernel's lanes (solver/lanes.hpp) and the contact law need
 # to vectorise and to skip a branch per root.

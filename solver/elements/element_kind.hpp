@@ -76,12 +76,15 @@ struct FailureWords {
 // rotations, 3 a + d without), for the static and modal analyses.
 template <std::size_t Corners, bool Rotational>
 using ElementStiffness = Eigen::Matrix<double, Corners*(Rotational ? 6 : 3), Corners*(Rotational ? 6 : 3)>;
+// One element's corner displacements in the same DOF order (m; rad where rotational).
+template <std::size_t Corners, bool Rotational>
+using ElementDisplacement = Eigen::Matrix<double, Corners*(Rotational ? 6 : 3), 1>;
 
 template <class K>
 concept ElementKind =
     requires(typename K::Elements& arrays, const typename K::Elements& read, const std::vector<Material>& materials,
              NodeStore& nodes, const NodeStore& read_nodes, CornerLoads<K::corners>& loads, double dt_s,
-             std::size_t element) {
+             std::size_t element, const ElementDisplacement<K::corners, K::rotational>& displacement) {
       { K::name } -> std::convertible_to<std::string_view>;         // "shell element": one, in messages
       { K::plural } -> std::convertible_to<std::string_view>;       // "shell elements"
       { K::step_name } -> std::convertible_to<std::string_view>;    // "shell": keys of gfem check, "shell_step_s"
@@ -100,6 +103,14 @@ concept ElementKind =
       { K::stable_step(read, element, materials, read_nodes) } -> std::same_as<double>;  // s, of one element
       // On the nodes' present positions (solver/structure/stiffness_assembly.hpp).
       { K::stiffness(read, element, materials, read_nodes) } -> std::same_as<ElementStiffness<K::corners, K::rotational>>;
+      // Adds the elements' own surface loads (follower pressures) on the
+      // nodes' present positions to loads.force, for elements [b, e): the
+      // explicit step after internal_forces, the static analysis's F.
+      K::pressure_loads(read, read_nodes, element, element, loads);
+      // The state of a linear (small-displacement) solution: the element's
+      // own operator on its corner displacements from the nodes' present
+      // positions, as the explicit kernel would hold it after a slow load.
+      { K::linear_state(read, element, materials, read_nodes, displacement) } -> std::same_as<typename K::State>;
       { K::stable_step_fraction } -> std::convertible_to<double>;  // of the smallest element's step that dt may take
       { K::stable_step_basis } -> std::convertible_to<std::string_view>;
       { K::largest_stress(read, materials, read_nodes) } -> std::same_as<LargestStress>;

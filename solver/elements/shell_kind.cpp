@@ -10,7 +10,7 @@ ElementTally ShellKind::internal_forces(Elements& shells, const std::vector<Mate
                                         const NodeStore& nodes, double dt_s, std::size_t begin, std::size_t end,
                                         CornerLoads<corners>& out) {
   const ElementTally tally = shell_internal_forces(shells, materials, nodes, dt_s, begin, end, out);
-  if (!shells.pressure.empty()) add_shell_pressure_loads(shells, nodes, shells.pressure, begin, end, out);
+  pressure_loads(shells, nodes, begin, end, out);
   return tally;
 }
 
@@ -41,6 +41,21 @@ std::array<double, ShellKind::csv_value_count> ShellKind::csv_values(const Eleme
 ElementStiffness<ShellKind::corners, ShellKind::rotational> ShellKind::stiffness(
     const Elements& shells, std::size_t element, const std::vector<Material>& materials, const NodeStore& nodes) {
   return shell_element_stiffness(shells, element, materials, nodes);
+}
+
+ShellState ShellKind::linear_state(const Elements& shells, std::size_t element, const std::vector<Material>& materials,
+                                   const NodeStore& nodes, const ElementDisplacement<corners, rotational>& displacement) {
+  const auto& n = shells.nodes[element];
+  const ShellGeometry g = shell_geometry(
+      {nodes.position[n[0]], nodes.position[n[1]], nodes.position[n[2]], nodes.position[n[3]]});
+  ShellDofVector local;
+  for (int b = 0; b < 8; ++b) local.segment<3>(3 * b) = g.rotation * displacement.segment<3>(3 * b);
+  const ShellResultantVector strain = shell_strain_times(g, local);
+  const ShellResultantVector resultant =
+      shell_material_times(g, shells.thickness[element], materials[shells.material[element]], strain);
+  ShellState state;
+  for (std::size_t k = 0; k < kShellResultantCount; ++k) state.resultant[k] = resultant[static_cast<Eigen::Index>(k)];
+  return state;
 }
 
 }  // namespace gfem

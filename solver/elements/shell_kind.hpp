@@ -52,6 +52,15 @@ struct ShellKind {
                                                          const std::vector<Material>& materials,
                                                          const NodeStore& nodes);
 
+  static void pressure_loads(const Elements& shells, const NodeStore& nodes, std::size_t begin, std::size_t end,
+                             CornerLoads<corners>& out) {
+    if (!shells.pressure.empty()) add_shell_pressure_loads(shells, nodes, shells.pressure, begin, end, out);
+  }
+  // The resultants C B T u of a small displacement u (global frame): the
+  // stiffness's own operator, so that the state's forces are K u.
+  static State linear_state(const Elements& shells, std::size_t element, const std::vector<Material>& materials,
+                            const NodeStore& nodes, const ElementDisplacement<corners, rotational>& displacement);
+
   // The largest von Mises stress over the bottom, middle and top surfaces.
   static constexpr std::array<std::string_view, 3> location_names{"bottom surface", "middle surface",
                                                                              "top surface"};

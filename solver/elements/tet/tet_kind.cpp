@@ -1,5 +1,6 @@
 #include "solver/elements/tet/tet_kind.hpp"
 
+#include "solver/elements/tet/tet_geometry.hpp"
 #include "solver/elements/tet/tet_stiffness.hpp"
 #include "solver/elements/tet/tet_stress.hpp"
 
@@ -36,6 +37,16 @@ ElementStiffness<TetKind::corners, TetKind::rotational> TetKind::stiffness(
   std::array<Vec3, 4> x;
   for (int a = 0; a < 4; ++a) x[a] = nodes.position[tets.nodes[element][a]];
   return tet_stiffness(x, materials[tets.material[element]]);
+}
+
+TetState TetKind::linear_state(const Elements& tets, std::size_t element, const std::vector<Material>& materials,
+                               const NodeStore& nodes, const ElementDisplacement<corners, rotational>& displacement) {
+  std::array<Vec3, 4> x;
+  for (int a = 0; a < 4; ++a) x[a] = nodes.position[tets.nodes[element][a]];
+  const TetShape shape = tet_shape(x);
+  Mat3 displacement_gradient = Mat3::Zero();
+  for (int a = 0; a < 4; ++a) displacement_gradient += displacement.segment<3>(3 * a) * shape.gradient[a].transpose();
+  return TetState{voigt_of(linear_stress(displacement_gradient, lame(materials[tets.material[element]])))};
 }
 
 }  // namespace gfem

@@ -41,8 +41,12 @@ struct TetKind {
   static ElementTally internal_forces(Elements& tets, const std::vector<Material>& materials, const NodeStore& nodes,
                                       double dt_s, std::size_t begin, std::size_t end, CornerLoads<corners>& out) {
     const ElementTally tally = tet_internal_forces(tets, materials, nodes, dt_s, begin, end, out);
-    if (!tets.face_pressure.empty()) add_tet_face_pressure_loads(tets, nodes, begin, end, out);
+    pressure_loads(tets, nodes, begin, end, out);
     return tally;
+  }
+  static void pressure_loads(const Elements& tets, const NodeStore& nodes, std::size_t begin, std::size_t end,
+                             CornerLoads<corners>& out) {
+    if (!tets.face_pressure.empty()) add_tet_face_pressure_loads(tets, nodes, begin, end, out);
   }
 
   // tet_stable_length / c_d is a lower bound of the linear element's
@@ -62,6 +66,11 @@ struct TetKind {
   static ElementStiffness<corners, rotational> stiffness(const Elements& tets, std::size_t element,
                                                          const std::vector<Material>& materials,
                                                          const NodeStore& nodes);
+
+  // The small-strain stress C sym(grad u) of corner displacements u, by
+  // tet_shape and linear_stress as tet_stiffness builds K.
+  static State linear_state(const Elements& tets, std::size_t element, const std::vector<Material>& materials,
+                            const NodeStore& nodes, const ElementDisplacement<corners, rotational>& displacement);
 
   // One stress per element: location 0 is the element (its centroid).
   static constexpr std::array<std::string_view, 1> location_names{"centroid"};
