@@ -18,6 +18,7 @@
 #include "app/movie.hpp"
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
+#include "app/static_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/solid_quality.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
@@ -271,6 +272,7 @@ gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const Ru
   plan.end_time = o.until > 0.0 ? o.until : s.run.end_time;
   plan.probe_every = s.run.probe_every;
   plan.probed_spheres = s.probed_spheres;
+  if (element_total(s.model) > 0) plan.reference_positions = s.model.nodes.position;  // nodes.csv
   plan.census = s.census;
   plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                       : std::filesystem::path(o.out_dir);
@@ -324,8 +326,27 @@ void print_run_summary(const std::string& file, const gfem::Simulation& sim, con
   print_largest_element_stress(r, walls);
 }
 
+// [analysis] type = "static" or "modal": no time steps, so none of the
+// dynamic run's options apply.
+int run_structural(const std::string& file, const gfem::Scenario& s, const RunOptions& o) {
+  if (o.until > 0.0 || o.checkpoint_every >= 0.0 || !o.restart.empty() || o.movie) {
+    fmt::print(stderr, "{}: error: --until, --checkpoint-every, --restart and --movie belong to a dynamic run; this "
+                       "scenario asks for a {} analysis\n", file, gfem::analysis_name(s.analysis.type));
+    return kExitBadInput;
+  }
+  if (s.analysis.type == gfem::AnalysisType::modal) {
+    fmt::print(stderr, "{}: error: modal analysis: not available in this build\n", file);
+    return kExitBadInput;
+  }
+  const gfem::ThreadLimit limit(o.threads);
+  const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
+                                                      : std::filesystem::path(o.out_dir);
+  return gfem::run_static_analysis(file, s, dir);
+}
+
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
+  if (s.analysis.structural()) return run_structural(file, s, o);
   if (const std::optional<int> refused = refuse_run_options(file, s, o)) return *refused;
   const gfem::ThreadLimit limit(o.threads);
   gfem::RunPlan plan = plan_of(file, s, o);

@@ -140,6 +140,11 @@ FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& 
     for (std::size_t k = 0; k < list->size(); ++k)
       if (list->record[k].touching) ++p.contacts[list->first[k]];
 
+  capture_structure(model, state, frame);
+  return frame;
+}
+
+void FrameCapture::capture_structure(const Model& model, const SynchronisedState& state, FrameData& frame) const {
   WallFrame& w = frame.walls;
   w.position.resize(wall_node_.size());
   w.displacement.resize(wall_node_.size());
@@ -154,8 +159,7 @@ FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& 
     const ShellStress s = shell_stress(shell_elements(model), cell_element_[c], model.materials);
     w.von_mises[c] = *std::max_element(s.von_mises.begin(), s.von_mises.end());
   }
-  capture_solids(sim.model(), state, frame.solids);
-  return frame;
+  capture_solids(model, state, frame.solids);
 }
 
 void FrameCapture::capture_solids(const Model& model, const SynchronisedState& state, SolidFrame& out) const {

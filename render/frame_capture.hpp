@@ -26,6 +26,9 @@ class FrameCapture {
   FrameCapture(const Model& initial_model, const Vec3& gravity, bool with_contacts);
 
   FrameData capture(const Simulation& sim, const SynchronisedState& state, std::uint64_t step) const;
+  // The walls and solids alone (frame.walls, frame.solids), from a model and
+  // positions that no run stepped: a static analysis's deformed shape.
+  void capture_structure(const Model& model, const SynchronisedState& state, FrameData& frame) const;
   std::uint32_t layer_count() const { return layer_count_; }
 
  private:

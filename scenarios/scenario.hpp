@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/analysis_settings.hpp"
 #include "scenarios/output_settings.hpp"
 #include "scenarios/scenario_error.hpp"
 #include "solver/census.hpp"
@@ -87,6 +88,7 @@ struct Scenario {
   std::uint64_t source_crc = 0;  // CRC-32 of the file's text: checkpoints name it
   std::vector<ScenarioInput> input_files;  // each file named once, in the order the scenario reads them
   Model model;
+  AnalysisSettings analysis;  // [analysis]; a dynamic run without it
   RunSettings run;
   OutputSettings output;  // [output]; defaults (no frames, no VTK files) without it
   std::vector<std::uint32_t> probed_spheres;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "scenarios/analysis_input.hpp"
 #include "scenarios/contact_law_input.hpp"
 #include "scenarios/model_checks.hpp"
 #include "scenarios/output_input.hpp"
@@ -44,16 +45,38 @@ struct Parser {
   std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region"});
-    if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
+    TableReader top(root, "the scenario", file, {"analysis", "run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region"});
+    if (!root.contains("run")) {
+      if (out.analysis.structural()) return;  // gravity is all a static or modal analysis reads from [run]
+      throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
+    }
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
   }
 
+  static constexpr std::string_view kRunKeys[] = {
+      "dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "stiffness_damping", "skin",
+      "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max"};
+
+  // A static or modal analysis reads gravity; the keys only a time history
+  // reads are ignored, each with a warning, so that one scenario can be
+  // switched between analyses by [analysis] type alone.
+  void read_structural_run() {
+    if (!root.contains("run")) return;
+    TableReader t(*root.get("run")->as_table(), "[run]", file, kRunKeys);
+    out.model.gravity = t.optional_vector("gravity").value_or(Vec3::Zero());
+    for (const std::string_view key : kRunKeys)
+      if (key != "gravity" && t.has(key))
+        out.warnings.push_back(located_message(t.where(key), "warning",
+                                               fmt::format("[run].{} is ignored: only a dynamic run reads it, and "
+                                                           "this is a {} analysis",
+                                                           key, analysis_name(out.analysis.type))));
+    out.run.skin = 0.0;
+  }
+
   void read_run() {
-    TableReader t(*root.get("run")->as_table(), "[run]", file,
-                  {"dt", "end_time", "gravity", "probe_every", "allow_unstable_dt", "mass_damping", "stiffness_damping", "skin",
-                   "initial_overlap_tolerance", "checkpoint_every", "domain_min", "domain_max"});
+    if (out.analysis.structural()) return read_structural_run();
+    TableReader t(*root.get("run")->as_table(), "[run]", file, kRunKeys);
     RunSettings& run = out.run;
     run.dt = t.positive("dt");
     dt_location = t.where("dt");
@@ -298,12 +321,18 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
                            static_cast<uInt>(text.size()));
   Parser p{root, file_name, out, limits, {}, {}, {}};
+  read_analysis(root, file_name, out);
   p.read_top_level();
   p.read_run();
-  read_output(root, file_name, out);
+  if (!out.analysis.structural()) read_output(root, file_name, out);
+  else if (const toml::node* output = root.get("output"))
+    out.warnings.push_back(located_message(location_of(output->source(), file_name), "warning",
+                                           "[output] is ignored: a static analysis always writes its deformed mesh "
+                                           "as VTK files, and has no frames"));
   p.read_materials();
   p.read_interactions();
   p.read_spheres();
+  refuse_structural_spheres(out);
   p.check_sphere_interactions();
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
@@ -321,6 +350,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no elements");
   const double smallest_radius =
       out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
+  if (out.analysis.structural()) return out;  // no time steps, no contact: the checks below are the dynamic run's
   if (out.run.skin < 0.0)
     out.run.skin = out.model.spheres.size() > 0 ? 0.2 * smallest_radius : default_node_contact_skin(out.model);
   if (out.model.spheres.size() > 0 && out.run.skin > 2.0 * smallest_radius)

@@ -14,6 +14,7 @@ add_library(gfem_tasks
   row_file.cpp
   run_output.cpp
   element_output.cpp
+  node_output.cpp
   simulation.cpp
   step_graph.cpp
 )

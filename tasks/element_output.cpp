@@ -25,7 +25,11 @@ void write_element_table(const std::filesystem::path& dir, const Model& model) {
 }  // namespace
 
 void write_element_tables(const std::filesystem::path& dir, const Simulation& sim) {
-  for_each_element_kind([&]<class Kind>() { write_element_table<Kind>(dir, sim.model()); });
+  write_element_tables(dir, sim.model());
+}
+
+void write_element_tables(const std::filesystem::path& dir, const Model& model) {
+  for_each_element_kind([&]<class Kind>() { write_element_table<Kind>(dir, model); });
 }
 
 }  // namespace gfem

@@ -14,5 +14,6 @@ namespace gfem {
 // Writes each table atomically (tasks/atomic_file.hpp); none for a kind
 // without elements.
 void write_element_tables(const std::filesystem::path& dir, const Simulation& sim);
+void write_element_tables(const std::filesystem::path& dir, const Model& model);  // a static analysis's
 
 }  // namespace gfem

@@ -31,6 +31,7 @@ RunSummary run_to_end(Simulation& sim, const RunPlan& plan,
   std::unique_ptr<RunOutput> output;
   if (plan.output_dir) output = std::make_unique<RunOutput>(*plan.output_dir, plan.probed_spheres, plan.census, element_counts(sim.model()),
                                          plan.resume_output_bytes);
+  if (output) output->set_reference_positions(plan.reference_positions);
 
   // What a failed step falls back to: the state at each output row and each
   // checkpoint, when there is somewhere to save it.

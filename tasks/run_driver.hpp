@@ -18,6 +18,8 @@ struct RunPlan {
   double end_time = 0.0;       // s
   double probe_every = 0.0;    // s; 0: every step
   std::vector<std::uint32_t> probed_spheres;
+  // m, every node's position at t = 0: nodes.csv's reference (tasks/node_output.hpp); empty: no nodes.csv.
+  std::vector<Vec3> reference_positions;
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
   CensusPlan census;  // regions and domain counted in series.csv and the summary
 

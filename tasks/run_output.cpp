@@ -7,6 +7,7 @@
 
 #include "tasks/particle_output.hpp"
 #include "tasks/element_output.hpp"
+#include "tasks/node_output.hpp"
 
 namespace gfem {
 
@@ -20,9 +21,12 @@ std::vector<std::string> RunOutput::file_names(const std::vector<std::uint32_t>&
                                                const ElementCounts& elements) {
   std::vector<std::string> names = row_file_names(probed_spheres);
   names.push_back("particles.csv");
+  bool any_elements = false;
   for_each_element_kind([&]<class Kind>() {
     if (elements[kind_index<Kind>] > 0) names.emplace_back(Kind::csv_file);
+    any_elements = any_elements || elements[kind_index<Kind>] > 0;
   });
+  if (any_elements) names.emplace_back(kNodeTableName);
   return names;
 }
 
@@ -96,6 +100,8 @@ void RunOutput::write_particles(const Simulation& sim) {
   sim.synchronised(state_);
   write_particles_csv(dir_, sim, state_);
   write_element_tables(dir_, sim);
+  if (reference_positions_.size() == sim.model().nodes.size())
+    write_node_table(dir_, sim.model(), dynamic_node_results(sim.model(), state_.position, reference_positions_));
 }
 
 std::vector<std::uint64_t> RunOutput::bytes_written() const {

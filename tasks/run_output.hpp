@@ -43,9 +43,11 @@ class RunOutput {
   // Bytes in each file (series.csv, then the probes) up to its last whole
   // row, written or still buffered (tasks/row_file.hpp).
   std::vector<std::uint64_t> bytes_written() const;
-  // Writes particles.csv (tasks/particle_output.hpp) and each element kind's
-  // table (tasks/element_output.hpp) for the step just taken.
+  // Writes particles.csv (tasks/particle_output.hpp), each element kind's
+  // table (tasks/element_output.hpp) and, given reference positions,
+  // nodes.csv (tasks/node_output.hpp) for the step just taken.
   void write_particles(const Simulation& sim);
+  void set_reference_positions(std::vector<Vec3> positions) { reference_positions_ = std::move(positions); }
 
  private:
   std::unique_ptr<RowFile> series_;
@@ -56,6 +58,7 @@ class RunOutput {
   ElementCounts elements_{};  // per kind: columns in series.csv where not 0
   SynchronisedState state_;  // reused between rows
   std::filesystem::path dir_;
+  std::vector<Vec3> reference_positions_;  // m, per node at t = 0; empty: no nodes.csv
 };
 
 }  // namespace gfem

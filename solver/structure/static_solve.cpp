@@ -135,4 +135,18 @@ StaticSolution solve_static(const Model& model, SparseSolver solver, const PartN
   return out;
 }
 
+void set_linear_states(Model& model, const Eigen::VectorXd& displacement) {
+  for_each_element_kind([&]<class Kind>() {
+    auto& arrays = model.elements.of<Kind>();
+    constexpr int per_corner = Kind::rotational ? 6 : 3;
+    for (std::size_t e = 0; e < arrays.size(); ++e) {
+      ElementDisplacement<Kind::corners, Kind::rotational> u;
+      for (std::size_t a = 0; a < Kind::corners; ++a)
+        u.template segment<per_corner>(per_corner * static_cast<Eigen::Index>(a)) =
+            displacement.segment<per_corner>(kNodeDofs * static_cast<Eigen::Index>(arrays.nodes[e][a]));
+      arrays.state[e] = Kind::linear_state(arrays, e, model.materials, model.nodes, u);
+    }
+  });
+}
+
 }  // namespace gfem

@@ -66,4 +66,8 @@ inline constexpr double kStaticResidualLimit = 1e-8;
 StaticSolution solve_static(const Model& model, SparseSolver solver = default_sparse_solver(),
                             const PartNamer& name_part = {});
 
+// Each element's state (Kind::linear_state) from the full-DOF displacement
+// of a static solution, on the nodes' present (undeformed) positions.
+void set_linear_states(Model& model, const Eigen::VectorXd& displacement);
+
 }  // namespace gfem
