@@ -22,6 +22,7 @@
 #include "scenarios/scenario.hpp"
 #include "scenarios/solid_quality.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
+#include "solver/structure/structural_dofs.hpp"
 #include "tasks/checkpoint.hpp"
 #include "tasks/output_folder.hpp"
 #include "tasks/output_lock.hpp"
@@ -62,8 +63,22 @@ gfem::Scenario load(const std::string& file) {
   return s;
 }
 
+// gfem check of a static or modal scenario: what it will solve, no time steps.
+int check_structural(const std::string& file, const gfem::Scenario& s) {
+  fmt::print("scenario: {}\nanalysis: {}\nnodes: {}\nmaterials: {}\n", file, gfem::analysis_name(s.analysis.type),
+             s.model.nodes.size(), s.model.materials.size());
+  gfem::for_each_element_kind([&]<class Kind>() {
+    if (const std::size_t n = s.model.elements.of<Kind>().size(); n > 0) fmt::print("{}_elements: {}\n", Kind::step_name, n);
+  });
+  fmt::print("unknowns: {}\n", gfem::structural_dofs(s.model).count());
+  if (s.analysis.type == gfem::AnalysisType::modal)
+    fmt::print("modes: {}\nshift_hz: {}\n", s.analysis.modes, s.analysis.shift_hz);
+  return kExitOk;
+}
+
 int check(const std::string& file) {
   const gfem::Scenario s = load(file);
+  if (s.analysis.structural()) return check_structural(file, s);
   double mass = 0.0;
   for (std::size_t i = 0; i < s.model.spheres.size(); ++i) mass += s.model.nodes.mass[s.model.spheres.node[i]];
   const auto& ts = s.time_step;
@@ -212,6 +227,7 @@ struct RunOptions {
   bool movie = false;
   int movie_fps = 25;
   bool profile = false;  // the full table of time per stage instead of the short line
+  std::string solver;    // a static analysis's sparse solver: "cholmod", "ldlt"; empty: the default
 };
 
 // What a checkpoint of this scenario must match: its text and every file it reads.
@@ -329,8 +345,8 @@ void print_run_summary(const std::string& file, const gfem::Simulation& sim, con
 // [analysis] type = "static" or "modal": no time steps, so none of the
 // dynamic run's options apply.
 int run_structural(const std::string& file, const gfem::Scenario& s, const RunOptions& o) {
-  if (o.until > 0.0 || o.checkpoint_every >= 0.0 || !o.restart.empty() || o.movie) {
-    fmt::print(stderr, "{}: error: --until, --checkpoint-every, --restart and --movie belong to a dynamic run; this "
+  if (o.until > 0.0 || o.checkpoint_every >= 0.0 || !o.restart.empty() || o.movie || o.profile) {
+    fmt::print(stderr, "{}: error: --until, --checkpoint-every, --restart, --movie and --profile belong to a dynamic run; this "
                        "scenario asks for a {} analysis\n", file, gfem::analysis_name(s.analysis.type));
     return kExitBadInput;
   }
@@ -341,12 +357,19 @@ int run_structural(const std::string& file, const gfem::Scenario& s, const RunOp
   const gfem::ThreadLimit limit(o.threads);
   const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                                       : std::filesystem::path(o.out_dir);
-  return gfem::run_static_analysis(file, s, dir);
+  const gfem::SparseSolver solver = o.solver.empty()    ? gfem::default_sparse_solver()
+                                    : o.solver == "ldlt" ? gfem::SparseSolver::simplicial_ldlt
+                                                         : gfem::SparseSolver::cholmod;
+  return gfem::run_static_analysis(file, s, dir, solver);
 }
 
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
   if (s.analysis.structural()) return run_structural(file, s, o);
+  if (!o.solver.empty()) {
+    fmt::print(stderr, "{}: error: --solver belongs to a static analysis; this scenario is a dynamic run\n", file);
+    return kExitBadInput;
+  }
   if (const std::optional<int> refused = refuse_run_options(file, s, o)) return *refused;
   const gfem::ThreadLimit limit(o.threads);
   gfem::RunPlan plan = plan_of(file, s, o);
@@ -430,6 +453,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--movie", options.movie, "also encode the frames as DIR/movie.mp4 (needs ffmpeg on the PATH)");
   run_cmd->add_option("--movie-fps", options.movie_fps, "frames per second of the movie (default 25)")
       ->check(CLI::Range(1, 240));
+  run_cmd->add_option("--solver", options.solver,
+                      "sparse solver of a static analysis: cholmod (default) or ldlt (Eigen's SimplicialLDLT)")
+      ->check(CLI::IsMember({"cholmod", "ldlt"}));
   run_cmd->add_flag("--profile", options.profile,
                     "print, at the end, wall seconds per stage of the step graph and for output (stderr)");
 

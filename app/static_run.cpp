@@ -108,12 +108,13 @@ bool check_reactions(const std::string& file, const StaticSolution& solution) {
 
 }  // namespace
 
-int run_static_analysis(const std::string& file, const Scenario& s, const std::filesystem::path& dir) {
+int run_static_analysis(const std::string& file, const Scenario& s, const std::filesystem::path& dir,
+                        SparseSolver solver) {
   const OutputLock lock(dir);
   prepare_fresh_output_folder(FolderPlan{dir, planned_files(s.model), {}});
   StaticSolution solution;
   try {
-    solution = solve_static(s.model, default_sparse_solver(), [&](const UnsupportedPart& p) { return name_part(s, p); });
+    solution = solve_static(s.model, solver, [&](const UnsupportedPart& p) { return name_part(s, p); });
   } catch (const StaticModelError& e) {
     fmt::print(stderr, "{}: error: static analysis: {}\n", file, e.what());
     return kExitBadInput;

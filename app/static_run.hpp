@@ -6,11 +6,13 @@
 #include <string>
 
 #include "scenarios/scenario.hpp"
+#include "solver/structure/static_solve.hpp"
 
 namespace gfem {
 
 // Exit status: 0, 2 (the model has no unique answer: an unsupported part, a
 // mechanism, a degenerate element), 3 (the solve or its reaction check failed).
-int run_static_analysis(const std::string& file, const Scenario& scenario, const std::filesystem::path& out_dir);
+int run_static_analysis(const std::string& file, const Scenario& scenario, const std::filesystem::path& out_dir,
+                        SparseSolver solver);
 
 }  // namespace gfem

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # gfem against LIGGGHTS 3.8, back to back on this machine (issue 5).
-#   bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N]
+#   bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|static|all] [--steps N]
 #
 #   dense         scenarios/dense.toml vs bench/peers/dense.in, 5000 steps
 #   hopper_rigid  scenarios/hopper_rigid.toml vs bench/peers/hopper.in (the same rigid
@@ -15,6 +15,10 @@
 #   empty         the step graph on 8 spheres without contacts, 100000 steps: microseconds per step
 #   scale         the dense bed at about 1e4, 1e5 and 1e6 spheres, 200 steps: ns per
 #                 particle-step and peak memory per particle
+#   static        bench/static_hopper.toml (hopper.toml's shells, about 33 000 unknowns)
+#                 statically, CHOLMOD and SimplicialLDLT alternately, GFEM_BENCH_ROUNDS
+#                 times (default 3), then CHOLMOD at element sizes GFEM_BENCH_STATIC_SIZES
+#                 (default "0.02 0.014 0.01" m: about 33 000, 66 000 and 130 000 unknowns)
 #   all           each of the above in turn
 #
 # --steps N (or GFEM_BENCH_STEPS=N) replaces the default step count of the
@@ -37,7 +41,7 @@ peers=${GFEM_PEERS_DIR:-$here/bench/peers}
 dt=1e-5  # every benchmark scenario's dt, and the peers'
 
 usage() {
-  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|all] [--steps N] [--no-one-thread]" >&2
+  echo "usage: bench/compare.sh [dense|hopper_rigid|hopper|shells|solids|empty|scale|static|all] [--steps N] [--no-one-thread]" >&2
   exit 2
 }
 
@@ -47,7 +51,7 @@ mode_given=0
 one_thread=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    dense|hopper_rigid|hopper|shells|solids|empty|scale|all)
+    dense|hopper_rigid|hopper|shells|solids|empty|scale|static|all)
       [ "$mode_given" -eq 0 ] || { echo "compare.sh: give one benchmark, not '$mode' and '$1'" >&2; usage; }
       mode=$1; mode_given=1; shift ;;
     --steps)
@@ -55,7 +59,7 @@ while [ $# -gt 0 ]; do
       steps_override=$2; shift 2 ;;
     --steps=*) steps_override=${1#--steps=}; shift ;;
     --no-one-thread) one_thread=0; shift ;;
-    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,30p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
@@ -359,6 +363,30 @@ bench_solids() {
   fi
 }
 
+# The static analysis of the hopper's shells: seconds to assemble, factor and
+# solve as gfem prints them, per solver, and how CHOLMOD's grow with the mesh.
+static_row() {  # toml solver label
+  local out
+  out=$("$gfem" run "$1" --out "$scratch/static_out" --solver "$2" 2>/dev/null)
+  echo "$out" | awk -v label="$3" -v solver="$2" -F': ' '
+    /^unknowns/ { n = $2 } /^assemble_s/ { a = $2 } /^factor_s/ { f = $2 } /^solve_s/ { s = $2 }
+    END { printf "| %8s | %7s | %9d | %10.3f | %8.3f | %7.3f | %7.3f |\n", label, solver, n, a, f, s, a + f + s }'
+}
+
+bench_static() {
+  local toml=$here/bench/static_hopper.toml rounds=${GFEM_BENCH_ROUNDS:-3} r size solver
+  echo "== static: bench/static_hopper.toml (the hopper's and bin's shells), K u = F =="
+  echo "| size m   | solver  | unknowns  | assemble s | factor s | solve s | total s |"
+  echo "|----------|---------|-----------|------------|----------|---------|---------|"
+  for ((r = 0; r < rounds; ++r)); do
+    for solver in cholmod ldlt; do static_row "$toml" "$solver" 0.02; done
+  done
+  for size in ${GFEM_BENCH_STATIC_SIZES:-0.02 0.014 0.01}; do
+    sed "s/^element_size = 0.02 /element_size = $size /" "$toml" > "$scratch/static_$size.toml"
+    static_row "$scratch/static_$size.toml" cholmod "$size"
+  done
+}
+
 case "$mode" in
   dense|hopper_rigid|hopper|all) install_missing liggghts openmpi-bin ;;
 esac
@@ -372,5 +400,6 @@ case "$mode" in
   shells) bench_shells ;;
   solids) bench_solids ;;
   scale) bench_scale ;;
-  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_solids; bench_empty; bench_scale ;;
+  static) bench_static ;;
+  all) bench_dense; bench_hopper_rigid; bench_hopper; bench_shells; bench_solids; bench_empty; bench_scale; bench_static ;;
 esac

@@ -350,7 +350,15 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
     throw ScenarioError({file_name, 1, 1}, "the scenario has no spheres and no elements");
   const double smallest_radius =
       out.model.spheres.size() == 0 ? 0.0 : *std::min_element(out.model.spheres.radius.begin(), out.model.spheres.radius.end());
-  if (out.analysis.structural()) return out;  // no time steps, no contact: the checks below are the dynamic run's
+  if (out.analysis.structural()) {  // no time steps, no contact: the checks below are the dynamic run's
+    for (const char* key : {"plane", "region"})
+      if (const toml::node* unused = root.get(key))
+        out.warnings.push_back(located_message(
+            location_of(unused->source(), file_name), "warning",
+            fmt::format("[[{}]] is ignored: a {} analysis has no contact and no spheres", key,
+                        analysis_name(out.analysis.type))));
+    return out;
+  }
   if (out.run.skin < 0.0)
     out.run.skin = out.model.spheres.size() > 0 ? 0.2 * smallest_radius : default_node_contact_skin(out.model);
   if (out.model.spheres.size() > 0 && out.run.skin > 2.0 * smallest_radius)

@@ -9,7 +9,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${GFEM_BUILD_DIR:-$here/build}
 jobs=${GFEM_JOBS:-$(nproc)}
 
-packages=(cmake g++ make ccache libtbb-dev libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev libfmt-dev zlib1g-dev libvtk9-dev libosmesa6-dev libgmsh-dev)
+packages=(cmake g++ make ccache libtbb-dev libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev libfmt-dev zlib1g-dev libvtk9-dev libosmesa6-dev libgmsh-dev libsuitesparse-dev)
 
 install_missing() {
   local missing=()

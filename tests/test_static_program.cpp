@@ -1,0 +1,282 @@
+// `gfem run` on [analysis] type = "static" scenarios: square plates against
+// Timoshenko's closed forms through the scenario file and the program, what
+// the run writes and prints, and the refusals of models without a unique
+// answer and of bad [analysis] input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/program.hpp"
+
+namespace {
+
+using namespace gfem_test;
+using Catch::Matchers::Contains;
+
+constexpr double kSide = 1.0, kThickness = 0.01, kPressure = 1000.0;  // m, m, Pa
+constexpr double kYoung = 2.0e11, kPoisson = 0.3;
+
+// A square steel plate in the xy plane, supported on its whole boundary by `fix`, under a uniform pressure.
+std::string plate(const std::string& fix, const std::string& element_size = "0.05") {
+  return fmt::format(R"([analysis]
+type = "static"
+
+[[material]]
+name = "steel"
+young = {}
+poisson = {}
+density = 7800.0
+
+[[shell_mesh]]
+name = "plate"
+shape = "plate"
+material = "steel"
+thickness = {}
+element_size = {}
+corner = [0.0, 0.0, 0.0]
+edge_a = [{}, 0.0, 0.0]
+edge_b = [0.0, {}, 0.0]
+
+[[shell_mesh.support]]
+node_set = "boundary"
+fix = "{}"
+
+[[shell_mesh.load]]
+pressure = {}
+)",
+                     kYoung, kPoisson, kThickness, element_size, kSide, kSide, fix, kPressure);
+}
+
+double flexural_rigidity() { return kYoung * std::pow(kThickness, 3) / (12.0 * (1.0 - kPoisson * kPoisson)); }
+
+// uz of the node at the plate's centre, from nodes.csv.
+double centre_deflection(const fs::path& nodes_csv) {
+  const auto lines = lines_of(read_file(nodes_csv));
+  REQUIRE(lines.at(0) == "id,x,y,z,ux,uy,uz,rx,ry,rz,fx,fy,fz,mx,my,mz");
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto f = fields_of(lines[k]);
+    if (std::abs(f[1] - 0.5 * kSide) < 1e-9 && std::abs(f[2] - 0.5 * kSide) < 1e-9) return f[6];
+  }
+  FAIL("no node at the plate's centre");
+  return 0.0;
+}
+
+Result run_static(const TempDir& dir, const std::string& text) {
+  write_file(dir / "plate.toml", text);
+  return gfem(dir, "run plate.toml --out out");
+}
+
+}  // namespace
+
+TEST_CASE("static plate: a simply supported square plate under uniform pressure deflects as Navier's series",
+          "[static][shell][cli]") {
+  // Navier: w(a/2, a/2) = 16 q / (pi^6 D) sum_{m,n odd} (-1)^((m+n)/2-1) / (m n (m^2 + n^2)^2 / a^4)
+  // (Timoshenko & Woinowsky-Krieger, art. 30: 0.00406 q a^4 / D for a square).
+  double series = 0.0;
+  for (int m = 1; m < 200; m += 2)
+    for (int n = 1; n < 200; n += 2)
+      series += ((((m + n) / 2 - 1) % 2) ? -1.0 : 1.0) / (m * n * std::pow(m * m + n * n, 2));
+  const double expected = 16.0 * kPressure * std::pow(kSide, 4) / (std::pow(std::numbers::pi, 6) * flexural_rigidity()) * series;
+  REQUIRE(expected * flexural_rigidity() / (kPressure * std::pow(kSide, 4)) == Approx(0.00406).epsilon(0.002));
+  const TempDir dir("static_plate_ss");
+  const Result r = run_static(dir, plate("x y z"));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const double w = centre_deflection(dir / "out" / "nodes.csv");
+  CAPTURE(w, expected);
+  CHECK(w == Approx(expected).epsilon(0.01));
+}
+
+TEST_CASE("static plate: a clamped square plate under uniform pressure deflects as Timoshenko's table",
+          "[static][shell][cli]") {
+  // Timoshenko & Woinowsky-Krieger, table 35 (nu = 0.3): w_max = 0.00126 q a^4 / D.
+  const double expected = 0.00126 * kPressure * std::pow(kSide, 4) / flexural_rigidity();
+  const TempDir dir("static_plate_clamped");
+  const Result r = run_static(dir, plate("clamped"));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const double w = centre_deflection(dir / "out" / "nodes.csv");
+  CAPTURE(w, expected);
+  CHECK(w == Approx(expected).epsilon(0.02));  // the table's three digits and the 20 x 20 mesh
+}
+
+TEST_CASE("static run prints its solver and the reactions' balance with the load, and writes its files",
+          "[static][shell][cli]") {
+  const TempDir dir("static_plate_outputs");
+  const Result r = run_static(dir, plate("clamped", "0.1"));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("unknowns: ") && Contains("solver: CHOLMOD") && Contains("max_displacement_m: "));
+  // q a^2 along +z, taken by the supports along -z.
+  CHECK_THAT(r.out, Contains(fmt::format("applied_load_n: [0, 0, {:.9g}]", kPressure * kSide * kSide)));
+  CHECK_THAT(r.out, Contains(fmt::format("reaction_sum_n: ")));
+  CHECK(lines_of(read_file(dir / "out" / "shells.csv")).size() == 1 + 100);
+  CHECK(fs::exists(dir / "out" / "static_walls.vtu"));
+  // Reactions only on the supported boundary; their z sum is -q a^2.
+  double reaction_z = 0.0;
+  const auto lines = lines_of(read_file(dir / "out" / "nodes.csv"));
+  for (std::size_t k = 1; k < lines.size(); ++k) reaction_z += fields_of(lines[k])[12];
+  CHECK(reaction_z == Approx(-kPressure * kSide * kSide).epsilon(1e-9));
+}
+
+TEST_CASE("static run refuses a mesh with no support, naming the mesh and its nodes", "[static][shell][cli]") {
+  const TempDir dir("static_unsupported");
+  std::string text = plate("clamped", "0.25");
+  text += R"(
+[[shell_mesh]]
+name = "loose"
+shape = "plate"
+material = "steel"
+thickness = 0.01
+element_size = 0.5
+corner = [0.0, 0.0, 1.0]
+edge_a = [1.0, 0.0, 0.0]
+edge_b = [0.0, 1.0, 0.0]
+)";
+  const Result r = run_static(dir, text);
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("no support") && Contains("'loose'") && Contains("9 of its 9 nodes"));
+}
+
+TEST_CASE("static run refuses a mechanism, naming the free DOFs", "[static][shell][cli]") {
+  const TempDir dir("static_mechanism");
+  // Held at one edge in z alone: the plate turns about it and slides in its plane.
+  std::string text = plate("z", "0.25");
+  text.replace(text.find("\"boundary\""), 10, "\"edge_a0\"");
+  const Result r = run_static(dir, text);
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("mechanism") && Contains("(global id"));
+}
+
+TEST_CASE("static and modal scenarios with spheres are refused, naming the sphere entries", "[static][cli]") {
+  const TempDir dir("static_spheres");
+  std::string text = plate("clamped", "0.25");
+  text += "\n[[sphere]]\nmaterial = \"steel\"\nradius = 0.01\nposition = [0.5, 0.5, 0.1]\n";
+  const Result r = run_static(dir, text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("plate.toml:") && Contains("[[sphere]] #1") && Contains("pressure, point loads or gravity"));
+}
+
+TEST_CASE("[analysis]: bad values are refused at their file:line:col", "[static][input][cli]") {
+  struct Case {
+    std::string from, to, message;
+  };
+  const Case c = GENERATE(Case{"type = \"static\"", "type = \"statc\"", "plate.toml:2:8: error: [analysis].type"},
+                          Case{"type = \"static\"", "type = \"static\"\ngeometry = \"nonlinear\"",
+                               "plate.toml:3:12: error: [analysis].geometry"},
+                          Case{"type = \"static\"", "type = \"modal\"\nmodes = 0", "plate.toml:3:9: error: [analysis].modes"},
+                          Case{"type = \"static\"", "type = \"modal\"\nshift_hz = -1.0",
+                               "plate.toml:3:12: error: [analysis].shift_hz"},
+                          Case{"type = \"static\"", "type = \"static\"\nmodes = 4", "plate.toml:3:9: error: [analysis].modes"},
+                          Case{"type = \"static\"", "type = \"static\"\nsteps = 4", "plate.toml:3:1: error:"});
+  const TempDir dir("static_bad_input");
+  std::string text = plate("clamped", "0.25");
+  text.replace(text.find(c.from), c.from.size(), c.to);
+  const Result r = run_static(dir, text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains(c.message));
+}
+
+TEST_CASE("a modal scenario is read and not yet run", "[static][cli]") {
+  const TempDir dir("modal_not_yet");
+  std::string text = plate("clamped", "0.25");
+  text.replace(text.find("type = \"static\""), 15, "type = \"modal\"\nmodes = 20\nshift_hz = 5.0");
+  const Result r = run_static(dir, text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("modal analysis: not available in this build"));
+}
+
+TEST_CASE("a static scenario warns of the [run] keys only a dynamic run reads", "[static][cli]") {
+  const TempDir dir("static_run_keys");
+  std::string text = plate("clamped", "0.25");
+  text = "[run]\ndt = 1e-5\ngravity = [0.0, 0.0, -9.81]\n" + text;
+  const Result r = run_static(dir, text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.err, Contains("plate.toml:2:6: warning: [run].dt is ignored"));
+}
+
+namespace {
+
+// A steel strip 0.2 x 0.04 m clamped at x = 0, under its own weight; the
+// dynamic run relaxes it with mass damping near 2 omega_1 of the cantilever.
+std::string strip(const std::string& type) {
+  return fmt::format(R"([analysis]
+type = "{}"
+
+[run]
+dt = 2e-6
+end_time = 0.03
+gravity = [0.0, 0.0, -9.81]
+mass_damping = 1300.0
+
+[[material]]
+name = "steel"
+young = 2.0e11
+poisson = 0.3
+density = 7800.0
+
+[[shell_mesh]]
+name = "strip"
+shape = "plate"
+material = "steel"
+thickness = 0.005
+element_size = 0.02
+corner = [0.0, 0.0, 0.0]
+edge_a = [0.2, 0.0, 0.0]
+edge_b = [0.0, 0.04, 0.0]
+
+[[shell_mesh.support]]
+min = [-0.001, -0.001, -0.001]
+max = [0.001, 0.041, 0.001]
+fix = "clamped"
+)",
+                     type);
+}
+
+std::vector<std::vector<double>> rows_of(const fs::path& csv) {
+  std::vector<std::vector<double>> rows;
+  const auto lines = lines_of(read_file(csv));
+  for (std::size_t k = 1; k < lines.size(); ++k) rows.push_back(fields_of(lines[k]));
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("static = the dynamic relaxation's end state on the same strip, displacements and reactions",
+          "[static][shell][cli]") {
+  // The relaxed run's error decays as exp(-omega_1 t) with alpha = 2 omega_1
+  // (f_1 = 3.516 / (2 pi L^2) sqrt(E t^2 / (12 rho)) = 102 Hz): e^-19 after
+  // 0.03 s, far below the 1e-3 the explicit element's missing drilling
+  // regulariser and the corotational geometry may differ by.
+  const TempDir dir("static_vs_relaxed");
+  write_file(dir / "static.toml", strip("static"));
+  write_file(dir / "dynamic.toml", strip("dynamic"));
+  const Result s = gfem(dir, "run static.toml --out static");
+  INFO("static stdout: " << s.out << "\nstderr: " << s.err);
+  REQUIRE(s.status == 0);
+  const Result d = gfem(dir, "run dynamic.toml --out dynamic --threads 1");
+  INFO("dynamic stdout: " << d.out << "\nstderr: " << d.err);
+  REQUIRE(d.status == 0);
+  const auto a = rows_of(dir / "static" / "nodes.csv"), b = rows_of(dir / "dynamic" / "nodes.csv");
+  REQUIRE(a.size() == b.size());
+  double largest = 0.0, worst = 0.0, reaction_static = 0.0, reaction_dynamic = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    REQUIRE(a[k][0] == b[k][0]);  // the same node ids in the same order
+    largest = std::max(largest, std::abs(a[k][6]));
+    worst = std::max(worst, std::abs(a[k][6] - b[k][6]));
+    reaction_static += a[k][12];
+    reaction_dynamic += b[k][12];
+  }
+  const double weight = 7800.0 * 0.2 * 0.04 * 0.005 * 9.81;  // N
+  CAPTURE(largest, worst, reaction_static, reaction_dynamic, weight);
+  CHECK(worst < 1e-3 * largest);
+  CHECK(reaction_static == Approx(weight).epsilon(1e-9));
+  CHECK(reaction_dynamic == Approx(weight).epsilon(1e-3));
+}
