@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "support/program.hpp"
 
@@ -243,7 +244,13 @@ fix = "clamped"
 std::vector<std::vector<double>> rows_of(const fs::path& csv) {
   std::vector<std::vector<double>> rows;
   const auto lines = lines_of(read_file(csv));
-  for (std::size_t k = 1; k < lines.size(); ++k) rows.push_back(fields_of(lines[k]));
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    // A dynamic run leaves the rotations empty.
+    std::vector<double> row;
+    std::istringstream in(lines[k]);
+    for (std::string item; std::getline(in, item, ',');) row.push_back(item.empty() ? std::nan("") : std::stod(item));
+    rows.push_back(row);
+  }
   return rows;
 }
 

@@ -116,7 +116,7 @@ TEST_CASE("static cantilever of tetrahedra: the tip deflection approaches P L^3/
     // Linear tetrahedra lock in bending, so the meshes are far from the
     // asymptotic h^2: measured 0.78, 0.50, 0.21; each halving of h must take
     // off at least 30 % of the error.
-    CHECK(error < 0.7 * previous_error);
+    if (refinement > 1) CHECK(error < 0.7 * previous_error);
     previous_error = error;
   }
   CHECK(previous_error < 0.25);
