@@ -86,7 +86,7 @@ TEST_CASE("static plate: a simply supported square plate under uniform pressure 
   REQUIRE(r.status == 0);
   const double w = centre_deflection(dir / "out" / "nodes.csv");
   CAPTURE(w, expected);
-  CHECK(w == Approx(expected).epsilon(0.01));
+  CHECK(w == Approx(expected).epsilon(0.005));  // measured 0.2 % on the 20 x 20 mesh
 }
 
 TEST_CASE("static plate: a clamped square plate under uniform pressure deflects as Timoshenko's table",
@@ -99,7 +99,7 @@ TEST_CASE("static plate: a clamped square plate under uniform pressure deflects 
   REQUIRE(r.status == 0);
   const double w = centre_deflection(dir / "out" / "nodes.csv");
   CAPTURE(w, expected);
-  CHECK(w == Approx(expected).epsilon(0.02));  // the table's three digits and the 20 x 20 mesh
+  CHECK(w == Approx(expected).epsilon(0.01));  // the table's three digits and the 20 x 20 mesh: measured 0.5 %
 }
 
 TEST_CASE("static run prints its solver and the reactions' balance with the load, and writes its files",

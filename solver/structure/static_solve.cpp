@@ -94,7 +94,7 @@ StaticSolution solve_static(const Model& model, SparseSolver solver, const PartN
                                     : fmt::format("the elements connected to node {} ({} nodes)", p.first_node,
                                                   p.node_count));
     throw StaticModelError(fmt::format("{} of the structure {} no support and would move as a rigid body; give "
-                                       "each a [support] or connect it:{}",
+                                       "each a [[shell_mesh.support]] or [[solid_mesh.support]], or connect it to a supported part:{}",
                                        parts.size() == 1 ? "a part" : fmt::format("{} parts", parts.size()),
                                        parts.size() == 1 ? "has" : "have", named));
   }
