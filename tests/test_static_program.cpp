@@ -287,3 +287,29 @@ TEST_CASE("static = the dynamic relaxation's end state on the same strip, displa
   CHECK(reaction_static == Approx(weight).epsilon(1e-9));
   CHECK(reaction_dynamic == Approx(weight).epsilon(1e-3));
 }
+
+TEST_CASE("gfem check of a static scenario prints its unknowns, not time steps", "[static][cli]") {
+  const TempDir dir("static_check");
+  write_file(dir / "plate.toml", plate("clamped", "0.25"));
+  const Result r = gfem(dir, "check plate.toml");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains("analysis: static") && Contains("shell_elements: 16"));
+  // 5 x 5 nodes, the 16 on the boundary clamped: 9 nodes of 6 DOFs.
+  CHECK_THAT(r.out, Contains("unknowns: 54"));
+  CHECK(r.out.find("dt_s") == std::string::npos);
+}
+
+TEST_CASE("a static run writes the same bits on 1 and 2 threads", "[static][determinism][cli]") {
+  const TempDir dir("static_threads");
+  write_file(dir / "plate.toml", plate("clamped", "0.1"));
+  const Result one = gfem(dir, "run plate.toml --out one --threads 1");
+  const Result two = gfem(dir, "run plate.toml --out two --threads 2");
+  INFO("stderr: " << one.err << two.err);
+  REQUIRE(one.status == 0);
+  REQUIRE(two.status == 0);
+  for (const char* name : {"nodes.csv", "shells.csv"}) {
+    INFO(name);
+    CHECK(read_file(dir / "one" / name) == read_file(dir / "two" / name));
+  }
+}

@@ -114,6 +114,13 @@ StaticSolution solve_static(const Model& model, SparseSolver solver, const PartN
   const bool factored = factor->factor(k);
   const Eigen::VectorXd pivots = factor->pivots();
   out.factor_s = seconds_since(start);
+  if (!factored && solver == SparseSolver::cholmod) {
+    // LL^T stops at the first pivot that is not positive and leaves the rest
+    // unknown; LDL^T goes on to the end, so it names every weak DOF.
+    const std::unique_ptr<SparseFactor> diagnosis = make_sparse_factor(SparseSolver::simplicial_ldlt);
+    diagnosis->factor(k);
+    refuse_mechanism(model, dofs, diagnosis->pivots(), k);
+  }
   for (int u = 0; u < dofs.count(); ++u)
     if (!factored || !(pivots[u] > kPivotRatio * k.coeff(u, u))) refuse_mechanism(model, dofs, pivots, k);
 
