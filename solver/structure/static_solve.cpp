@@ -103,8 +103,7 @@ StaticSolution solve_static(const Model& model, SparseSolver solver, const PartN
   out.solver = solver;
   out.unknowns = dofs.count();
   auto start = Clock::now();
-  const Eigen::SparseMatrix<double> full = assemble_stiffness(model);
-  const Eigen::SparseMatrix<double> k = unknowns_block(full, dofs);
+  const Eigen::SparseMatrix<double> k = assemble_unknowns_stiffness(model, dofs);
   out.load = static_load(model);
   const Eigen::VectorXd f = restrict_to(out.load, dofs);
   out.assemble_s = seconds_since(start);
@@ -135,7 +134,7 @@ StaticSolution solve_static(const Model& model, SparseSolver solver, const PartN
                                          out.relative_residual, kStaticResidualLimit));
   out.displacement = Eigen::VectorXd::Zero(out.load.size());
   for (int i = 0; i < dofs.count(); ++i) out.displacement[dofs.full_of[static_cast<std::size_t>(i)]] = u[i];
-  out.reaction = full * out.displacement - out.load;
+  out.reaction = stiffness_times(model, out.displacement) - out.load;
   for (Eigen::Index d = 0; d < out.reaction.size(); ++d)
     if (!dofs.carried[static_cast<std::size_t>(d)] || dofs.unknown_of[static_cast<std::size_t>(d)] >= 0)
       out.reaction[d] = 0.0;

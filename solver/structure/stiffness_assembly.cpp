@@ -1,5 +1,6 @@
 #include "solver/structure/stiffness_assembly.hpp"
 
+#include <array>
 #include <vector>
 
 #include "solver/elements/element_kinds.hpp"
@@ -26,6 +27,49 @@ Eigen::SparseMatrix<double> assemble_stiffness(const Model& model) {
   Eigen::SparseMatrix<double> stiffness(dofs, dofs);
   stiffness.setFromTriplets(entries.begin(), entries.end());
   return stiffness;
+}
+
+Eigen::SparseMatrix<double> assemble_unknowns_stiffness(const Model& model, const StructuralDofs& dofs) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model.elements.of<Kind>();
+    constexpr int per_corner = Kind::rotational ? 6 : 3;
+    constexpr int element_dofs = static_cast<int>(Kind::corners) * per_corner;
+    entries.reserve(entries.size() + arrays.size() * element_dofs * element_dofs);
+    std::array<int, element_dofs> unknown;
+    for (std::size_t e = 0; e < arrays.size(); ++e) {
+      const ElementStiffness<Kind::corners, Kind::rotational> k = Kind::stiffness(arrays, e, model.materials, model.nodes);
+      for (int a = 0; a < element_dofs; ++a)
+        unknown[a] = dofs.unknown_of[kNodeDofs * arrays.nodes[e][a / per_corner] + a % per_corner];
+      for (int b = 0; b < element_dofs; ++b)
+        if (unknown[b] >= 0)
+          for (int a = 0; a < element_dofs; ++a)
+            if (unknown[a] >= 0) entries.emplace_back(unknown[a], unknown[b], k(a, b));
+    }
+  });
+  Eigen::SparseMatrix<double> block(dofs.count(), dofs.count());
+  block.setFromTriplets(entries.begin(), entries.end());
+  return block;
+}
+
+Eigen::VectorXd stiffness_times(const Model& model, const Eigen::VectorXd& u) {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(u.size());
+  for_each_element_kind([&]<class Kind>() {
+    const auto& arrays = model.elements.of<Kind>();
+    constexpr int per_corner = Kind::rotational ? 6 : 3;
+    for (std::size_t e = 0; e < arrays.size(); ++e) {
+      ElementDisplacement<Kind::corners, Kind::rotational> local;
+      for (std::size_t a = 0; a < Kind::corners; ++a)
+        local.template segment<per_corner>(per_corner * static_cast<Eigen::Index>(a)) =
+            u.segment<per_corner>(kNodeDofs * static_cast<Eigen::Index>(arrays.nodes[e][a]));
+      const ElementDisplacement<Kind::corners, Kind::rotational> f =
+          Kind::stiffness(arrays, e, model.materials, model.nodes) * local;
+      for (std::size_t a = 0; a < Kind::corners; ++a)
+        out.segment<per_corner>(kNodeDofs * static_cast<Eigen::Index>(arrays.nodes[e][a])) +=
+            f.template segment<per_corner>(per_corner * static_cast<Eigen::Index>(a));
+    }
+  });
+  return out;
 }
 
 Eigen::SparseMatrix<double> unknowns_block(const Eigen::SparseMatrix<double>& full, const StructuralDofs& dofs) {
