@@ -313,3 +313,68 @@ TEST_CASE("a static run writes the same bits on 1 and 2 threads", "[static][dete
     CHECK(read_file(dir / "one" / name) == read_file(dir / "two" / name));
   }
 }
+
+namespace {
+
+// scenario_texts.hpp's rubber column (nu = 0, 0.1 x 0.1 x 0.4 m, 24
+// tetrahedra) statically under its own weight, its base held by `fix`.
+std::string static_column(const std::string& fix) {
+  return fmt::format(R"([analysis]
+type = "static"
+
+[run]
+gravity = [0.0, 0.0, -9.81]
+
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.0
+density = 1000.0
+
+[[solid_mesh]]
+name = "column"
+shape = "box"
+material = "rubber"
+corner = [0.0, 0.0, 0.0]
+size = [0.1, 0.1, 0.4]
+element_size = 0.1
+
+[[solid_mesh.support]]
+node_set = "z0"
+fix = "{}"
+)",
+                     fix);
+}
+
+}  // namespace
+
+TEST_CASE("static column of tetrahedra under its own weight shortens by rho g H^2 / (2 E)", "[static][tet][cli]") {
+  const TempDir dir("static_column");
+  write_file(dir / "column.toml", static_column("x y z"));
+  const Result r = gfem(dir, "run column.toml --out out");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  // A bar under a uniform body force: u(H) = rho g H^2 / (2 E) (nu = 0: no
+  // lateral coupling); the top nodes' mean, the lumped loads being exact per layer.
+  const double expected = -1000.0 * 9.81 * 0.4 * 0.4 / (2.0 * 1e7);
+  double top = 0.0;
+  int count = 0;
+  const auto lines = lines_of(read_file(dir / "out" / "nodes.csv"));
+  for (std::size_t k = 1; k < lines.size(); ++k)
+    if (const auto f = fields_of(lines[k]); std::abs(f[3] - 0.4) < 1e-12) top += f[6], ++count;
+  REQUIRE(count == 4);
+  CAPTURE(top / count, expected);
+  CHECK(top / count == Approx(expected).epsilon(0.005));
+  CHECK(lines_of(read_file(dir / "out" / "solids.csv")).size() == 1 + 24);
+  CHECK(fs::exists(dir / "out" / "static_solids.vtu"));
+}
+
+TEST_CASE("static column held in z alone is refused as a mechanism of three DOFs", "[static][tet][cli]") {
+  const TempDir dir("static_column_mechanism");
+  write_file(dir / "column.toml", static_column("z"));
+  const Result r = gfem(dir, "run column.toml --out out");
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  // Sliding in x and y and turning about z.
+  CHECK_THAT(r.err, Contains("mechanism: 3 of the 56 free DOFs"));
+}
