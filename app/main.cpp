@@ -16,9 +16,11 @@
 
 #include "app/frame_output.hpp"
 #include "app/mesh_command.hpp"
+#include "app/modal_run.hpp"
 #include "app/movie.hpp"
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
+#include "app/static_run.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/solid_quality.hpp"
 #include "solver/elements/tet/tet_kind.hpp"
@@ -89,8 +91,22 @@ void print_highest_mode(const gfem::Scenario& s) {
              mode->stable_step_s(), s.run.dt / mode->stable_step_s(), element_step, element_step / mode->stable_step_s());
 }
 
+// gfem check of a static or modal scenario: what it will solve, no time steps.
+int check_structural(const std::string& file, const gfem::Scenario& s) {
+  fmt::print("scenario: {}\nanalysis: {}\nnodes: {}\nmaterials: {}\n", file, gfem::analysis_name(s.analysis.type),
+             s.model.nodes.size(), s.model.materials.size());
+  gfem::for_each_element_kind([&]<class Kind>() {
+    if (const std::size_t n = s.model.elements.of<Kind>().size(); n > 0) fmt::print("{}_elements: {}\n", Kind::step_name, n);
+  });
+  fmt::print("unknowns: {}\n", gfem::structural_dofs(s.model).count());
+  if (s.analysis.type == gfem::AnalysisType::modal)
+    fmt::print("modes: {}\nshift_hz: {}\n", s.analysis.modes, s.analysis.shift_hz);
+  return kExitOk;
+}
+
 int check(const std::string& file) {
   const gfem::Scenario s = load(file);
+  if (s.analysis.structural()) return check_structural(file, s);
   double mass = 0.0;
   for (std::size_t i = 0; i < s.model.spheres.size(); ++i) mass += s.model.nodes.mass[s.model.spheres.node[i]];
   const auto& ts = s.time_step;
@@ -244,6 +260,7 @@ struct RunOptions {
   bool movie = false;
   int movie_fps = 25;
   bool profile = false;  // the full table of time per stage instead of the short line
+  std::string solver;    // a static analysis's sparse solver: "cholmod", "ldlt"; empty: the default
 };
 
 // What a checkpoint of this scenario must match: its text and every file it reads.
@@ -314,6 +331,7 @@ gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const Ru
     for (const gfem::WallSource& w : s.walls) loads.meshes.push_back({w.name, w.first_node, w.node_count});
     plan.wall_loads = std::move(loads);
   }
+  if (element_total(s.model) > 0) plan.reference_positions = s.model.nodes.position;  // nodes.csv
   plan.census = s.census;
   plan.output_dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
                                       : std::filesystem::path(o.out_dir);
@@ -372,8 +390,37 @@ void print_run_summary(const std::string& file, const gfem::Simulation& sim, con
   print_largest_element_stress(r, walls);
 }
 
+// [analysis] type = "static" or "modal": no time steps, so none of the
+// dynamic run's options apply.
+int run_structural(const std::string& file, const gfem::Scenario& s, const RunOptions& o) {
+  if (o.until > 0.0 || o.checkpoint_every >= 0.0 || !o.restart.empty() || o.movie || o.profile) {
+    fmt::print(stderr, "{}: error: --until, --checkpoint-every, --restart, --movie and --profile belong to a dynamic run; this "
+                       "scenario asks for a {} analysis\n", file, gfem::analysis_name(s.analysis.type));
+    return kExitBadInput;
+  }
+  const gfem::ThreadLimit limit(o.threads);
+  const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
+                                                      : std::filesystem::path(o.out_dir);
+  if (s.analysis.type == gfem::AnalysisType::modal) {
+    if (!o.solver.empty()) {
+      fmt::print(stderr, "{}: error: --solver belongs to a static analysis; this scenario asks for a modal one\n", file);
+      return kExitBadInput;
+    }
+    return gfem::run_modal(file, s, dir);
+  }
+  const gfem::SparseSolver solver = o.solver.empty()    ? gfem::default_sparse_solver()
+                                    : o.solver == "ldlt" ? gfem::SparseSolver::simplicial_ldlt
+                                                         : gfem::SparseSolver::cholmod;
+  return gfem::run_static_analysis(file, s, dir, solver);
+}
+
 int run(const std::string& file, const RunOptions& o) {
   gfem::Scenario s = load(file);
+  if (s.analysis.structural()) return run_structural(file, s, o);
+  if (!o.solver.empty()) {
+    fmt::print(stderr, "{}: error: --solver belongs to a static analysis; this scenario is a dynamic run\n", file);
+    return kExitBadInput;
+  }
   if (const std::optional<int> refused = refuse_run_options(file, s, o)) return *refused;
   const gfem::ThreadLimit limit(o.threads);
   gfem::RunPlan plan = plan_of(file, s, o);
@@ -458,6 +505,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--movie", options.movie, "also encode the frames as DIR/movie.mp4 (needs ffmpeg on the PATH)");
   run_cmd->add_option("--movie-fps", options.movie_fps, "frames per second of the movie (default 25)")
       ->check(CLI::Range(1, 240));
+  run_cmd->add_option("--solver", options.solver,
+                      "sparse solver of a static analysis: cholmod (default) or ldlt (Eigen's SimplicialLDLT)")
+      ->check(CLI::IsMember({"cholmod", "ldlt"}));
   run_cmd->add_flag("--profile", options.profile,
                     "print, at the end, wall seconds per stage of the step graph and for output (stderr)");
 

@@ -16,6 +16,7 @@ add_library(gfem_tasks
   run_output.cpp
   element_output.cpp
   modal_analysis.cpp
+  node_output.cpp
   simulation.cpp
   step_graph.cpp
 )

@@ -23,6 +23,8 @@ struct RunPlan {
   std::vector<std::uint32_t> probed_spheres;
   std::vector<NodeProbe> probed_nodes;  // [[probe]] (solver/node_probe.hpp)
   std::optional<WallLoadPlan> wall_loads;  // [output] wall_loads: series.csv columns per wall
+  // m, every node's position at t = 0: nodes.csv's reference (tasks/node_output.hpp); empty: no nodes.csv.
+  std::vector<Vec3> reference_positions;
   std::optional<std::filesystem::path> output_dir;  // empty: write nothing
   CensusPlan census;  // regions and domain counted in series.csv and the summary
   // [run] stop_when_kinetic_below: f in (0, 1), or 0: run to end_time. The
