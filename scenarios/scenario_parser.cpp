@@ -19,6 +19,7 @@
 #include "scenarios/solid_input.hpp"
 #include "scenarios/solid_loads.hpp"
 #include "scenarios/sphere_lattice.hpp"
+#include "scenarios/sphere_pack_input.hpp"
 #include "scenarios/toml_guard.hpp"
 #include "scenarios/toml_reader.hpp"
 #include "scenarios/wall_input.hpp"
@@ -44,7 +45,7 @@ struct Parser {
   std::uint16_t material(const TableReader& t, std::string_view key) { return material_named(t, key, material_index); }
 
   void read_top_level() {
-    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "plane", "shell_mesh", "solid_mesh", "region"});
+    TableReader top(root, "the scenario", file, {"run", "output", "material", "interaction", "sphere", "sphere_block", "sphere_pack", "plane", "shell_mesh", "solid_mesh", "region"});
     if (!root.contains("run")) throw ScenarioError({file, 1, 1}, "the scenario has no [run] table");
     if (!root.get("run")->is_table())
       throw ScenarioError(location_of(root.get("run")->source(), file), "'run' must be a table, written [run]");
@@ -210,6 +211,44 @@ struct Parser {
     }
   }
 
+  // Random packs of a size distribution (scenarios/sphere_pack.hpp).
+  void read_sphere_packs() {
+    const toml::array* array = tables("sphere_pack");
+    if (!array) return;
+    int number = 0;
+    for (const auto& node : *array) {
+      TableReader t(*node.as_table(), fmt::format("[[sphere_pack]] #{}", ++number), file, sphere_pack_keys());
+      const std::uint16_t mat = material(t, "material");
+      const std::size_t room = limits.max_spheres - std::min(limits.max_spheres, out.model.spheres.size());
+      PackRequest request = read_sphere_pack(t, out.model.materials[mat].density, room);
+      std::vector<Vec3> existing;
+      existing.reserve(out.model.spheres.size());
+      for (std::uint32_t node : out.model.spheres.node) existing.push_back(out.model.nodes.position[node]);
+      request.existing_centre = &existing;
+      request.existing_radius = &out.model.spheres.radius;
+      PackedSpheres pack;
+      try {
+        pack = pack_spheres(request);
+      } catch (const PackFailure& failure) {
+        t.fail(request.target.kind == PackTarget::Kind::count ? "count"
+               : request.target.kind == PackTarget::Kind::mass ? "mass" : "volume_fraction",
+               failure.what());
+      }
+      const Vec3 velocity = t.optional_vector("velocity").value_or(Vec3::Zero());
+      const Vec3 spin = t.optional_vector("spin").value_or(Vec3::Zero());
+      SphereSource source{static_cast<std::uint32_t>(out.model.spheres.size()),
+                          static_cast<std::uint32_t>(pack.centre.size()), t.name(), t.where(),
+                          t.where("radius_distribution")};
+      for (std::size_t s = 0; s < pack.centre.size(); ++s) {
+        const std::size_t id = out.model.add_sphere(pack.centre[s], pack.radius[s], mat);
+        const std::size_t sphere_node = out.model.spheres.node[id];
+        out.model.nodes.velocity[sphere_node] = velocity;
+        out.model.nodes.angular_velocity[sphere_node] = spin;
+      }
+      out.sphere_sources.push_back(source);
+    }
+  }
+
   void read_planes() {
     const toml::array* array = tables("plane");
     if (!array) return;
@@ -304,6 +343,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.read_materials();
   p.read_interactions();
   p.read_spheres();
+  p.read_sphere_packs();
   p.check_sphere_interactions();
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);

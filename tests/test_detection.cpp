@@ -63,26 +63,12 @@ TEST_CASE("the Verlet list holds every touching pair at every step", "[detection
   CAPTURE(seed, large);
   gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(cloud(seed, 300, large)));
   REQUIRE(sim.contacts().sizes.large.size() == static_cast<std::size_t>(large));
-  const auto& s = sim.model().spheres;
   std::uint64_t touching_seen = 0;
   for (int step = 0; step < 1000; ++step) {
     sim.step();
-    // The force stage of this step saw the positions before the update: check
-    // the list against the positions the next step will see.
-    const auto& pairs = sim.contacts().sphere_pairs;
-    REQUIRE(std::is_sorted(pairs.key.begin(), pairs.key.end()));
-    const auto& x = sim.model().nodes.position;
-    const double skin = sim.contacts().skin;
-    // Pairs closer than the sum of radii plus the skin left unused.
-    for (std::uint32_t i = 0; i < s.size(); ++i)
-      for (std::uint32_t j = i + 1; j < s.size(); ++j) {
-        const double gap = (x[s.node[j]] - x[s.node[i]]).norm() - s.radius[i] - s.radius[j];
-        if (gap < 0.0) ++touching_seen;
-        if (gap < 0.0 && !sim.report().rebuilt) {
-          INFO("step " << step << " pair " << i << "," << j << " gap " << gap << " skin " << skin);
-          REQUIRE(listed(pairs, gfem::pair_key(i, j)));
-        }
-      }
+    // The force stage of this step saw the positions before the update: the
+    // list is checked against the positions the next step will see.
+    touching_seen += gfem::test::require_touching_pairs_listed(sim, step);
   }
   CHECK(touching_seen > 100);
   CHECK(sim.contacts().rebuild_count > 2);

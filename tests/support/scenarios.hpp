@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scenarios/scenario.hpp"
+#include "solver/contact/pair_list.hpp"
 #include "tasks/run_driver.hpp"
 #include "tasks/simulation.hpp"
 #include "tasks/thread_limit.hpp"
@@ -133,6 +134,27 @@ inline RunSummary run_on_threads(const Scenario& scenario, int threads, double e
   RunPlan plan;
   plan.end_time = end_time;
   return run_to_end(sim, plan);
+}
+
+// Checks, after a step, that every pair of spheres that overlaps at the
+// positions the next step will see is in the Verlet list (unless the step
+// rebuilt it, which lists them anew); returns how many pairs overlap.
+inline std::uint64_t require_touching_pairs_listed(const Simulation& sim, int step) {
+  const auto& s = sim.model().spheres;
+  const auto& pairs = sim.contacts().sphere_pairs;
+  REQUIRE(std::is_sorted(pairs.key.begin(), pairs.key.end()));
+  const auto& x = sim.model().nodes.position;
+  std::uint64_t touching = 0;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t j = i + 1; j < s.size(); ++j) {
+      const double gap = (x[s.node[j]] - x[s.node[i]]).norm() - s.radius[i] - s.radius[j];
+      if (gap >= 0.0) continue;
+      ++touching;
+      if (sim.report().rebuilt) continue;
+      INFO("step " << step << " pair " << i << "," << j << " gap " << gap << " skin " << sim.contacts().skin);
+      REQUIRE(std::binary_search(pairs.key.begin(), pairs.key.end(), pair_key(i, j)));
+    }
+  return touching;
 }
 
 // One sphere's synchronised state after every step (time of the state in t).

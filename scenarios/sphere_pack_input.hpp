@@ -1,0 +1,18 @@
+#pragma once
+// The keys of one [[sphere_pack]] (docs/scenarios.md): region, size
+// distribution, target and seed, checked with the file, line and column of
+// each value; the packing itself is scenarios/sphere_pack.hpp.
+#include <cstddef>
+
+#include "scenarios/sphere_pack.hpp"
+#include "scenarios/toml_reader.hpp"
+
+namespace gfem {
+
+// Every key a [[sphere_pack]] may hold.
+std::span<const std::string_view> sphere_pack_keys();
+
+// The request of the table t for spheres of the given density (kg/m3).
+PackRequest read_sphere_pack(const TableReader& t, double density, std::size_t max_spheres);
+
+}  // namespace gfem
