@@ -130,6 +130,28 @@ void read_rolling(const TableReader& t, RollingLaw& rolling) {
   rolling.damping_ratio = optional_non_negative(t, "rolling_damping_ratio", "a ratio of critical damping").value_or(0.0);
 }
 
+// Cohesion (solver/contact/cohesion.hpp): none by default.
+void read_cohesion(const TableReader& t, CohesionLaw& cohesion) {
+  if (!t.has("cohesion")) {
+    if (t.has("cohesion_energy_density"))
+      t.fail("cohesion_energy_density", "is read by cohesion = \"sjkr\" only; name the model");
+    return;
+  }
+  const std::string name = t.string("cohesion");
+  const CohesionModelDescriptor* d = cohesion_model_named(name);
+  if (!d) t.fail("cohesion", fmt::format("unknown model '{}'; expected \"none\" or \"sjkr\"", name));
+  cohesion.model = d->model;
+  if (d->model == CohesionModel::none) {
+    if (t.has("cohesion_energy_density"))
+      t.fail("cohesion_energy_density", "is read by cohesion = \"sjkr\" only");
+    return;
+  }
+  if (!t.has("cohesion_energy_density"))
+    throw ScenarioError(t.where("cohesion"), fmt::format("{}.cohesion = \"{}\" needs cohesion_energy_density (k_c "
+                                                         "in J/m3, > 0)", t.name(), d->name));
+  cohesion.energy_density = t.positive("cohesion_energy_density");
+}
+
 }  // namespace
 
 std::string normal_law_names() {
@@ -147,6 +169,7 @@ ContactLaw read_contact_law(const TableReader& t, std::vector<std::string>& warn
   if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
   read_tangential_dashpot(t, law);
   read_rolling(t, law.rolling);
+  read_cohesion(t, law.cohesion);
   if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
   const std::string ratio_laws = law_names(
       [](const NormalLawDescriptor& l) { return l.tangential_stiffness_ratio != KeyUse::refused; }, "and", false);

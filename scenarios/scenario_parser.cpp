@@ -131,7 +131,8 @@ struct Parser {
       TableReader t(*node.as_table(), fmt::format("[[interaction]] #{}", ++number), file,
                     {"materials", "normal", "stiffness", "restitution", "friction", "tangential_stiffness",
                      "tangential_stiffness_ratio", "clip_attraction", "normal_damping", "tangential_damping",
-                     "tangential_damping_ratio", "rolling_model", "rolling_friction", "rolling_damping_ratio"});
+                     "tangential_damping_ratio", "rolling_model", "rolling_friction", "rolling_damping_ratio",
+                     "cohesion", "cohesion_energy_density"});
       const auto names = t.strings("materials", 2);
       std::uint16_t ab[2];
       for (int k = 0; k < 2; ++k) {

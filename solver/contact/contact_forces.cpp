@@ -60,9 +60,11 @@ double rolling_inertia(const NodeStore& n, std::uint32_t node, double radius) {
 }
 
 // Whether a law's sphere pairs may go four at a time: rolling resistance
-// has no lane form (it is one-contact work: rolling_resistance.cpp).
+// and cohesion have no lane form (one-contact work: rolling_resistance.cpp,
+// cohesion.cpp).
 bool goes_in_lanes(const ContactLaw& law) {
-  return has_lane_form(law.normal) && law.rolling.model == RollingModel::none;
+  return has_lane_form(law.normal) && law.rolling.model == RollingModel::none &&
+         law.cohesion.model == CohesionModel::none;
 }
 
 // One touching pair through the one-contact path (any law, any rotation).

@@ -143,9 +143,14 @@ double respond(const ContactLaw& law, const ContactKinematics& k, double dt,
   history.force = eigen(out.history.force);
   history.normal = eigen(out.history.normal);
   record.force = eigen(out.force);
+  // Cohesion pulls the first body towards the second beside the normal law,
+  // as LIGGGHTS adds it: the Coulomb bound and the rolling couple read the
+  // normal law's force alone (docs/scenarios.md, "Cohesion").
+  const CohesionResponse cohesion = cohesion_response(law.cohesion, k.r1, k.r2, k.overlap);
+  record.force += cohesion.force * k.normal;
   record.torque_first = eigen(out.torque_first);
   record.torque_second = eigen(out.torque_second);
-  record.elastic_energy = out.elastic_energy;
+  record.elastic_energy = out.elastic_energy + cohesion.energy;
   record.touching = true;
   return out.normal_force;
 }

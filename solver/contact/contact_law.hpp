@@ -2,11 +2,12 @@
 // Contact laws for one material pair (Wang et al. 2006, section 2.3):
 // normal Hooke, Hertz or Winkler with restitution damping (or a given normal
 // dashpot), the elasto-plastic Coulomb law with co-rotated history for the
-// tangential part (with an optional dashpot: contact_dashpots.hpp), and
-// rolling resistance (rolling_resistance.hpp).
+// tangential part (with an optional dashpot: contact_dashpots.hpp),
+// rolling resistance (rolling_resistance.hpp) and cohesion (cohesion.hpp).
 #include <optional>
 #include <vector>
 
+#include "solver/contact/cohesion.hpp"
 #include "solver/contact/rolling_resistance.hpp"
 #include "solver/material.hpp"
 #include "solver/vec3.hpp"
@@ -40,6 +41,7 @@ struct ContactLaw {
   double tangential_damping = 0.0;
   std::optional<double> tangential_damping_ratio;
   RollingLaw rolling;  // none by default
+  CohesionLaw cohesion;  // none by default
 
   // Derived by make_contact_law.
   double effective_young = 0.0;   // E*, Pa
