@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tasks/modal_analysis.hpp"
+#include "tasks/output_lock.hpp"
 
 #ifdef GFEM_WITH_RENDER
 #include "render/mode_shape_files.hpp"
