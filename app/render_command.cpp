@@ -101,7 +101,7 @@ int render_run(const RenderOptions& o) {
   auto instant = [&](std::size_t k) {
     render::FrameData frame;
     frame.time = particles[k].time_s;
-    frame.particles = render::read_particles_file(particles[k].file);
+    frame.particles = render::read_particles_file(particles[k].file, &frame.planes);
     // The walls and solids of the same instant: same time in walls.pvd and solids.pvd.
     auto same_time = [&](const render::PvdEntry& e) { return e.time_s == particles[k].time_s; };
     const auto w = std::find_if(walls.begin(), walls.end(), same_time);

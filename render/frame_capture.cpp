@@ -141,6 +141,10 @@ FrameData FrameCapture::capture(const Simulation& sim, const SynchronisedState& 
       if (list->record[k].touching) ++p.contacts[list->first[k]];
 
   capture_structure(model, state, frame);
+  for (const Plane& plane : model.planes) {
+    frame.planes.point.push_back(point(plane.point));
+    frame.planes.normal.push_back(point(plane.normal));
+  }
   return frame;
 }
 

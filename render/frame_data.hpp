@@ -47,6 +47,15 @@ struct SolidFrame {
   std::size_t size() const { return cells.size(); }
 };
 
+// The scenario's [[plane]]s where they are at the frame's step: infinite
+// walls, drawn as patches around the scene (plane_patches,
+// render/frame_renderer.hpp); not written to the VTK files.
+struct PlaneFrame {
+  std::vector<Point3> point;   // m, a point of each plane
+  std::vector<Point3> normal;  // unit, towards the particles
+  std::size_t size() const { return point.size(); }
+};
+
 struct ContactNetwork {  // touching sphere-sphere contacts
   std::vector<std::array<std::uint32_t, 2>> pair;  // indices into ParticleFrame
   std::vector<double> normal_force;                // N, magnitude
@@ -59,6 +68,7 @@ struct FrameData {
   ParticleFrame particles;
   WallFrame walls;
   SolidFrame solids;
+  PlaneFrame planes;
   ContactNetwork contacts;  // empty unless asked for
 };
 

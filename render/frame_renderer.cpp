@@ -92,6 +92,12 @@ struct FrameRenderer::Scene {
   vtkNew<vtkActor> wall_actor;
   vtkNew<vtkScalarBarActor> wall_bar;  // the von Mises scale of walls and solids alike
 
+  vtkNew<vtkPolyData> planes;  // plane_patches
+  vtkNew<vtkPoints> plane_points;
+  vtkNew<vtkCellArray> plane_polys;
+  vtkNew<vtkPolyDataMapper> plane_mapper;
+  vtkNew<vtkActor> plane_actor;
+
   vtkNew<vtkPolyData> solids;  // the solids' boundary triangles
   vtkNew<vtkPoints> solid_points;
   vtkNew<vtkCellArray> solid_polys;
@@ -186,6 +192,15 @@ struct FrameRenderer::Scene {
       wall_actor->GetProperty()->SetColor(0.55, 0.60, 0.68);
     }
     renderer->AddActor(wall_actor);
+
+    planes->SetPoints(plane_points);
+    planes->SetPolys(plane_polys);
+    plane_mapper->SetInputData(planes);
+    plane_mapper->ScalarVisibilityOff();
+    plane_actor->SetMapper(plane_mapper);
+    plane_actor->GetProperty()->SetColor(kPlaneColour[0], kPlaneColour[1], kPlaneColour[2]);
+    plane_actor->GetProperty()->SetOpacity(s.wall_opacity);
+    renderer->AddActor(plane_actor);
 
     add_solids();
 
@@ -282,6 +297,7 @@ void FrameRenderer::update(const FrameData& frame) {
   s.von_mises_mpa->Modified();
   s.walls->Modified();
   s.wall_actor->SetVisibility(w.size() > 0);
+  update_planes(frame);
   largest_mpa = std::max(largest_mpa, update_solids(frame.solids));
   if (s.style.wall_colour == WallColouring::von_mises) {
     // One scale for walls and solids, following each frame's largest stress (the legend says it).
@@ -329,11 +345,36 @@ double FrameRenderer::update_solids(const SolidFrame& solids) {
   return largest_mpa;
 }
 
+void FrameRenderer::update_planes(const FrameData& frame) {
+  Scene& s = *scene_;
+  const std::vector<std::array<Point3, 4>> patches = plane_patches(frame);
+  s.plane_points->SetNumberOfPoints(static_cast<vtkIdType>(4 * patches.size()));
+  s.plane_polys->Reset();
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    vtkIdType ids[4];
+    for (int c = 0; c < 4; ++c) {
+      ids[c] = static_cast<vtkIdType>(4 * k + c);
+      s.plane_points->SetPoint(ids[c], patches[k][c].data());
+    }
+    s.plane_polys->InsertNextCell(4, ids);
+  }
+  s.plane_points->Modified();
+  s.plane_polys->Modified();
+  s.planes->Modified();
+  s.plane_actor->SetVisibility(!patches.empty());
+}
+
 void FrameRenderer::clip_to(const FrameData& frame) {
   // From the spheres' extent, radii included: the mappers' own bounds hold
   // only the centres, and one sphere's would put its surface outside the
-  // clipping range.
-  const auto [lo, hi] = scene_bounds(frame);
+  // clipping range. The planes' patches count too, so that none is cut.
+  auto [lo, hi] = scene_bounds(frame);
+  for (const auto& patch : plane_patches(frame))
+    for (const Point3& x : patch)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], x[d]);
+        hi[d] = std::max(hi[d], x[d]);
+      }
   double bounds[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
   scene_->renderer->ResetCameraClippingRange(bounds);
 }
@@ -414,6 +455,33 @@ std::pair<Point3, Point3> scene_bounds(const FrameData& frame) {
   for (const Point3& x : frame.solids.position) grow(x, 0.0);
   if (lo[0] > hi[0]) return {{-1, -1, -1}, {1, 1, 1}};  // an empty scene: a unit box
   return {lo, hi};
+}
+
+std::vector<std::array<Point3, 4>> plane_patches(const FrameData& frame) {
+  std::vector<std::array<Point3, 4>> patches;
+  if (frame.planes.size() == 0) return patches;
+  const auto [lo, hi] = scene_bounds(frame);
+  const Point3 centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  const double half = 0.6 * norm(Point3{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});  // m
+  for (std::size_t k = 0; k < frame.planes.size(); ++k) {
+    const Point3& n = frame.planes.normal[k];
+    const Point3& p = frame.planes.point[k];
+    const double height = dot(Point3{centre[0] - p[0], centre[1] - p[1], centre[2] - p[2]}, n);
+    const Point3 foot{centre[0] - height * n[0], centre[1] - height * n[1], centre[2] - height * n[2]};
+    // u: the axis least along n, made normal to it; v = n x u.
+    Point3 axis{0.0, 0.0, 0.0};
+    axis[std::abs(n[0]) <= std::abs(n[1]) && std::abs(n[0]) <= std::abs(n[2]) ? 0 : std::abs(n[1]) <= std::abs(n[2]) ? 1 : 2] = 1.0;
+    const double along = dot(axis, n);
+    const Point3 tangent{axis[0] - along * n[0], axis[1] - along * n[1], axis[2] - along * n[2]};
+    const Point3 u = scaled(tangent, 1.0 / norm(tangent));
+    const Point3 v{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
+    std::array<Point3, 4> patch;
+    const double signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int c = 0; c < 4; ++c)
+      for (int d = 0; d < 3; ++d) patch[c][d] = foot[d] + half * (signs[c][0] * u[d] + signs[c][1] * v[d]);
+    patches.push_back(patch);
+  }
+  return patches;
 }
 
 double free_fall_speed(const Point3& gravity, const Point3& bounds_min, const Point3& bounds_max) {

@@ -8,7 +8,8 @@
 // pipeline is built once and its arrays are refilled in place per frame.
 // Walls are drawn semi-transparent so that the particles inside stay
 // visible; solids (their boundary triangles, render/solid_surface.hpp) are
-// opaque bodies. With WallColouring::von_mises walls and solids share one
+// opaque bodies. Planes are drawn as semi-transparent square patches around
+// the scene (plane_patches), in a colour of their own. With WallColouring::von_mises walls and solids share one
 // scale, each solid face showing its tetrahedron's von Mises stress. A FrameRenderer owns an OpenGL context: create and use it on one
 // thread only.
 #include <array>
@@ -50,6 +51,12 @@ ExplicitCamera fit_camera(const CameraSettings& settings, const Point3& default_
 // Bounds of a frame's particles and walls (m).
 std::pair<Point3, Point3> scene_bounds(const FrameData& frame);
 
+// The square each plane of the frame is drawn as: centred on the foot of
+// the scene's centre (scene_bounds) on the plane, 1.2 times the scene's
+// diagonal wide, so that it lies under everything the camera was fitted
+// to; corners counter-clockwise about the plane's normal (m).
+std::vector<std::array<Point3, 4>> plane_patches(const FrameData& frame);
+
 // RGB pixels, row 0 at the top.
 struct Image {
   int width = 0, height = 0;
@@ -75,11 +82,13 @@ class FrameRenderer {
 
   static constexpr std::array<double, 3> kBackground{1.0, 1.0, 1.0};
   static constexpr std::array<double, 3> kSolidColour{0.80, 0.70, 0.52};  // RGB 0..1, solids not coloured by stress
+  static constexpr std::array<double, 3> kPlaneColour{0.62, 0.58, 0.50};  // RGB 0..1, the planes' patches
 
  private:
   struct Scene;
   void update(const FrameData& frame);
   double update_solids(const SolidFrame& solids);  // returns the largest von Mises stress, MPa
+  void update_planes(const FrameData& frame);
   void clip_to(const FrameData& frame);
   std::unique_ptr<Scene> scene_;
 };

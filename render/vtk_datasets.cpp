@@ -347,6 +347,23 @@ void stamp_time(vtkDataObject& data, std::uint64_t step, double time_s) {
   data.GetFieldData()->AddArray(steps);
 }
 
+void stamp_planes(vtkDataObject& data, const PlaneFrame& planes) {
+  if (planes.size() == 0) return;
+  data.GetFieldData()->AddArray(doubles("plane_point", planes.point));
+  data.GetFieldData()->AddArray(doubles("plane_normal", planes.normal));
+}
+
+PlaneFrame planes_from_vtk(vtkDataObject* data, const std::string& source) {
+  PlaneFrame planes;
+  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
+  if (!field || !field->GetAbstractArray("plane_point")) return planes;  // a run without planes
+  const char* where = "field data";
+  const vtkIdType n = field->GetAbstractArray("plane_point")->GetNumberOfTuples();
+  planes.point = read_doubles<3>(require_array<double>(field, where, "plane_point", 3, n, source));
+  planes.normal = read_doubles<3>(require_array<double>(field, where, "plane_normal", 3, n, source));
+  return planes;
+}
+
 ParticleFrame particles_from_vtk(vtkPolyData* data, const std::string& source) {
   require_data(data, source);
   ParticleFrame particles;

@@ -47,6 +47,11 @@ vtkSmartPointer<vtkUnstructuredGrid> solids_to_vtk(const SolidFrame& solids);
 vtkSmartPointer<vtkPolyData> contacts_to_vtk(const ParticleFrame& particles, const ContactNetwork& contacts);
 
 void stamp_time(vtkDataObject& data, std::uint64_t step, double time_s);
+// The planes of the instant as field data ("plane_point", "plane_normal",
+// one tuple per plane) of the particles' data set, so that gfem render draws
+// them as the run did; none written without planes.
+void stamp_planes(vtkDataObject& data, const PlaneFrame& planes);
+PlaneFrame planes_from_vtk(vtkDataObject* data, const std::string& source = "particle data set");
 
 ParticleFrame particles_from_vtk(vtkPolyData* data, const std::string& source = "particle data set");
 WallFrame walls_from_vtk(vtkUnstructuredGrid* data, const std::string& source = "wall data set");

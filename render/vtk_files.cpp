@@ -110,9 +110,11 @@ void write_vtk_file(vtkUnstructuredGrid& data, const std::filesystem::path& file
   write_atomically<vtkXMLUnstructuredGridWriter>(data, file);
 }
 
-ParticleFrame read_particles_file(const std::filesystem::path& file) {
+ParticleFrame read_particles_file(const std::filesystem::path& file, PlaneFrame* planes) {
   keep_vtk_on_calling_thread();
-  return particles_from_vtk(read_dataset<vtkXMLPolyDataReader, vtkPolyData>(file), file.string());
+  const auto data = read_dataset<vtkXMLPolyDataReader, vtkPolyData>(file);
+  if (planes) *planes = planes_from_vtk(data, file.string());
+  return particles_from_vtk(data, file.string());
 }
 
 WallFrame read_walls_file(const std::filesystem::path& file) {
@@ -160,6 +162,7 @@ void write_vtk_snapshot(const std::filesystem::path& dir, std::size_t index, con
   {
     const auto data = particles_to_vtk(frame.particles);
     stamp_time(*data, frame.step, frame.time);
+    stamp_planes(*data, frame.planes);
     write_vtk_file(*data, dir / particles_vtk_path(index));
   }
   if (with_walls) {

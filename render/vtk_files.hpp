@@ -41,7 +41,8 @@ void write_vtk_file(vtkUnstructuredGrid& data, const std::filesystem::path& file
 // Read a file written by write_vtk_snapshot back. Throws std::runtime_error
 // naming the file: missing, not readable by VTK's XML readers, or lacking an
 // array gfem writes (the message names the array).
-ParticleFrame read_particles_file(const std::filesystem::path& file);
+// With `planes`, the instant's planes too (stamp_planes).
+ParticleFrame read_particles_file(const std::filesystem::path& file, PlaneFrame* planes = nullptr);
 WallFrame read_walls_file(const std::filesystem::path& file);
 SolidFrame read_solids_file(const std::filesystem::path& file);
 ContactNetwork read_contacts_file(const std::filesystem::path& file);

@@ -96,3 +96,61 @@ TEST_CASE("a fitted camera keeps the whole scene in the frame", "[render]") {
     CHECK(angle_deg <= 0.5 * camera.view_angle_deg + 1e-9);
   }
 }
+
+TEST_CASE("a plane is drawn as a square patch under the scene, in its plane and around its centre", "[render]") {
+  FrameData frame = one_sphere(0.1);
+  const Point3 normal = GENERATE(Point3{0.0, 0.0, 1.0}, Point3{0.6, 0.0, 0.8}, Point3{0.0, -1.0, 0.0});
+  CAPTURE(normal[0], normal[1], normal[2]);
+  frame.planes.point = {{0.0, 0.0, -0.1}};
+  frame.planes.normal = {normal};
+  const auto patches = plane_patches(frame);
+  REQUIRE(patches.size() == 1);
+  // The scene is the sphere's box [-0.1, 0.1]^3: its diagonal 0.2 sqrt(3).
+  const double half = 0.6 * 0.2 * std::sqrt(3.0);
+  Point3 mean{0.0, 0.0, 0.0};
+  for (int c = 0; c < 4; ++c) {
+    const Point3& x = patches[0][c];
+    const double height = (x[0] - 0.0) * normal[0] + (x[1] - 0.0) * normal[1] + (x[2] + 0.1) * normal[2];
+    CHECK(std::abs(height) < 1e-12);
+    for (int d = 0; d < 3; ++d) mean[d] += 0.25 * x[d];
+    const Point3& next = patches[0][(c + 1) % 4];
+    const double side = std::hypot(next[0] - x[0], next[1] - x[1], next[2] - x[2]);
+    CHECK(side == Approx(2.0 * half));
+    // Counter-clockwise about the normal: (x1 - x0) x (x2 - x1) along n.
+    const Point3& after = patches[0][(c + 2) % 4];
+    const Point3 a{next[0] - x[0], next[1] - x[1], next[2] - x[2]}, b{after[0] - next[0], after[1] - next[1], after[2] - next[2]};
+    const Point3 turn{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    CHECK(turn[0] * normal[0] + turn[1] * normal[1] + turn[2] * normal[2] > 0.0);
+  }
+  // Centred on the foot of the scene's centre (the origin) on the plane.
+  const double origin_height = 0.1 * normal[2];
+  for (int d = 0; d < 3; ++d) CHECK(mean[d] == Approx(-origin_height * normal[d]).margin(1e-12));
+}
+
+TEST_CASE("a sphere above a plane is drawn on its patch, and the patch ends around the scene", "[render]") {
+  FrameStyle style;
+  style.width = 640;
+  style.height = 480;
+  style.particle_colour = gfem::ParticleColouring::uniform;
+  style.uniform_colour = {1.0, 0.0, 0.0};
+  style.annotate = false;
+  // Looking down the z axis from 2 m at a sphere of 0.1 m resting on z = -0.1.
+  const ExplicitCamera camera{{0.0, 0.0, 2.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 30.0};
+  const double pixels_per_m_at_plane = 0.5 * style.height / (2.1 * std::tan(15.0 * M_PI / 180.0));
+  // 0.15 m from the axis: beside the sphere (its silhouette about 0.1 m), on
+  // the patch (0.6 of the scene's diagonal 0.35 m, about 0.21 m).
+  const int beside = 320 + static_cast<int>(std::lround(0.15 * pixels_per_m_at_plane));
+  CAPTURE(beside);
+  FrameData bare = one_sphere(0.1);
+  FrameData on_plane = bare;
+  on_plane.planes.point = {{0.0, 0.0, -0.1}};
+  on_plane.planes.normal = {{0.0, 0.0, 1.0}};
+  FrameRenderer without(style, camera);
+  const Image a = without.draw(bare);
+  FrameRenderer with(style, camera);
+  const Image b = with.draw(on_plane);
+  CHECK(is_background(a.pixel(beside, 240)));
+  CHECK_FALSE(is_background(b.pixel(beside, 240)));
+  CHECK(is_red(b.pixel(320, 240)));  // the sphere in front of its plane
+  CHECK(is_background(b.pixel(0, 0)));  // a patch, not an infinite plane
+}

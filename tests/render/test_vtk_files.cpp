@@ -309,6 +309,23 @@ TEST_CASE("read_particles_file of a written file gives back the ParticleFrame it
   CHECK(back.initial_layer == p.initial_layer);
 }
 
+TEST_CASE("the planes stamped on a particles file come back with it, bit for bit; a file without has none", "[vtk]") {
+  const TempFolder dir("planes_back");
+  PlaneFrame planes;
+  planes.point = {{0.0, 0.0, -0.1}, {0.3, 1.0 / 3.0, 0.0}};
+  planes.normal = {{0.0, 0.0, 1.0}, {-0.6, 0.0, 0.8}};
+  const auto data = particles_to_vtk(three_spheres());
+  stamp_planes(*data, planes);
+  write_vtk_file(*data, dir.path() / "with.vtp");
+  write_vtk_file(*particles_to_vtk(three_spheres()), dir.path() / "without.vtp");
+  PlaneFrame back, none;
+  (void)read_particles_file(dir.path() / "with.vtp", &back);
+  (void)read_particles_file(dir.path() / "without.vtp", &none);
+  CHECK(same_bits(back.point, planes.point));
+  CHECK(same_bits(back.normal, planes.normal));
+  CHECK(none.size() == 0);
+}
+
 TEST_CASE("read_walls_file of a written file gives back the WallFrame it was written from", "[vtk]") {
   const TempFolder dir("walls_back");
   const WallFrame w = quad_and_triangle();
