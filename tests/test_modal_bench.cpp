@@ -29,7 +29,7 @@ TEST_CASE("modal bench: 20 modes of the hopper's shells", "[.][modal_bench]") {
   // The stages one by one (what run_modal_analysis does in one call)...
   auto start = std::chrono::steady_clock::now();
   const gfem::StructuralDofs dofs = gfem::structural_dofs(s.model);
-  const Eigen::SparseMatrix<double> k = gfem::unknowns_block(gfem::modal_stiffness(s.model), dofs);
+  const Eigen::SparseMatrix<double> k = gfem::modal_stiffness(s.model, dofs);
   const Eigen::VectorXd mass = gfem::lumped_mass(s.model, dofs);
   const double assembly_s = seconds_since(start);
   start = std::chrono::steady_clock::now();

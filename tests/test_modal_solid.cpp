@@ -114,7 +114,7 @@ TEST_CASE("modal: Spectra's shift-invert Lanczos gives the dense solver's lowest
           "[modal]") {
   const gfem::Model model = cantilever(1);
   const gfem::StructuralDofs dofs = gfem::structural_dofs(model);
-  const Eigen::SparseMatrix<double> k = gfem::unknowns_block(gfem::modal_stiffness(model), dofs);
+  const Eigen::SparseMatrix<double> k = gfem::modal_stiffness(model, dofs);
   const Eigen::VectorXd mass = gfem::lumped_mass(model, dofs);
   const gfem::ModalModes all = gfem::solve_modes(k, mass, {dofs.count(), 0.0});
   REQUIRE(all.method.find("dense") != std::string::npos);
@@ -135,7 +135,7 @@ TEST_CASE("modal: Spectra's shift-invert Lanczos gives the dense solver's lowest
 TEST_CASE("modal: a request the solver cannot meet is refused with a ModalSolveError naming why", "[modal]") {
   const gfem::Model model = cantilever(1);
   const gfem::StructuralDofs dofs = gfem::structural_dofs(model);
-  const Eigen::SparseMatrix<double> k = gfem::unknowns_block(gfem::modal_stiffness(model), dofs);
+  const Eigen::SparseMatrix<double> k = gfem::modal_stiffness(model, dofs);
   Eigen::VectorXd mass = gfem::lumped_mass(model, dofs);
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(gfem::solve_modes(k, mass, {0, 0.0}), Contains("0 modes asked for"));

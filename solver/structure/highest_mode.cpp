@@ -38,7 +38,7 @@ std::optional<HighestMode> highest_mode(const Model& model, int max_unknowns) {
   if (dofs.count() < 3 || dofs.count() > max_unknowns) return std::nullopt;
   const Eigen::VectorXd mass = lumped_mass(model, dofs);
   if (!(mass.minCoeff() > 0.0)) return std::nullopt;
-  const Eigen::SparseMatrix<double> stiffness = unknowns_block(assemble_stiffness(model), dofs);
+  const Eigen::SparseMatrix<double> stiffness = assemble_unknowns_stiffness(model, dofs);
   ScaledStiffnessProduct op(stiffness, mass);
   const Eigen::Index subspace = std::min<Eigen::Index>(dofs.count(), 40);
   Spectra::SymEigsSolver<ScaledStiffnessProduct> solver(op, 1, subspace);

@@ -189,7 +189,7 @@ double element_node_mass(const Model& model) {
 ModalAnalysis modal_analysis(const Model& model, const ModalRequest& request) {
   ModalAnalysis analysis;
   analysis.dofs = structural_dofs(model);
-  const SparseMatrix stiffness = unknowns_block(modal_stiffness(model), analysis.dofs);
+  const SparseMatrix stiffness = modal_stiffness(model, analysis.dofs);
   const Eigen::VectorXd mass = lumped_mass(model, analysis.dofs);
   analysis.modes = solve_modes(stiffness, mass, request);
   const Eigen::MatrixX3d r = rigid_translations(analysis.dofs);

@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 
 #include "solver/model.hpp"
+#include "solver/structure/structural_dofs.hpp"
 
 namespace gfem {
 
@@ -17,10 +18,10 @@ namespace gfem {
 // f (h / L)^2 of its membrane energy, and none on a flat plate's bending.
 inline constexpr double kShellModalDrillingFraction = 1e-3;
 
-// K over every full DOF (6 per node), as assemble_stiffness, plus the
-// shells' regulariser raised from kShellDrillingFraction to
+// K of the unknowns, as assemble_unknowns_stiffness, plus the shells'
+// regulariser raised from kShellDrillingFraction to
 // kShellModalDrillingFraction. Throws std::invalid_argument for a
 // degenerate element (the kind's message).
-Eigen::SparseMatrix<double> modal_stiffness(const Model& model);
+Eigen::SparseMatrix<double> modal_stiffness(const Model& model, const StructuralDofs& dofs);
 
 }  // namespace gfem
