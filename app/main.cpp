@@ -101,6 +101,11 @@ int check_structural(const std::string& file, const gfem::Scenario& s) {
   fmt::print("unknowns: {}\n", gfem::structural_dofs(s.model).count());
   if (s.analysis.type == gfem::AnalysisType::modal)
     fmt::print("modes: {}\nshift_hz: {}\n", s.analysis.modes, s.analysis.shift_hz);
+  if (s.analysis.type == gfem::AnalysisType::static_analysis)
+    fmt::print("geometry: {}\n", s.analysis.geometry == gfem::StaticGeometry::nonlinear ? "nonlinear" : "linear");
+  if (s.analysis.geometry == gfem::StaticGeometry::nonlinear)
+    fmt::print("load_steps: {}\ntolerance: {:g}\nmax_iterations: {}\n", s.analysis.newton.load_steps,
+               s.analysis.newton.tolerance, s.analysis.newton.max_iterations);
   return kExitOk;
 }
 
@@ -407,6 +412,11 @@ int run_structural(const std::string& file, const gfem::Scenario& s, const RunOp
       return kExitBadInput;
     }
     return gfem::run_modal(file, s, dir);
+  }
+  if (!o.solver.empty() && s.analysis.geometry == gfem::StaticGeometry::nonlinear) {
+    fmt::print(stderr, "{}: error: --solver belongs to a linear static analysis; this one is nonlinear (Eigen's "
+                       "SparseLU on its tangent, which is not symmetric)\n", file);
+    return kExitBadInput;
   }
   const gfem::SparseSolver solver = o.solver.empty()    ? gfem::default_sparse_solver()
                                     : o.solver == "ldlt" ? gfem::SparseSolver::simplicial_ldlt

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "solver/elements/tet/tet_kind.hpp"
+#include "solver/structure/nonlinear_static.hpp"
 #include "solver/structure/static_solve.hpp"
 #include "tasks/element_output.hpp"
 #include "tasks/node_output.hpp"
@@ -106,15 +108,54 @@ bool check_reactions(const std::string& file, const StaticSolution& solution) {
   return false;
 }
 
+// "tetrahedron 17 (element 5 of [[solid_mesh]] #1 'bar' at bar.toml:12:1)".
+std::string name_tetrahedron(const Scenario& s, std::size_t element) {
+  for (const WallSource& w : s.walls)
+    if (w.element_kind == kind_index<TetKind> && element >= w.first_element &&
+        element < w.first_element + w.element_count)
+      return fmt::format("tetrahedron {} (element {} of {} '{}' at {}:{}:{})", element, element - w.first_element,
+                         w.entry, w.name, w.where.file, w.where.line, w.where.column);
+  return fmt::format("tetrahedron {}", element);
+}
+
+void print_newton_iterate(const NewtonIterate& at, int load_steps) {
+  fmt::print("newton: step {}/{} load_factor {:.6g} iteration {} residual {:.3e}\n", at.step, load_steps,
+             at.load_factor, at.iteration, at.relative_residual);
+}
+
+// R(u) = F in load steps (geometry = "nonlinear"); the iterations printed as they go.
+NonlinearStaticSolution solve_nonlinear(const Scenario& s) {
+  const NonlinearStaticSettings& newton = s.analysis.newton;
+  fmt::print("analysis: static, nonlinear\nload_steps: {}\ntolerance: {:g}\nmax_iterations: {}\n", newton.load_steps,
+             newton.tolerance, newton.max_iterations);
+  return solve_nonlinear_static(
+      s.model, newton, [&](const UnsupportedPart& p) { return name_part(s, p); },
+      [&](const NewtonIterate& at) { print_newton_iterate(at, newton.load_steps); },
+      [&](std::size_t e) { return name_tetrahedron(s, e); });
+}
+
+void print_solution_summary(const Scenario& s, const StaticSolution& solution, SparseSolver solver) {
+  if (s.analysis.geometry == StaticGeometry::nonlinear) {
+    fmt::print("unknowns: {}\nsolver: Eigen SparseLU (the tangent is not symmetric)\nsolve_s: {:.3f}\n"
+               "relative_residual: {:.3g}\n", solution.unknowns, solution.solve_s, solution.relative_residual);
+    return;
+  }
+  fmt::print("analysis: static, linear\nunknowns: {}\nsolver: {}\n", solution.unknowns, solver_name(solver));
+  fmt::print("assemble_s: {:.3f}\nfactor_s: {:.3f}\nsolve_s: {:.3f}\nrelative_residual: {:.3g}\n", solution.assemble_s,
+             solution.factor_s, solution.solve_s, solution.relative_residual);
+}
+
 }  // namespace
 
 int run_static_analysis(const std::string& file, const Scenario& s, const std::filesystem::path& dir,
                         SparseSolver solver) {
   const OutputLock lock(dir);
   prepare_fresh_output_folder(FolderPlan{dir, planned_files(s.model), {}});
+  const bool nonlinear = s.analysis.geometry == StaticGeometry::nonlinear;
   StaticSolution solution;
   try {
-    solution = solve_static(s.model, solver, [&](const UnsupportedPart& p) { return name_part(s, p); });
+    if (nonlinear) solution = solve_nonlinear(s);
+    else solution = solve_static(s.model, solver, [&](const UnsupportedPart& p) { return name_part(s, p); });
   } catch (const StaticModelError& e) {
     fmt::print(stderr, "{}: error: static analysis: {}\n", file, e.what());
     return kExitBadInput;
@@ -126,14 +167,13 @@ int run_static_analysis(const std::string& file, const Scenario& s, const std::f
     return kExitRunFailed;
   }
   Model solved = s.model;
-  set_linear_states(solved, solution.displacement);
+  if (nonlinear) set_nonlinear_states(solved, solution.displacement);
+  else set_linear_states(solved, solution.displacement);
   write_node_table(dir, solved, static_node_results(solved, solution));
   write_element_tables(dir, solved);
   write_deformed_mesh(dir, s.model, solved, solution);
 
-  fmt::print("analysis: static, linear\nunknowns: {}\nsolver: {}\n", solution.unknowns, solver_name(solution.solver));
-  fmt::print("assemble_s: {:.3f}\nfactor_s: {:.3f}\nsolve_s: {:.3f}\nrelative_residual: {:.3g}\n", solution.assemble_s,
-             solution.factor_s, solution.solve_s, solution.relative_residual);
+  print_solution_summary(s, solution, solution.solver);
   print_largest_displacement(s, solution);
   const bool balanced = check_reactions(file, solution);
   fmt::print("output: {}\n", dir.string());

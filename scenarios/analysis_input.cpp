@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "scenarios/toml_reader.hpp"
+#include "solver/elements/element_kinds.hpp"
+#include "solver/elements/tet/tet_kind.hpp"
 
 namespace gfem {
 
@@ -18,6 +20,28 @@ const char* analysis_name(AnalysisType type) {
 namespace {
 
 constexpr int kMaxModes = 1000;
+constexpr int kMaxLoadSteps = 100000, kMaxIterations = 1000;
+
+// A whole number in [low, high] at key, or the default.
+int whole_number(const TableReader& t, std::string_view key, int low, int high, int fallback) {
+  if (!t.has(key)) return fallback;
+  const double n = t.number(key);
+  if (n != static_cast<double>(static_cast<long long>(n)) || n < low || n > high)
+    t.fail(key, fmt::format("expected a whole number in [{}, {}], found {}", low, high, n));
+  return static_cast<int>(n);
+}
+
+void read_newton(const TableReader& t, AnalysisSettings& a) {
+  NonlinearStaticSettings& n = a.newton;
+  n.load_steps = whole_number(t, "load_steps", 1, kMaxLoadSteps, n.load_steps);
+  n.max_iterations = whole_number(t, "max_iterations", 1, kMaxIterations, n.max_iterations);
+  if (auto tolerance = t.optional_number("tolerance")) {
+    // Below 1e-14 round-off of the internal forces alone can keep it from converging.
+    if (!(*tolerance >= 1e-14 && *tolerance < 1.0))
+      t.fail("tolerance", fmt::format("expected a relative residual in [1e-14, 1), found {}", *tolerance));
+    n.tolerance = *tolerance;
+  }
+}
 
 void read_modal(const TableReader& t, AnalysisSettings& a) {
   if (t.has("modes")) {
@@ -41,7 +65,7 @@ void read_analysis(const toml::table& root, const std::string& file, Scenario& o
   if (!node) return;
   if (!node->is_table())
     throw ScenarioError(location_of(node->source(), file), "'analysis' must be a table, written [analysis]");
-  TableReader t(*node->as_table(), "[analysis]", file, {"type", "geometry", "modes", "shift_hz"});
+  TableReader t(*node->as_table(), "[analysis]", file, {"type", "geometry", "modes", "shift_hz", "load_steps", "tolerance", "max_iterations"});
   a.where = t.where();
   const std::string type = t.has("type") ? t.string("type") : "dynamic";
   if (type == "dynamic") a.type = AnalysisType::dynamic;
@@ -58,11 +82,17 @@ void read_analysis(const toml::table& root, const std::string& file, Scenario& o
   only_for("shift_hz", AnalysisType::modal);
   if (t.has("geometry")) {
     const std::string geometry = t.string("geometry");
-    if (geometry == "nonlinear")
-      t.fail("geometry", "\"nonlinear\" (load steps with Newton iterations) is not available yet; use \"linear\", "
-                         "or a dynamic run with [run] mass_damping for a relaxed large-deformation answer");
-    if (geometry != "linear") t.fail("geometry", fmt::format("unknown geometry '{}'; expected \"linear\"", geometry));
+    if (geometry == "nonlinear") a.geometry = StaticGeometry::nonlinear;
+    else if (geometry != "linear")
+      t.fail("geometry", fmt::format("unknown geometry '{}'; expected \"linear\" or \"nonlinear\"", geometry));
   }
+  for (const std::string_view key : {"load_steps", "tolerance", "max_iterations"})
+    if (t.has(key) && a.geometry != StaticGeometry::nonlinear)
+      t.fail(key, a.type == AnalysisType::static_analysis
+                      ? std::string("belongs to geometry = \"nonlinear\"; this static analysis is linear")
+                      : fmt::format("belongs to type = \"static\" with geometry = \"nonlinear\"; this is a {} analysis",
+                                    analysis_name(a.type)));
+  if (a.geometry == StaticGeometry::nonlinear) read_newton(t, a);
   if (a.type == AnalysisType::modal) read_modal(t, a);
 }
 
@@ -78,6 +108,36 @@ void refuse_structural_spheres(const Scenario& s) {
                                   "a pressure on the walls), or run it with [analysis] type = \"dynamic\". The "
                                   "spheres:{}",
                                   analysis_name(s.analysis.type), entries));
+}
+
+namespace {
+
+// Why a mesh has no internal force R(u) as a function of the displacement,
+// or "" when it has one.
+std::string rate_form_of(const Scenario& s, const WallSource& w) {
+  if (w.rigid || w.element_count == 0) return "";
+  if (w.element_kind == kind_index<ShellKind>)
+    return "its shell elements (Belytschko-Lin-Tsay) are a rate form: their stress follows the path, not the "
+           "displacement alone";
+  if (w.element_kind == kind_index<TetKind> &&
+      solid_elements(s.model).formulation[w.first_element] == TetFormulation::updated_lagrangian)
+    return "its formulation updated_lagrangian (the default) is a rate form: its stress follows the path, not the "
+           "displacement alone; give it formulation = \"almansi\"";
+  return "";
+}
+
+}  // namespace
+
+void refuse_nonlinear_rate_forms(const Scenario& s) {
+  if (s.analysis.type != AnalysisType::static_analysis || s.analysis.geometry != StaticGeometry::nonlinear) return;
+  for (const WallSource& w : s.walls)
+    if (const std::string why = rate_form_of(s, w); !why.empty())
+      throw ScenarioError(w.where, fmt::format("{} '{}': a nonlinear static analysis (geometry = \"nonlinear\") "
+                                               "needs elements whose internal force is a function of the "
+                                               "displacement, R(u); {}. For its large-deformation rest state run it "
+                                               "with type = \"dynamic\" and [run] mass_damping or "
+                                               "stop_when_kinetic_below (a relaxation)",
+                                               w.entry, w.name, why));
 }
 
 }  // namespace gfem

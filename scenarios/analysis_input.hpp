@@ -16,4 +16,9 @@ void read_analysis(const toml::table& root, const std::string& file, Scenario& o
 // first sphere entry, naming every one): contact is not part of K.
 void refuse_structural_spheres(const Scenario& scenario);
 
+// A nonlinear static scenario (geometry = "nonlinear") with a shell mesh or
+// an updated_lagrangian solid is refused (ScenarioError at the first such
+// mesh): they are rate forms, with no internal force R(u).
+void refuse_nonlinear_rate_forms(const Scenario& scenario);
+
 }  // namespace gfem

@@ -388,6 +388,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.read_planes();
   read_shell_meshes(root, file_name, p.material_index, out);
   read_solid_meshes(root, file_name, p.material_index, out);
+  refuse_nonlinear_rate_forms(out);
   out.input_files = input_files_of(root, file_name);
   finish_shell_loads(out.model);
   finish_solid_loads(out.model);
