@@ -271,3 +271,134 @@ TEST_CASE("nonlinear static: a load beyond the bar's largest, E A0 / 2, fails na
     CHECK_THAT(e.what(), Contains("at load factor 0.9") && Contains("the load factor reached is 0.8"));
   }
 }
+
+namespace {
+
+using namespace gfem_test;
+
+// The rubber column of test_static_program.cpp (nu = 0, 0.1 x 0.1 x 0.4 m,
+// 24 tetrahedra) held at z = 0 and pulled along z at its top, nonlinearly.
+std::string pulled_column(double force_n, const std::string& analysis_extra = "",
+                          const std::string& formulation = "formulation = \"almansi\"\n") {
+  return fmt::format(R"([analysis]
+type = "static"
+geometry = "nonlinear"
+{}
+[[material]]
+name = "rubber"
+young = 1e7
+poisson = 0.0
+density = 1000.0
+
+[[solid_mesh]]
+name = "column"
+shape = "box"
+material = "rubber"
+{}corner = [0.0, 0.0, 0.0]
+size = [0.1, 0.1, 0.4]
+element_size = 0.1
+
+[[solid_mesh.support]]
+node_set = "z0"
+fix = "x y z"
+
+[[solid_mesh.load]]
+node_set = "z1"
+force = [0.0, 0.0, {}]
+)",
+                     analysis_extra, formulation, force_n);
+}
+
+Result run_column(const TempDir& dir, const std::string& text) {
+  write_file(dir / "column.toml", text);
+  return gfem_test::gfem(dir, "run column.toml --out out");
+}
+
+}  // namespace
+
+TEST_CASE("nonlinear static through the program: a pulled column prints each iteration and stretches as the "
+          "closed form",
+          "[static][tet][cli]") {
+  const double force = 0.3 * kRubber.young * kArea;  // N; lambda = 1.58
+  const TempDir dir("nonlinear_column");
+  const Result r = run_column(dir, pulled_column(force));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("analysis: static, nonlinear") && Contains("load_steps: 10") &&
+                        Contains("newton: step 1/10 load_factor 0.1 iteration 0 residual 1.000e-01") &&
+                        Contains("newton: step 10/10 load_factor 1 iteration ") && Contains("solver: Eigen SparseLU"));
+  CHECK_THAT(r.out, Contains(fmt::format("applied_load_n: [0, 0, {:.9g}]", force)));
+  // The force is shared equally by the top's four nodes, not as the
+  // consistent loads, so the top is not uniform: its mean, to 1 %.
+  double top = 0.0;
+  int count = 0;
+  const auto lines = lines_of(read_file(dir / "out" / "nodes.csv"));
+  for (std::size_t k = 1; k < lines.size(); ++k)
+    if (const auto f = fields_of(lines[k]); std::abs(f[3] - 0.4) < 1e-12) top += f[6], ++count;
+  REQUIRE(count == 4);
+  const double stretch = 1.0 + top / count / 0.4;
+  CAPTURE(stretch, closed_form_stretch(force));
+  CHECK(stretch == Approx(closed_form_stretch(force)).epsilon(0.01));
+  CHECK(lines_of(read_file(dir / "out" / "solids.csv")).size() == 1 + 24);
+  CHECK(fs::exists(dir / "out" / "static_solids.vtu"));
+}
+
+TEST_CASE("nonlinear static through the program: a load beyond E A0 / 2 is exit 3 naming the load factor reached",
+          "[static][tet][cli]") {
+  const TempDir dir("nonlinear_overload");
+  const Result r = run_column(dir, pulled_column(0.6 * kRubber.young * kArea));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.status == 3);
+  CHECK_THAT(r.err, Contains("static analysis failed") && Contains("the load factor reached is 0.8"));
+}
+
+TEST_CASE("nonlinear static through the program: rate forms and bad [analysis] values are refused at their "
+          "file:line:col",
+          "[static][input][cli]") {
+  struct Case {
+    std::string text, message;
+  };
+  const std::string shells = R"([analysis]
+type = "static"
+geometry = "nonlinear"
+
+[[material]]
+name = "steel"
+young = 2e11
+poisson = 0.3
+density = 7800.0
+
+[[shell_mesh]]
+name = "plate"
+shape = "plate"
+material = "steel"
+thickness = 0.01
+element_size = 0.5
+corner = [0.0, 0.0, 0.0]
+edge_a = [1.0, 0.0, 0.0]
+edge_b = [0.0, 1.0, 0.0]
+)";
+  const Case c = GENERATE_COPY(
+      Case{shells, "column.toml:11:1: error: [[shell_mesh]] #1 'plate': a nonlinear static analysis"},
+      Case{pulled_column(1.0, "", ""), "column.toml:11:1: error: [[solid_mesh]] #1 'column'"},
+      Case{pulled_column(1.0, "load_steps = 0"), "column.toml:4:14: error: [analysis].load_steps"},
+      Case{pulled_column(1.0, "load_steps = 2.5"), "column.toml:4:14: error: [analysis].load_steps"},
+      Case{pulled_column(1.0, "max_iterations = 0"), "column.toml:4:18: error: [analysis].max_iterations"},
+      Case{pulled_column(1.0, "tolerance = 1.5"), "column.toml:4:13: error: [analysis].tolerance"},
+      Case{pulled_column(1.0, "tolerance = 0.0"), "column.toml:4:13: error: [analysis].tolerance"});
+  const TempDir dir("nonlinear_bad_input");
+  const Result r = run_column(dir, c.text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains(c.message));
+}
+
+TEST_CASE("the Newton keys belong to geometry = \"nonlinear\"", "[static][input][cli]") {
+  std::string text = pulled_column(1.0, "load_steps = 4");
+  text.replace(text.find("geometry = \"nonlinear\""), 22, "geometry = \"linear\"");
+  const TempDir dir("nonlinear_keys_linear");
+  const Result r = run_column(dir, text);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("column.toml:4:14: error: [analysis].load_steps") && Contains("this static analysis is linear"));
+}

@@ -167,7 +167,7 @@ TEST_CASE("[analysis]: bad values are refused at their file:line:col", "[static]
     std::string from, to, message;
   };
   const Case c = GENERATE(Case{"type = \"static\"", "type = \"statc\"", "plate.toml:2:8: error: [analysis].type"},
-                          Case{"type = \"static\"", "type = \"static\"\ngeometry = \"nonlinear\"",
+                          Case{"type = \"static\"", "type = \"static\"\ngeometry = \"curved\"",
                                "plate.toml:3:12: error: [analysis].geometry"},
                           Case{"type = \"static\"", "type = \"modal\"\nmodes = 0", "plate.toml:3:9: error: [analysis].modes"},
                           Case{"type = \"static\"", "type = \"modal\"\nshift_hz = -1.0",
