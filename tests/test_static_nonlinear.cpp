@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/elements/tet/tet_stiffness.hpp"
@@ -207,6 +208,54 @@ TEST_CASE("nonlinear static bar: on an oblique axis it stretches the same (objec
   Vec3 reaction = Vec3::Zero();
   for (std::size_t v = 0; v < b.model.nodes.size(); ++v) reaction += s.reaction.segment<3>(6 * v);
   CHECK((reaction + force * q.col(0)).norm() < 1e-8 * force);
+}
+
+TEST_CASE("nonlinear static: a block sheared and stretched by its dead boundary loads takes the homogeneous state, "
+          "turned by its polar rotation, with the closed-form Almansi stress",
+          "[static][tet]") {
+  // x = F X with F e_x = e_x, F e_z = e_z, F e_y = (gamma, s, 0): the face
+  // y = 0 does not move, so clamping it is exact. The loads are the
+  // consistent nodal forces of the first Piola stress P = J sigma F^-T on
+  // the reference boundary (f_a = sum_e V0 P grad_X N_a, interior sums
+  // vanish); sigma = C e, e = 1/2 (I - F^-T F^-1).
+  // Turns of 14, 21 and 27 degrees. With more shear than stretch (gamma =
+  // 1 with s = 1.3, gamma = 1.5 with s = 1.6) the proportional dead-load
+  // path inverts an element on the way: there is no step cutting yet.
+  const auto [gamma, s_y] = GENERATE(std::pair{0.5, 1.0}, std::pair{1.0, 1.6}, std::pair{1.5, 2.0});
+  Mat3 f = Mat3::Identity();
+  f(0, 1) = gamma, f(1, 1) = s_y;
+  const gfem::Material material{"m", 1.0e7, 0.3, 1000.0};
+  const gfem::Lame c = gfem::lame(material);
+  const Mat3 f_inverse = f.inverse();
+  const Mat3 e = 0.5 * (Mat3::Identity() - f_inverse.transpose() * f_inverse);
+  const Mat3 sigma = c.lambda * e.trace() * Mat3::Identity() + 2.0 * c.mu * e;
+  const Mat3 piola = f.determinant() * sigma * f_inverse.transpose();
+  // The rotation of F = R U, about z: its angle, for the record.
+  const Eigen::JacobiSVD<Mat3> svd(f, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Mat3 r = svd.matrixU() * svd.matrixV().transpose();
+  const double turn_deg = std::atan2(r(1, 0), r(0, 0)) * 180.0 / 3.141592653589793;
+  CAPTURE(gamma, s_y, turn_deg);
+
+  gfem::Model model = model_of(gfem::test::box_mesh(2, 2, 2, Vec3(0.05, 0.05, 0.05), material, gfem::TetFormulation::almansi));
+  std::vector<Vec3> nodal(model.nodes.size(), Vec3::Zero());
+  const auto& tets = gfem::solid_elements(model);
+  for (std::size_t el = 0; el < tets.size(); ++el)
+    for (int a = 0; a < 4; ++a) nodal[tets.nodes[el][a]] += tets.reference[el].volume * (piola * tets.reference[el].gradient[a]);
+  for (std::uint32_t v = 0; v < model.nodes.size(); ++v) {
+    if (model.nodes.position[v].y() == 0.0) model.nodes.fixed[v] = gfem::kAllDofsFixed;
+    else model.point_loads.push_back({v, nodal[v], Vec3::Zero()});
+  }
+  gfem::NonlinearStaticSettings settings = tight();
+  settings.load_steps = 40;
+  const gfem::NonlinearStaticSolution solution = gfem::solve_nonlinear_static(model, settings);
+  double worst = 0.0;  // m, against x = F X
+  for (std::size_t v = 0; v < model.nodes.size(); ++v) {
+    const Vec3& x0 = model.nodes.position[v];
+    worst = std::max(worst, (x0 + solution.displacement.segment<3>(6 * v) - f * x0).norm());
+  }
+  CAPTURE(worst, solution.history.size());
+  CHECK(worst < 1e-9 * 0.1);
+  CHECK(stress_deviation(model, solution, sigma, sigma.cwiseAbs().maxCoeff()) < 1e-8);
 }
 
 TEST_CASE("nonlinear static: Newton converges quadratically near the solution", "[static][tet]") {
