@@ -2,8 +2,9 @@
 // nonlinear_static.hpp) of almansi tetrahedra: the consistent tangent
 // against differences of the kernel's force, a bar stretched well into
 // large strain against the closed form, the same bar on an oblique axis and
-// turned rigidly, Newton's quadratic convergence, the small-load limit, and
-// through the program its history, its refusals and its failures.
+// turned rigidly, a sheared block's homogeneous state, Newton's quadratic
+// convergence, the small-load and linear-formulation limits, and through the
+// program its history, its refusals and its failures.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -299,6 +300,24 @@ TEST_CASE("nonlinear static: under small loads it equals the linear solution to 
   CAPTURE(ratio);
   CHECK(ratio > 70.0);
   CHECK(ratio < 130.0);
+}
+
+TEST_CASE("nonlinear static of linear-formulation tetrahedra is the linear solution, one Newton correction a step",
+          "[static][tet]") {
+  // R(u) = K u exactly: each step's first correction solves it.
+  gfem::Model model = model_of(gfem::test::box_mesh(8, 1, 1, Vec3(0.1, 0.1, 0.1), kRubber, gfem::TetFormulation::linear));
+  for (std::uint32_t v = 0; v < model.nodes.size(); ++v) {
+    if (model.nodes.position[v].x() == 0.0) model.nodes.fixed[v] = gfem::kAllDofsFixed;
+    if (std::abs(model.nodes.position[v].x() - 0.8) < 1e-12) model.point_loads.push_back({v, Vec3(0, 0, -1e4), Vec3::Zero()});
+  }
+  const gfem::StaticSolution linear = gfem::solve_static(model);
+  gfem::NonlinearStaticSettings settings;
+  settings.load_steps = 4;
+  const gfem::NonlinearStaticSolution nonlinear = gfem::solve_nonlinear_static(model, settings);
+  const double difference = (nonlinear.displacement - linear.displacement).norm() / linear.displacement.norm();
+  CAPTURE(difference);
+  CHECK(difference < 1e-10);
+  CHECK(nonlinear.history.size() == 4 * 2);  // per step: the start and the converged iterate
 }
 
 TEST_CASE("nonlinear static refuses shells and updated_lagrangian tetrahedra (no R(u))", "[static][tet]") {

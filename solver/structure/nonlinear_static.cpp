@@ -185,7 +185,7 @@ NonlinearStaticSolution solve_nonlinear_static(const Model& model, const Nonline
 
   NonlinearStaticSolution out;
   out.unknowns = dofs.count();
-  out.solver = SparseSolver::simplicial_ldlt;
+  out.solver = SparseSolver::simplicial_ldlt;  // of the initial checks; the iterations' is SparseLU
   out.load = linear.load;
   out.displacement = s.displacement;
   out.history = std::move(s.history);
