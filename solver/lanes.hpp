@@ -57,24 +57,47 @@ struct LaneMask {
   }
 };
 
+// GCC takes no vector_size that depends on a template parameter: one
+// specialisation per block width in use.
+template <int L>
+struct LaneVector;
+template <>
+struct LaneVector<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct LaneVector<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct LaneVector<8> {
+  typedef double type __attribute__((vector_size(64)));
+};
+
 template <int L>
 struct Lanes {
-  double v[L];
+  // GCC's vector type, not double[L]: a block value is then one register
+  // (or a pair of SSE2 ones) that the compiler copies as a whole; with an
+  // array it split every copy of a struct of lanes into integer moves and
+  // re-packs (the tetrahedron kernel spent a fifth of its instructions on
+  // them). v[l] still indexes a lane. The element-wise operators are IEEE
+  // operations lane by lane, the bits of the scalar ones.
+  using Vector = typename LaneVector<L>::type;
+  Vector v;
 
   Lanes() = default;
+  GFEM_ALWAYS_INLINE explicit Lanes(Vector a) : v(a) {}
   // Implicit: constants of the scalar code mix with lanes.
   GFEM_ALWAYS_INLINE Lanes(double a) {  // NOLINT(google-explicit-constructor)
-    for (int l = 0; l < L; ++l) v[l] = a;
+    v = Vector{} + a;
   }
 
 #define GFEM_LANES_OP(op)                                                     \
   friend GFEM_ALWAYS_INLINE Lanes operator op(const Lanes& a, const Lanes& b) { \
-    Lanes r;                                                                  \
-    for (int l = 0; l < L; ++l) r.v[l] = a.v[l] op b.v[l];                    \
-    return r;                                                                 \
+    return Lanes(a.v op b.v);                                                 \
   }                                                                           \
   GFEM_ALWAYS_INLINE Lanes& operator op##=(const Lanes& b) {                  \
-    for (int l = 0; l < L; ++l) v[l] = v[l] op b.v[l];                        \
+    v = v op b.v;                                                             \
     return *this;                                                             \
   }
   GFEM_LANES_OP(+)
@@ -95,11 +118,7 @@ struct Lanes {
   GFEM_LANES_COMPARE(==)
 #undef GFEM_LANES_COMPARE
 
-  friend GFEM_ALWAYS_INLINE Lanes operator-(const Lanes& a) {
-    Lanes r;
-    for (int l = 0; l < L; ++l) r.v[l] = -a.v[l];
-    return r;
-  }
+  friend GFEM_ALWAYS_INLINE Lanes operator-(const Lanes& a) { return Lanes(-a.v); }
   friend GFEM_ALWAYS_INLINE Lanes sqrt(const Lanes& a) {
     Lanes r;
     for (int l = 0; l < L; ++l) r.v[l] = std::sqrt(a.v[l]);

@@ -119,7 +119,7 @@ GFEM_AVX2_CLONES __attribute__((flatten)) ShellTally shell_internal_forces(
     for (int l = 0; l < kBlock; ++l) element[l] = first + static_cast<std::size_t>(std::min(l, count - 1));
 
     Vec3Of<Block> x_now[4], x_mid[4], velocity[4], spin[4];
-    shell::Moduli<Block> moduli;
+    shell::Moduli<Block> moduli{};  // zeroed: the lanes are then set one by one
     for (int i = 0; i < 4; ++i) {
       std::array<Vec3, kBlock> x, v, w;
       for (int l = 0; l < kBlock; ++l) {
