@@ -1,7 +1,7 @@
-// The modal analysis of tetrahedra: a cantilever's bending pairs against
-// Euler-Bernoulli, (beta_n L)^2 sqrt(E I / (rho A L^4)), approached from
-// above as the mesh is refined (constant-strain tetrahedra are too stiff in
-// bending); a free block's six rigid modes; effective masses summing to the
+// The modal analysis of tetrahedra: a cantilever's and a free-free beam's
+// bending pairs against Euler-Bernoulli, (beta_n L)^2 sqrt(E I / (rho A L^4)),
+// approached from above as the mesh is refined (constant-strain tetrahedra
+// are too stiff in bending); a free block's six rigid modes; effective masses summing to the
 // mass that moves; the Lanczos path against the dense solver, and a shift.
 #include <catch2/catch.hpp>
 
@@ -68,6 +68,83 @@ TEST_CASE("modal, tet cantilever: the first two bending pairs approach (beta_n L
   for (std::size_t mode = 0; mode < 4; ++mode) {
     CAPTURE(mode, previous[mode] / expected[mode / 2] - 1.0);
     CHECK(previous[mode] == Approx(expected[mode / 2]).epsilon(0.18));  // 40 x 4 x 4 cubes: +3 % .. +16 %
+  }
+}
+
+// The share of a mode's kinetic energy (phi^T M phi = 1) carried by each
+// cross-section's mean transverse motion: near 1 for a bending mode (the
+// sections translate), near 0 for torsion (they turn about the axis) and
+// for extension.
+double section_translation_share(const gfem::ModalAnalysis& modal, const gfem::Model& model, Eigen::Index mode,
+                                 std::size_t sections) {
+  std::vector<double> mass(sections, 0.0), momentum_y(sections, 0.0), momentum_z(sections, 0.0);
+  for (int u = 0; u < modal.dofs.count(); ++u) {
+    const int full = modal.dofs.full_of[static_cast<std::size_t>(u)];
+    const std::size_t node = static_cast<std::size_t>(full / gfem::kNodeDofs);
+    const int d = full % gfem::kNodeDofs;
+    const std::size_t section =
+        static_cast<std::size_t>(std::lround(model.nodes.position[node].x() / kLength * double(sections - 1)));
+    const double m = model.nodes.mass[node], phi = modal.modes.shapes(u, mode);
+    if (d == 0) mass[section] += m;
+    if (d == 1) momentum_y[section] += m * phi;
+    if (d == 2) momentum_z[section] += m * phi;
+  }
+  double share = 0.0;  // sum over sections of (m v_mean^2), v_mean = momentum / mass
+  for (std::size_t s = 0; s < sections; ++s)
+    share += (momentum_y[s] * momentum_y[s] + momentum_z[s] * momentum_z[s]) / mass[s];
+  return share;
+}
+
+// Timoshenko's first-order lowering of a bending frequency by shear and
+// rotary inertia, 1 - (beta L)^2 (r / L)^2 (1 + E / (kappa G)) / 2, r^2 = I / A,
+// kappa = 5/6: the lower bound a converged mesh may not cross.
+double timoshenko_factor(double beta_l) {
+  const double shear_modulus = kSteel.young / (2.0 * (1.0 + kSteel.poisson));
+  const double r2_over_l2 = kDepth * kDepth / 12.0 / (kLength * kLength);
+  return 1.0 - 0.5 * beta_l * beta_l * r2_over_l2 * (1.0 + kSteel.young / (5.0 / 6.0 * shear_modulus));
+}
+
+TEST_CASE("modal, free-free tet beam: after the six rigid modes, the first two bending pairs converge from "
+          "above to (beta_n L)^2 sqrt(E I / rho A L^4), beta_n L = 4.730041, 7.853205, less shear and rotary inertia",
+          "[modal][tet][validation]") {
+  const double beta_l[2] = {4.730041, 7.853205};
+  std::vector<double> previous(4, INFINITY), error_before(4, INFINITY);
+  // One cube through the depth mixes torsion into the second pair (the
+  // split's anisotropy, their frequencies near each other): two and four.
+  for (std::size_t n : {2u, 4u}) {
+    const double h = kDepth / double(n);
+    const gfem::Model model = gfem::test::model_of(
+        gfem::test::box_mesh(10 * n, n, n, gfem::Vec3(h, h, h), kSteel, gfem::TetFormulation::linear));
+    const gfem::ModalAnalysis modal = gfem::modal_analysis(model, {13, 0.0});
+    const double first_elastic = gfem::signed_omega_rad_s(modal.modes.omega_squared[6]);
+    for (Eigen::Index k = 0; k < 6; ++k) {
+      CAPTURE(n, k, gfem::signed_omega_rad_s(modal.modes.omega_squared[k]), first_elastic);
+      CHECK(std::abs(gfem::signed_omega_rad_s(modal.modes.omega_squared[k])) < 1e-4 * first_elastic);
+    }
+    std::vector<double> bending;  // the elastic modes whose sections translate
+    for (Eigen::Index k = 6; k < modal.modes.omega_squared.size(); ++k) {
+      const double share = section_translation_share(modal, model, k, 10 * n + 1);
+      CAPTURE(n, k, share, gfem::signed_omega_rad_s(modal.modes.omega_squared[k]));
+      CHECK((share > 0.8 || share < 0.05));  // bending, or torsion / extension: nothing between
+      if (share > 0.8) bending.push_back(gfem::signed_omega_rad_s(modal.modes.omega_squared[k]));
+    }
+    REQUIRE(bending.size() >= 4);
+    for (std::size_t mode = 0; mode < 4; ++mode) {
+      const double reference = euler_bernoulli_omega(beta_l[mode / 2]);
+      const double error = bending[mode] / reference - 1.0;
+      CAPTURE(n, mode, bending[mode], reference, error, timoshenko_factor(beta_l[mode / 2]));
+      CHECK(bending[mode] > reference * timoshenko_factor(beta_l[mode / 2]));
+      CHECK(bending[mode] < previous[mode]);
+      // At least first order in h, against the shear-corrected value the mesh converges to.
+      const double above_timoshenko = bending[mode] / (reference * timoshenko_factor(beta_l[mode / 2])) - 1.0;
+      CHECK(above_timoshenko < 0.5 * error_before[mode]);
+      previous[mode] = bending[mode];
+      error_before[mode] = above_timoshenko;
+    }
+  }
+  for (std::size_t mode = 0; mode < 4; ++mode) {
+    CAPTURE(mode, previous[mode] / euler_bernoulli_omega(beta_l[mode / 2]) - 1.0);
+    CHECK(previous[mode] == Approx(euler_bernoulli_omega(beta_l[mode / 2])).epsilon(0.15));  // 40 x 4 x 4: -2 % .. +12 %
   }
 }
 
