@@ -470,3 +470,21 @@ TEST_CASE("the Newton keys belong to geometry = \"nonlinear\"", "[static][input]
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("column.toml:4:14: error: [analysis].load_steps") && Contains("this static analysis is linear"));
 }
+
+TEST_CASE("gfem check of a nonlinear static scenario prints its geometry and Newton settings", "[static][cli]") {
+  const TempDir dir("nonlinear_check");
+  write_file(dir / "column.toml", pulled_column(1.0, "load_steps = 5\ntolerance = 1e-10"));
+  const Result r = gfem_test::gfem(dir, "check column.toml");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains("geometry: nonlinear\nload_steps: 5\ntolerance: 1e-10\nmax_iterations: 20"));
+}
+
+TEST_CASE("a nonlinear static run refuses --solver (its tangent is not symmetric: SparseLU)", "[static][cli]") {
+  const TempDir dir("nonlinear_solver_option");
+  write_file(dir / "column.toml", pulled_column(1.0));
+  const Result r = gfem_test::gfem(dir, "run column.toml --out out --solver ldlt");
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("--solver belongs to a linear static analysis"));
+}
