@@ -176,7 +176,7 @@ NonlinearStaticSolution solve_nonlinear_static(const Model& model, const Nonline
   const auto start = Clock::now();
   // The linear analysis's checks on the initial tangent (it is K at u = 0):
   // unsupported parts, mechanisms, degenerate elements; and its load F.
-  const StaticSolution linear = solve_static(model, SparseSolver::simplicial_ldlt, name_part);
+  const StaticSolution linear = solve_static(model, default_sparse_solver(), name_part);
   const StructuralDofs dofs = structural_dofs(model);
   const Eigen::VectorXd load = restrict_to(linear.load, dofs);
   NewtonState s{model, dofs, load, settings, observe, name_element, solid_elements(model),
@@ -185,7 +185,7 @@ NonlinearStaticSolution solve_nonlinear_static(const Model& model, const Nonline
 
   NonlinearStaticSolution out;
   out.unknowns = dofs.count();
-  out.solver = SparseSolver::simplicial_ldlt;  // of the initial checks; the iterations' is SparseLU
+  out.solver = linear.solver;  // of the initial checks; the iterations factor with SparseLU
   out.load = linear.load;
   out.displacement = s.displacement;
   out.history = std::move(s.history);
