@@ -12,6 +12,8 @@
 
 #ifdef GFEM_WITH_RENDER
 #include "render/frame_capture.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/static_picture.hpp"
 #include "render/vtk_datasets.hpp"
 #include "render/vtk_files.hpp"
 #include <vtkUnstructuredGrid.h>
@@ -27,6 +29,7 @@ constexpr int kExitBadInput = 2, kExitRunFailed = 3;
 constexpr double kReactionMismatchLimit = 1e-6;
 constexpr const char* kWallsFile = "static_walls.vtu";
 constexpr const char* kSolidsFile = "static_solids.vtu";
+constexpr const char* kPictureFile = "static.png";
 
 const WallSource* wall_of_node(const Scenario& s, std::uint32_t node) {
   for (const WallSource& w : s.walls)
@@ -42,16 +45,36 @@ std::string name_part(const Scenario& s, const UnsupportedPart& part) {
                      part.node_count == w->node_count ? " (the whole mesh)" : ", from node " + std::to_string(part.first_node));
 }
 
-std::vector<std::string> planned_files(const Model& model) {
+std::vector<std::string> planned_files(const Scenario& s) {
   std::vector<std::string> files{kNodeTableName};
   for_each_element_kind([&]<class Kind>() {
-    if (model.elements.of<Kind>().size() > 0) files.emplace_back(Kind::csv_file);
+    if (s.model.elements.of<Kind>().size() > 0) files.emplace_back(Kind::csv_file);
   });
 #ifdef GFEM_WITH_RENDER
   files.emplace_back(kWallsFile);
   files.emplace_back(kSolidsFile);
+  if (s.output.static_picture) files.emplace_back(kPictureFile);
 #endif
   return files;
+}
+
+std::vector<Vec3> node_displacements(const Model& model, const StaticSolution& solution) {
+  std::vector<Vec3> u(model.nodes.size());
+  for (std::size_t v = 0; v < u.size(); ++v) u[v] = solution.displacement.segment<3>(kNodeDofs * static_cast<Eigen::Index>(v));
+  return u;
+}
+
+// static.png, when [output] asks for it; prints where and at what scale.
+void draw_picture(const std::filesystem::path& dir, const Scenario& s, const Model& solved,
+                  const StaticSolution& solution) {
+  if (!s.output.static_picture) return;
+#ifdef GFEM_WITH_RENDER
+  const render::StaticPicture p = render::static_picture(s.model, solved, node_displacements(s.model, solution), s.output);
+  render::FrameRenderer(p.style, p.camera).draw_png(p.frame, dir / kPictureFile);
+  fmt::print("picture: {} (displacements drawn x {:.6g})\n", (dir / kPictureFile).string(), p.scale);
+#else
+  (void)dir, (void)solved, (void)solution;
+#endif
 }
 
 // The deformed mesh: point data displacement, cell data the stresses.
@@ -110,8 +133,15 @@ bool check_reactions(const std::string& file, const StaticSolution& solution) {
 
 int run_static_analysis(const std::string& file, const Scenario& s, const std::filesystem::path& dir,
                         SparseSolver solver) {
+#ifndef GFEM_WITH_RENDER
+  if (s.output.static_picture) {
+    fmt::print(stderr, "{}:{}:{}: error: [output] asks for a picture, but this gfem was built without rendering "
+                       "(-DGFEM_RENDER=OFF)\n", s.output.where.file, s.output.where.line, s.output.where.column);
+    return kExitBadInput;
+  }
+#endif
   const OutputLock lock(dir);
-  prepare_fresh_output_folder(FolderPlan{dir, planned_files(s.model), {}});
+  prepare_fresh_output_folder(FolderPlan{dir, planned_files(s), {}});
   StaticSolution solution;
   try {
     solution = solve_static(s.model, solver, [&](const UnsupportedPart& p) { return name_part(s, p); });
@@ -130,6 +160,12 @@ int run_static_analysis(const std::string& file, const Scenario& s, const std::f
   write_node_table(dir, solved, static_node_results(solved, solution));
   write_element_tables(dir, solved);
   write_deformed_mesh(dir, s.model, solved, solution);
+  try {
+    draw_picture(dir, s, solved, solution);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "{}: error: the picture of the solution: {}\n", file, e.what());
+    return kExitRunFailed;
+  }
 
   fmt::print("analysis: static, linear\nunknowns: {}\nsolver: {}\n", solution.unknowns, solver_name(solution.solver));
   fmt::print("assemble_s: {:.3f}\nfactor_s: {:.3f}\nsolve_s: {:.3f}\nrelative_residual: {:.3g}\n", solution.assemble_s,

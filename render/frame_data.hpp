@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace gfem::render {
@@ -65,6 +66,7 @@ struct ContactNetwork {  // touching sphere-sphere contacts
 struct FrameData {
   std::uint64_t step = 0;  // the synchronised state of this step
   double time = 0.0;       // s
+  std::string caption;     // the frame's title; empty: "t = <time> s"
   ParticleFrame particles;
   WallFrame walls;
   SolidFrame solids;

@@ -311,7 +311,9 @@ void FrameRenderer::update(const FrameData& frame) {
                                          : "walls: von Mises (MPa)");
     if (s.style.annotate && (walls || solids) && !s.renderer->HasViewProp(s.wall_bar)) s.renderer->AddActor2D(s.wall_bar);
   }
-  s.time_text->SetInput(fmt::format("t = {:.3f} s", frame.time).c_str());
+  // No spheres (a structure alone, a static solution's picture): no speed or layer scale.
+  s.particle_bar->SetVisibility(frame.particles.position.empty() ? 0 : 1);
+  s.time_text->SetInput(frame.caption.empty() ? fmt::format("t = {:.3f} s", frame.time).c_str() : frame.caption.c_str());
 }
 
 double FrameRenderer::update_solids(const SolidFrame& solids) {

@@ -56,34 +56,10 @@ Vec3 read_direction(const TableReader& t, std::string_view key) {
   return v;
 }
 
-}  // namespace
-
-void read_output(const toml::table& root, const std::string& file, Scenario& out) {
-  const toml::node* node = root.get("output");
-  if (!node) return;
-  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
-  TableReader t(*node->as_table(), "[output]", file,
-                {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
-                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point"});
+// How frames look: their size, colours and camera (a dynamic run's frames
+// and a static run's picture alike).
+void read_look(const TableReader& t, Scenario& out) {
   OutputSettings& o = out.output;
-  const double dt = out.run.dt, end_time = out.run.end_time;
-
-  if (auto every = t.optional_positive("frames_every")) {
-    check_period(t, "frames_every", *every, dt, out);
-    o.frames_every = *every;
-  }
-  if (t.has("frame_times")) {
-    o.frame_times = t.numbers("frame_times");
-    for (std::size_t k = 0; k < o.frame_times.size(); ++k) {
-      const double time = o.frame_times[k];
-      if (time < 0.0 || time > end_time)
-        t.fail_at("frame_times", k, fmt::format("expected a time in [0, end_time = {}] s, found {}", end_time, time));
-      // In order, so that a frame's number is its place in time.
-      if (k > 0 && !(time > o.frame_times[k - 1]))
-        t.fail_at("frame_times", k, fmt::format("must be later than frame_times[{}] = {} s: the times must be "
-                                                "strictly increasing", k - 1, o.frame_times[k - 1]));
-    }
-  }
   if (t.has("frame_size")) {
     const auto size = t.integers("frame_size", 2);
     constexpr std::int64_t kLow = 16, kHigh = 8192;  // 8192 x 8192 RGBA is 256 MiB already: more is a slip
@@ -97,10 +73,10 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
   constexpr std::string_view particle_names[] = {"speed", "layer", "uniform"};
   constexpr ParticleColouring particle_values[] = {ParticleColouring::speed, ParticleColouring::layer,
                                                    ParticleColouring::uniform};
-  o.particle_colour = particle_values[choice(t, "colour_by", particle_names, 0)];
+  o.particle_colour = particle_values[choice(t, "colour_by", particle_names, static_cast<std::size_t>(o.particle_colour))];
   constexpr std::string_view wall_names[] = {"plain", "von_mises"};
   constexpr WallColouring wall_values[] = {WallColouring::plain, WallColouring::von_mises};
-  o.wall_colour = wall_values[choice(t, "wall_colour_by", wall_names, 0)];
+  o.wall_colour = wall_values[choice(t, "wall_colour_by", wall_names, static_cast<std::size_t>(o.wall_colour))];
   if (auto opacity = t.optional_number("wall_opacity")) {
     if (!(*opacity > 0.0 && *opacity <= 1.0)) t.fail("wall_opacity", fmt::format("expected 0 < opacity <= 1, found {}", *opacity));
     o.wall_opacity = *opacity;
@@ -128,6 +104,41 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
                                              has_gravity ? "against gravity" : "+z"));
   }
   o.camera.zoom = t.optional_positive("camera_zoom").value_or(o.camera.zoom);
+}
+
+}  // namespace
+
+void read_output(const toml::table& root, const std::string& file, Scenario& out) {
+  const toml::node* node = root.get("output");
+  if (!node) return;
+  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
+  TableReader t(*node->as_table(), "[output]", file,
+                {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
+                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point",
+                 "deformation_scale"});
+  OutputSettings& o = out.output;
+  const double dt = out.run.dt, end_time = out.run.end_time;
+  if (t.has("deformation_scale"))
+    t.fail("deformation_scale", "is read by a static analysis only (the displacements' scale in its picture); a "
+                                "dynamic run draws the nodes where they are");
+
+  if (auto every = t.optional_positive("frames_every")) {
+    check_period(t, "frames_every", *every, dt, out);
+    o.frames_every = *every;
+  }
+  if (t.has("frame_times")) {
+    o.frame_times = t.numbers("frame_times");
+    for (std::size_t k = 0; k < o.frame_times.size(); ++k) {
+      const double time = o.frame_times[k];
+      if (time < 0.0 || time > end_time)
+        t.fail_at("frame_times", k, fmt::format("expected a time in [0, end_time = {}] s, found {}", end_time, time));
+      // In order, so that a frame's number is its place in time.
+      if (k > 0 && !(time > o.frame_times[k - 1]))
+        t.fail_at("frame_times", k, fmt::format("must be later than frame_times[{}] = {} s: the times must be "
+                                                "strictly increasing", k - 1, o.frame_times[k - 1]));
+    }
+  }
+  read_look(t, out);
 
   if (auto every = t.optional_number("vtk_every")) {
     if (!(*every > 0.0))
@@ -159,6 +170,48 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
     if (!found || here.line < o.where.line || (here.line == o.where.line && here.column < o.where.column)) o.where = here;
     found = true;
   }
+}
+
+void read_static_output(const toml::table& root, const std::string& file, Scenario& out) {
+  const toml::node* node = root.get("output");
+  if (!node) return;
+  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
+  TableReader t(*node->as_table(), "[output]", file,
+                {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
+                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point",
+                 "deformation_scale"});
+  OutputSettings& o = out.output;
+  // No spheres to see through walls, and the stress is what the picture is for.
+  o.wall_colour = WallColouring::von_mises;
+  o.wall_opacity = 1.0;
+  read_look(t, out);
+  for (std::string_view key : {"frames_every", "frame_times"}) {
+    if (!t.has(key)) continue;
+    if (!o.static_picture) {
+      o.static_picture = true;
+      o.where = t.where(key);
+    }
+    out.warnings.push_back(located_message(
+        t.where(key), "warning",
+        fmt::format("[output].{}: a static analysis draws one picture of its solution, static.png; the times are not "
+                    "used", key)));
+  }
+  if (auto scale = t.optional_number("deformation_scale")) {
+    if (!(*scale > 0.0) || !std::isfinite(*scale))
+      t.fail("deformation_scale", fmt::format("expected a positive factor, found {}; leave it out for the automatic "
+                                              "one", *scale));
+    o.deformation_scale = *scale;
+    if (!o.static_picture)
+      out.warnings.push_back(located_message(t.where("deformation_scale"), "warning",
+                                             "[output].deformation_scale draws nothing without frames_every or "
+                                             "frame_times, which ask for the picture"));
+  }
+  for (std::string_view key : {"colour_by", "vtk_every", "vtk_contacts", "wall_loads", "load_point"})
+    if (t.has(key))
+      out.warnings.push_back(located_message(
+          t.where(key), "warning",
+          fmt::format("[output].{} is ignored: a static analysis has no spheres, always writes its deformed mesh as "
+                      "VTK files and gives the supports' reactions in nodes.csv", key)));
 }
 
 }  // namespace gfem

@@ -12,4 +12,9 @@ namespace gfem {
 // times are checked against out.run, so [run] is read first.
 void read_output(const toml::table& root, const std::string& file, Scenario& out);
 
+// [output] of a static analysis: frames_every or frame_times ask for one
+// picture of the solution (static.png), with the frames' look keys and
+// deformation_scale; the time-history keys are ignored with a warning.
+void read_static_output(const toml::table& root, const std::string& file, Scenario& out);
+
 }  // namespace gfem

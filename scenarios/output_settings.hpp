@@ -45,6 +45,12 @@ struct OutputSettings {
   bool wall_loads = false;
   std::array<double, 3> load_point{0.0, 0.0, 0.0};
 
+  // A static analysis's picture of its solution (static.png): asked for by
+  // frames_every or frame_times; the displacements drawn times
+  // deformation_scale (0: automatic, the largest 5 % of the model's size).
+  bool static_picture = false;
+  double deformation_scale = 0.0;
+
   SourceLocation where;  // of the first key that asks for frames or VTK files, for messages
   bool wants_frames() const { return frames_every > 0.0 || !frame_times.empty(); }
   bool wants_vtk() const { return vtk_every > 0.0 || wants_frames(); }

@@ -375,10 +375,11 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   p.read_top_level();
   p.read_run();
   if (!out.analysis.structural()) read_output(root, file_name, out);
+  else if (out.analysis.type == AnalysisType::static_analysis) read_static_output(root, file_name, out);
   else if (const toml::node* output = root.get("output"))
     out.warnings.push_back(located_message(location_of(output->source(), file_name), "warning",
-                                           "[output] is ignored: a static analysis always writes its deformed mesh "
-                                           "as VTK files, and has no frames"));
+                                           "[output] is ignored: a modal analysis writes its mode shapes as VTK "
+                                           "files, and has no frames"));
   p.read_materials();
   p.read_interactions();
   p.read_spheres();

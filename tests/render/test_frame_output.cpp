@@ -84,18 +84,6 @@ std::string state_hash_of(const std::string& out) {
   return m[1];
 }
 
-// Width and height from a PNG's IHDR chunk.
-std::pair<int, int> png_size(const fs::path& file) {
-  const std::string bytes = read_file(file);
-  REQUIRE(bytes.size() > 24);
-  REQUIRE(bytes.substr(1, 3) == "PNG");
-  auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
-           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
-  };
-  return {be32(16), be32(20)};
-}
-
 // The files of `dir` with this extension, but for the run plot series.png.
 std::vector<fs::path> files_in(const fs::path& dir, const std::string& extension) {
   std::vector<fs::path> files;

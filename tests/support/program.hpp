@@ -75,6 +75,18 @@ inline std::string quoted(const fs::path& p) {
   return q;
 }
 
+// Width and height from a PNG's IHDR chunk.
+inline std::pair<int, int> png_size(const fs::path& file) {
+  const std::string bytes = read_file(file);
+  REQUIRE(bytes.size() > 24);
+  REQUIRE(bytes.substr(1, 3) == "PNG");
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  return {be32(16), be32(20)};
+}
+
 struct Result {
   int status = -1;  // exit status
   std::string out, err;
