@@ -126,6 +126,11 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
   const toml::array* supports = array_of_tables(table, "support", file);
   if (!supports) return;
   int number = 0;
+  // Per mesh node, which DOFs earlier supports hold still and which they
+  // drive, and the first support that did: a DOF driven twice, or held and
+  // driven, has no one motion (the later table would silently win).
+  std::vector<DofMask> held(mesh.points.size(), 0), driven_dofs(mesh.points.size(), 0);
+  std::vector<int> holder(mesh.points.size(), 0), driver(mesh.points.size(), 0);  // the first support of each role
   for (const auto& node : *supports) {
     TableReader t(*node.as_table(), fmt::format("{}.support #{}", mesh_reader.name(), ++number), file,
                   {"node_set", "min", "max", "fix", "motion"});
@@ -134,10 +139,23 @@ void read_supports(const toml::table& table, const TableReader& mesh_reader, con
       t.fail("fix", "names a rotation, and a solid's nodes have none: fix translations only (\"pinned\" or "
                     "names among x y z)");
     const std::vector<std::uint32_t> chosen = nodes_chosen(t, mesh);
-    for (const std::uint32_t p : chosen) model.nodes.fixed[first_node + p] |= mask;
+    const std::optional<WallMotion> motion = read_motion(*node.as_table(), t, file);
+    if (motion && rigid_wall) t.fail("motion", "a rigid wall moves as a whole: give its [[shell_mesh]] the motion");
+    for (const std::uint32_t p : chosen) {
+      const DofMask clash = motion ? mask & (held[p] | driven_dofs[p]) : mask & driven_dofs[p];
+      if (clash != 0)
+        t.fail(motion ? "motion" : "fix",
+               fmt::format("node {} of this mesh is {} by {}.support #{} already: a DOF follows one motion or is held "
+                           "still, not both; give the two supports disjoint nodes or DOFs",
+                           p, (driven_dofs[p] & clash) != 0 ? "driven" : "held still", mesh_reader.name(),
+                           (driven_dofs[p] & clash) != 0 ? driver[p] : holder[p]));
+      int& first = motion ? driver[p] : holder[p];
+      if (first == 0) first = number;
+      (motion ? driven_dofs[p] : held[p]) |= mask;
+      model.nodes.fixed[first_node + p] |= mask;
+    }
     // A driven support: the DOFs it fixes follow the motion instead of staying put.
-    if (const std::optional<WallMotion> motion = read_motion(*node.as_table(), t, file)) {
-      if (rigid_wall) t.fail("motion", "a rigid wall moves as a whole: give its [[shell_mesh]] the motion");
+    if (motion) {
       std::vector<std::uint32_t> driven;
       for (const std::uint32_t p : chosen) driven.push_back(first_node + p);
       add_moving_nodes(model, *motion, mask, std::move(driven));

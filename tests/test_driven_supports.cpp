@@ -173,3 +173,44 @@ TEST_CASE("a support given a displacement history follows it, linear between its
   const std::string bad = gfem::test::input::with(jump, "displacements = [[1e-4", "displacements = [[1e-3, 0.0, 0.0], [1e-4");
   gfem::test::input::require_refused(bad, gfem::test::input::spot_of(bad, "[1e-3"), {"displacements[0]", "[0, 0, 0] at t = 0"});
 }
+
+TEST_CASE("a DOF driven by two supports, or held by one and driven by another, is refused at the later support",
+          "[moving_walls][support][input]") {
+  using namespace gfem::test::input;
+  const std::string bar = pulled_bar(0.0, 0.05, "0.001");
+  SECTION("driven twice: the x = L face given a second motion along x") {
+    const std::string text = bar + R"(
+[[solid_mesh.support]]
+node_set = "x1"
+fix = "x"
+motion = { kind = "translate", velocity = [0.02, 0.0, 0.0] }
+)";
+    require_refused(text, spot_of(text, "motion = { kind = \"translate\", velocity = [0.02", "{ kind"),
+                    {"[[solid_mesh]] #1.support #5.motion", "is driven by [[solid_mesh]] #1.support #4 already"});
+  }
+  SECTION("held, then driven: the x = 0 face's x, held by support #1, given a motion") {
+    const std::string text = bar + R"(
+[[solid_mesh.support]]
+node_set = "x0"
+fix = "x"
+motion = { kind = "vibrate", direction = [1.0, 0.0, 0.0], amplitude = 0.001, frequency = 10.0 }
+)";
+    require_refused(text, spot_of(text, "motion = { kind = \"vibrate\"", "{ kind"),
+                    {"support #5.motion", "is held still by [[solid_mesh]] #1.support #1 already"});
+  }
+  SECTION("driven, then held") {
+    const std::string text = bar + R"(
+[[solid_mesh.support]]
+node_set = "x1"
+fix = "pinned"
+)";
+    require_refused(text, spot_of(text, "\"pinned\""), {"support #5.fix", "is driven by [[solid_mesh]] #1.support #4"});
+  }
+}
+
+TEST_CASE("supports on one node may hold some DOFs and drive others", "[moving_walls][support][input]") {
+  // pulled_bar's x = L face is driven along x, and its nodes on y = 0 and z = 0 are held in y and z.
+  const gfem::Scenario s = gfem::test::input::accepted(pulled_bar(0.0, 0.05, "0.001"));
+  REQUIRE(s.model.motions.node_sets.size() == 1);
+  CHECK(s.model.motions.node_sets[0].dofs == 0x01);
+}
