@@ -212,7 +212,12 @@ FacetPoint closest_point_on_quad(const Vec3& p, const std::array<Vec3, 4>& corne
     d_eta = next_eta - eta;
     xi = next_xi;
     eta = next_eta;
-    if (std::abs(d_xi) + std::abs(d_eta) < 1e-15) break;
+    // Converged to 1e-12 of the element in natural coordinates (1e-14 m on a
+    // 2 cm shell). Not less: p - at rounds by about 1e-16 of the coordinates,
+    // which is 1e-15 of an element near the origin's size, so a tolerance at
+    // that level is never met and the loop ran all 30 iterations on most
+    // calls (20 on average in the hopper: two thirds of the contact stage).
+    if (std::abs(d_xi) + std::abs(d_eta) < 1e-12) break;
   }
   const double inside = 1.0 - kMargin;
   if (usable && std::abs(xi) < inside && std::abs(eta) < inside) {
