@@ -107,7 +107,8 @@ TEST_CASE("static picture: the strip is drawn bent by the scaled displacements",
   CHECK(bent.scale == Approx(0.05 * std::hypot(kLength, kWidth) / largest));
   bent.style.annotate = false;  // no caption or scale bar among the pixels
   const gfem::render::FrameData flat = gfem::render::static_picture(
-      s.scenario.model, s.solved, std::vector<gfem::Vec3>(s.displacement.size()), s.scenario.output).frame;
+      s.scenario.model, s.solved, std::vector<gfem::Vec3>(s.displacement.size(), gfem::Vec3::Zero()), s.scenario.output)
+      .frame;
   gfem::render::FrameRenderer renderer(bent.style, bent.camera);  // one camera for both
   // Flat, the strip is a line a pixel thick; bent, its tip is drawn 5 % of
   // its length (about 20 pixels at this size) off it.
