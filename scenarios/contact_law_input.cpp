@@ -130,26 +130,45 @@ void read_rolling(const TableReader& t, RollingLaw& rolling) {
   rolling.damping_ratio = optional_non_negative(t, "rolling_damping_ratio", "a ratio of critical damping").value_or(0.0);
 }
 
-// Cohesion (solver/contact/cohesion.hpp): none by default.
-void read_cohesion(const TableReader& t, CohesionLaw& cohesion) {
-  if (!t.has("cohesion")) {
-    if (t.has("cohesion_energy_density"))
-      t.fail("cohesion_energy_density", "is read by cohesion = \"sjkr\" only; name the model");
-    return;
+// The keys of each cohesion model, as (model, key, what it is).
+struct CohesionKey {
+  CohesionModel model;
+  std::string_view key;
+  std::string_view what;
+};
+constexpr CohesionKey kCohesionKeys[] = {
+    {CohesionModel::sjkr, "cohesion_energy_density", "k_c in J/m3, > 0"},
+    {CohesionModel::jkr, "work_of_adhesion", "w in J/m2, > 0: twice the surface energy"},
+};
+
+// Cohesion (solver/contact/cohesion.hpp): none by default. jkr is Hertz's
+// law with adhesion, so it needs normal = "hertz" and keeps its pull.
+void read_cohesion(const TableReader& t, ContactLaw& law) {
+  CohesionLaw& cohesion = law.cohesion;
+  if (t.has("cohesion")) {
+    const std::string name = t.string("cohesion");
+    const CohesionModelDescriptor* d = cohesion_model_named(name);
+    if (!d) t.fail("cohesion", fmt::format("unknown model '{}'; expected \"none\", \"sjkr\" or \"jkr\"", name));
+    cohesion.model = d->model;
   }
-  const std::string name = t.string("cohesion");
-  const CohesionModelDescriptor* d = cohesion_model_named(name);
-  if (!d) t.fail("cohesion", fmt::format("unknown model '{}'; expected \"none\" or \"sjkr\"", name));
-  cohesion.model = d->model;
-  if (d->model == CohesionModel::none) {
-    if (t.has("cohesion_energy_density"))
-      t.fail("cohesion_energy_density", "is read by cohesion = \"sjkr\" only");
-    return;
+  for (const CohesionKey& k : kCohesionKeys) {
+    const std::string_view model = describe(k.model).name;
+    if (cohesion.model != k.model) {
+      if (t.has(k.key))
+        t.fail(k.key, fmt::format("is read by cohesion = \"{}\" only{}", model,
+                                  t.has("cohesion") ? "" : "; name the model"));
+      continue;
+    }
+    if (!t.has(k.key))
+      throw ScenarioError(t.where("cohesion"),
+                          fmt::format("{}.cohesion = \"{}\" needs {} ({})", t.name(), model, k.key, k.what));
   }
-  if (!t.has("cohesion_energy_density"))
-    throw ScenarioError(t.where("cohesion"), fmt::format("{}.cohesion = \"{}\" needs cohesion_energy_density (k_c "
-                                                         "in J/m3, > 0)", t.name(), d->name));
-  cohesion.energy_density = t.positive("cohesion_energy_density");
+  if (cohesion.model == CohesionModel::sjkr) cohesion.energy_density = t.positive("cohesion_energy_density");
+  if (cohesion.model != CohesionModel::jkr) return;
+  if (law.normal != NormalModel::hertz)
+    t.fail("cohesion", fmt::format("\"jkr\" is Hertz's law with adhesion: it needs normal = \"hertz\", not \"{}\"",
+                                   describe(law.normal).name));
+  cohesion.work_of_adhesion = t.positive("work_of_adhesion");
 }
 
 }  // namespace
@@ -169,7 +188,7 @@ ContactLaw read_contact_law(const TableReader& t, std::vector<std::string>& warn
   if (law.friction < 0.0) t.fail("friction", "expected mu >= 0");
   read_tangential_dashpot(t, law);
   read_rolling(t, law.rolling);
-  read_cohesion(t, law.cohesion);
+  read_cohesion(t, law);
   if (auto kt = t.optional_positive("tangential_stiffness")) law.tangential_stiffness = *kt;
   const std::string ratio_laws = law_names(
       [](const NormalLawDescriptor& l) { return l.tangential_stiffness_ratio != KeyUse::refused; }, "and", false);
@@ -180,6 +199,8 @@ ContactLaw read_contact_law(const TableReader& t, std::vector<std::string>& warn
     law.tangential_stiffness_ratio = *ratio;
   }
   law.clip_attraction = t.boolean("clip_attraction", false);
+  if (law.clip_attraction && law.cohesion.model == CohesionModel::jkr)
+    t.fail("clip_attraction", "would take away the pull of cohesion = \"jkr\"; leave it false");
   return law;
 }
 

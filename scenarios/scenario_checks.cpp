@@ -11,6 +11,7 @@
 #include "solver/detection/facet_detection.hpp"
 #include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/facet_geometry.hpp"
+#include "solver/contact/jkr.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/contact/restitution.hpp"
 #include "solver/contact/tangential_step.hpp"
@@ -215,6 +216,25 @@ double fastest_wall_speed(const Model& model) {
 
 }  // namespace
 
+namespace {
+
+// The central difference's critical step of a JKR contact (s): its
+// stiffness dF/d(delta) is below 2 E* a, the Hertz tangent at its contact
+// radius a (solver/contact/jkr.hpp), and a is largest at the deepest point
+// of an undamped impact at `speed` (adhesion's pull included, so a contact
+// at rest rings to beyond a0). Tsuji's dashpot on 4/3 E* a has the ratio
+// zeta = alpha / sqrt(6) of 2 E* a; a given C_n, C_n / (2 sqrt(m* k)).
+double jkr_critical_step(const ContactLaw& law, double m_eff, double r_eff, double speed) {
+  const JkrParameters p{law.cohesion.work_of_adhesion, law.effective_young, r_eff};
+  const double a = jkr_largest_radius(p, 0.5 * m_eff * speed * speed);
+  const double k = 2.0 * law.effective_young * a;
+  const double zeta = law.normal_damping ? *law.normal_damping / (2.0 * std::sqrt(m_eff * k))
+                                         : law.damping_coefficient / std::sqrt(6.0);
+  return 2.0 * std::sqrt(m_eff / k) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+}  // namespace
+
 void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
   const Model& model = scenario.model;
   TimeStepEstimate& est = scenario.time_step;
@@ -273,6 +293,14 @@ void check_time_step(Scenario& scenario, const SourceLocation& dt_where) {
         if (fastest > 0.0) t = hertz_impact(m_eff, r_eff, law.effective_young, 2.0 * fastest).contact_time;
         break;
       case ContactTimeEstimate::none: break;
+    }
+    if (law.cohesion.model == CohesionModel::jkr) {
+      const double step = jkr_critical_step(law, m_eff, r_eff, 2.0 * fastest);
+      if (step < critical_step) {
+        critical_step = step;
+        critical_source = fmt::format("jkr contact {} (at the largest contact radius of an impact at {:.3g} m/s)",
+                                      pair, 2.0 * fastest);
+      }
     }
     if (t > 0.0 && std::isfinite(t) && (est.smallest_contact_time == 0.0 || t < est.smallest_contact_time)) {
       est.smallest_contact_time = t;

@@ -27,6 +27,7 @@
 #include "scenarios/toml_reader.hpp"
 #include "scenarios/wall_input.hpp"
 #include "solver/elements/shell_quad.hpp"
+#include "scenarios/jkr_checks.hpp"
 #include "solver/detection/pair_detection.hpp"
 #include "solver/contact/contact_nodes.hpp"
 
@@ -42,6 +43,7 @@ struct Parser {
   std::map<std::string, std::uint16_t> material_index;
   SourceLocation dt_location;
   SourceLocation skin_location;
+  std::vector<JkrInteraction> jkr_interactions;  // checked once the walls and the skin are known
 
   const toml::array* tables(std::string_view key) { return array_of_tables(root, key, file); }
 
@@ -163,7 +165,7 @@ struct Parser {
                     {"materials", "normal", "stiffness", "restitution", "friction", "tangential_stiffness",
                      "tangential_stiffness_ratio", "clip_attraction", "normal_damping", "tangential_damping",
                      "tangential_damping_ratio", "rolling_model", "rolling_friction", "rolling_damping_ratio",
-                     "cohesion", "cohesion_energy_density"});
+                     "cohesion", "cohesion_energy_density", "work_of_adhesion"});
       const auto names = t.strings("materials", 2);
       std::uint16_t ab[2];
       for (int k = 0; k < 2; ++k) {
@@ -182,6 +184,7 @@ struct Parser {
           t.fail("materials", fmt::format("the materials' {} is {} Pa ({}); check their young and poisson", what,
                                           value, out_of_range_word(value)));
       out.model.interactions.set(ab[0], ab[1], law);
+      if (law.cohesion.model == CohesionModel::jkr) jkr_interactions.push_back({{ab[0], ab[1]}, t.where("cohesion")});
     }
   }
 
@@ -370,7 +373,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
   out.file = file_name;
   out.source_crc = ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(text.data()),
                            static_cast<uInt>(text.size()));
-  Parser p{root, file_name, out, limits, {}, {}, {}};
+  Parser p{root, file_name, out, limits, {}, {}, {}, {}};
   read_analysis(root, file_name, out);
   p.read_top_level();
   p.read_run();
@@ -418,6 +421,7 @@ Scenario parse_scenario(std::string_view file_text, const std::string& file_name
                                            fmt::format("[run].skin = {} m is more than the smallest sphere's diameter "
                                                        "{} m: the pair lists and their memory grow with skin^3",
                                                        out.run.skin, 2.0 * smallest_radius)));
+  check_jkr_interactions(out, p.jkr_interactions);
   check_initial_overlaps(out);
   check_time_step(out, p.dt_location);
   return out;

@@ -14,7 +14,7 @@ const CohesionModelDescriptor* cohesion_model_named(std::string_view name) {
 }
 
 CohesionResponse cohesion_response(const CohesionLaw& law, double r1, double r2, double delta) {
-  if (law.model == CohesionModel::none || !(delta > 0.0)) return {};
+  if (law.model != CohesionModel::sjkr || !(delta > 0.0)) return {};
   double area, volume;  // m2, m3
   if (r2 > 0.0) {
     // The lens' circle lies at x = (d^2 - r2^2 + r1^2) / (2 d) from the first

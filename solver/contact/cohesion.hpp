@@ -10,13 +10,18 @@
 //     vanishes at first touch and at separation: a conservative force with
 //     potential -k_c V (V the overlap volume, dV/d(delta) = A), and no
 //     pull-off force at zero overlap.
+//   jkr (Johnson, Kendall & Roberts 1971; jkr.hpp): not an added force but
+//     the normal law itself, Hertz with adhesion, on a `normal = "hertz"`
+//     interaction: its F(a) replaces the Hertz spring (contact_law.cpp).
+//     A contact exists from first touch (delta >= 0) until it is pulled
+//     beyond delta_c < 0 (contact_forces.cpp keeps such pairs).
 #include <array>
 #include <cstdint>
 #include <string_view>
 
 namespace gfem {
 
-enum class CohesionModel : std::uint8_t { none, sjkr };
+enum class CohesionModel : std::uint8_t { none, sjkr, jkr };
 
 struct CohesionModelDescriptor {
   CohesionModel model;
@@ -24,15 +29,17 @@ struct CohesionModelDescriptor {
 };
 
 // In the enumerators' order.
-inline constexpr std::array<CohesionModelDescriptor, 2> kCohesionModels{{
+inline constexpr std::array<CohesionModelDescriptor, 3> kCohesionModels{{
     {CohesionModel::none, "none"},
     {CohesionModel::sjkr, "sjkr"},
+    {CohesionModel::jkr, "jkr"},
 }};
 
 constexpr const CohesionModelDescriptor& describe(CohesionModel model) {
   switch (model) {  // no default: a new model does not compile until it has a descriptor
     case CohesionModel::none: return kCohesionModels[0];
     case CohesionModel::sjkr: return kCohesionModels[1];
+    case CohesionModel::jkr: return kCohesionModels[2];
   }
   __builtin_unreachable();  // not an enumerator
 }
@@ -43,6 +50,7 @@ const CohesionModelDescriptor* cohesion_model_named(std::string_view name);
 struct CohesionLaw {
   CohesionModel model = CohesionModel::none;
   double energy_density = 0.0;  // k_c, J/m3 (= N/m2), sjkr
+  double work_of_adhesion = 0.0;  // w, J/m2 (twice the surface energy), jkr
 };
 
 struct CohesionResponse {
@@ -50,7 +58,8 @@ struct CohesionResponse {
   double energy = 0.0;  // J, its potential (<= 0)
 };
 
-// r1, r2: the radii (r2 = 0 for a wall), delta > 0 the overlap (m).
+// The force sjkr adds: r1, r2 the radii (r2 = 0 for a wall), delta > 0 the
+// overlap (m). None for jkr, which is a normal law (jkr.hpp).
 CohesionResponse cohesion_response(const CohesionLaw& law, double r1, double r2, double delta);
 
 }  // namespace gfem

@@ -3,6 +3,7 @@
 #include "solver/contact/contact_law_lanes.hpp"
 #include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/contact_response.hpp"
+#include "solver/contact/jkr.hpp"
 #include "solver/lanes.hpp"
 
 #include <algorithm>
@@ -65,6 +66,15 @@ double rolling_inertia(const NodeStore& n, std::uint32_t node, double radius) {
 bool goes_in_lanes(const ContactLaw& law) {
   return has_lane_form(law.normal) && law.rolling.model == RollingModel::none &&
          law.cohesion.model == CohesionModel::none;
+}
+
+// Whether an engaged pair at overlap <= 0 (m) still touches: a JKR contact
+// holds, into tension, until its overlap passes delta_c (solver/contact/jkr.hpp);
+// every other law lets go at zero overlap. Only engaged pairs ask, so the
+// many pairs of a Verlet list that are apart pay no look-up.
+bool still_adhering(const ContactLaw& law, double overlap, double r_eff) {
+  if (law.cohesion.model != CohesionModel::jkr) return false;
+  return overlap > jkr_separation_overlap({law.cohesion.work_of_adhesion, law.effective_young, r_eff});
 }
 
 // One touching pair through the one-contact path (any law, any rotation).
@@ -186,10 +196,17 @@ ContactTally compute_sphere_contacts(const Model& model, PairList& pairs, double
     const Vec3Of<double> d = of(n.position[s.node[j]]) - of(n.position[s.node[i]]);
     const double ri = s.radius[i], rj = s.radius[j];
     const double distance_sq = dot(d, d), reach = ri + rj;
-    // Apart (the square root only for pairs that may touch), or coincident.
-    const double distance = distance_sq < reach * reach ? std::sqrt(distance_sq) : reach;
+    // Apart (the square root only for pairs that may touch or still touch),
+    // or coincident.
+    const double distance = distance_sq < reach * reach || pairs.engaged[p] ? std::sqrt(distance_sq) : reach;
     const double overlap = reach - distance;
     if (overlap <= 0.0 || distance == 0.0) {
+      if (distance > 0.0 && pairs.engaged[p] &&
+          still_adhering(model.interactions.get(s.material[i], s.material[j]), overlap, ri * rj / reach)) {
+        ++touching;
+        respond_alone(model, pairs, p, distance, dt);
+        continue;
+      }
       separate(pairs, p);
       if (distance == 0.0 && excessive++ == 0)  // coincident centres: no normal exists
         first_failure = pair_failure(model, pairs, p, FailureKind::sphere_coincident, 0.0);
@@ -228,7 +245,8 @@ ContactTally compute_plane_contacts(const Model& model, PairList& pairs, double 
     const std::uint32_t ni = s.node[i];
     const double ri = s.radius[i];
     const double overlap = ri - plane.signed_distance(n.position[ni]);
-    if (overlap <= 0.0) {
+    if (overlap <= 0.0 &&
+        !(pairs.engaged[p] && still_adhering(model.interactions.get(s.material[i], plane.material), overlap, ri))) {
       separate(pairs, p);
       continue;
     }

@@ -12,6 +12,7 @@
 #include "solver/contact/contact_law_lanes.hpp"
 #include "solver/contact/contact_law_table.hpp"
 #include "solver/contact/contact_response.hpp"
+#include "solver/contact/jkr.hpp"
 #include "solver/contact/overlap_volume.hpp"
 #include "solver/contact/restitution.hpp"
 
@@ -79,10 +80,35 @@ contact::Normal<double> winkler_normal(const ContactLaw& law, const NormalGeomet
   const double damping = law.damping_coefficient * std::sqrt(g.m_eff * k_power * g.delta);
   out.force += damping * g.delta_rate;
   if (law.clip_attraction && out.force < 0.0) out.force = 0.0;
+  out.friction_load = std::max(out.force, 0.0);
+  return out;
+}
+
+// The JKR law (jkr.hpp) in place of the Hertz spring: the Hertz law's
+// quantities at the JKR contact radius a, where Hertz has sqrt(R* delta).
+// Its dashpot is Tsuji's on the Hertz stiffness at a, 4/3 E* a (or the
+// given C_n); its reported stiffness, for the tangential ratio and the epsd
+// rolling spring, is the Hertz tangent 2 E* a, an upper bound of JKR's
+// dF/d(delta) (negative near the break). The Coulomb bound reads
+// |F + 2 F_pulloff| of the elastic force, as LAMMPS' granular jkr does: a
+// contact under tension still holds a tangential force.
+contact::Normal<double> jkr_normal(const ContactLaw& law, const NormalGeometry& g) {
+  const JkrParameters p{law.cohesion.work_of_adhesion, law.effective_young, g.r_eff};
+  const JkrState s = jkr_state(p, g.delta);
+  contact::Normal<double> out;
+  out.elastic_energy = s.energy;
+  out.stiffness = 2.0 * law.effective_young * s.contact_radius;
+  out.root_delta = s.contact_radius / std::sqrt(g.r_eff);  // sqrt(R*) root_delta = a: Mindlin's 8 G* a
+  out.friction_load = std::abs(s.force + 2.0 * jkr_pull_off_force(p));
+  const double damping = law.normal_damping ? *law.normal_damping
+                                            : law.damping_coefficient *
+                                                  std::sqrt(g.m_eff * 4.0 / 3.0 * law.effective_young * s.contact_radius);
+  out.force = s.force + damping * g.delta_rate;
   return out;
 }
 
 contact::Normal<double> any_normal(const ContactLaw& law, const NormalGeometry& g) {
+  if (law.cohesion.model == CohesionModel::jkr) return jkr_normal(law, g);  // with hertz only (the reader)
   switch (law.normal) {
     case NormalModel::hooke:
     case NormalModel::hertz: return contact::normal_law(law, g.delta, g.delta_rate, g.r_eff, g.m_eff);

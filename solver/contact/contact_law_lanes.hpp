@@ -51,6 +51,9 @@ struct Normal {
   T elastic_energy;  // J
   T stiffness;       // N/m, dF/d delta of the elastic part
   T root_delta;      // sqrt(m), the square root of the overlap (the tangential law reuses it)
+  // N, >= 0: the N of the Coulomb bound mu N: the force where it pushes
+  // (JKR: |F_elastic + 2 F_pulloff|, contact_law.cpp).
+  T friction_load;
 };
 
 // A law on a path it has no form for: the callers route by the law's
@@ -90,6 +93,7 @@ GFEM_ALWAYS_INLINE Normal<T> normal_law(const ContactLaw& law, const T& delta, c
   }
   out.force = out.force + damping * delta_rate;
   if (law.clip_attraction) out.force = select(out.force < T(0.0), T(0.0), out.force);
+  out.friction_load = select(out.force < T(0.0), T(0.0), out.force);
   return out;
 }
 
@@ -172,7 +176,7 @@ GFEM_ALWAYS_INLINE Outcome<T> respond_with(const ContactLaw& law, const Kinemati
   if (law.friction > 0.0) {
     const T kt = tangential_law_stiffness(law, k.r_eff, normal.root_delta);
     const Vec3Of<T> slip_velocity = k.relative_velocity - normal_speed * k.normal;
-    const T bound = T(law.friction) * select(normal.force < T(0.0), T(0.0), normal.force);
+    const T bound = T(law.friction) * normal.friction_load;
     if (has_tangential_dashpot(law)) {
       const DampedTangential<T> damped = coulomb_with_dashpot(corotated, T(dt) * slip_velocity, slip_velocity, kt,
                                                               tangential_dashpot(law, k.m_eff, kt), bound);
