@@ -163,11 +163,13 @@ TEST_CASE("jkr: pulled apart slowly, two spheres hold 3/2 pi w R* and let go at 
   }
   REQUIRE(broke);
   const double pull_off = 1.5 * pi * kWork * p.r_eff;
-  CAPTURE(most_tensile, pull_off, last_touching, delta_c, force_at_break);
+  const double break_force = 5.0 / 6.0 * pi * kWork * p.r_eff;
+  const double pull_off_error = -most_tensile / pull_off - 1.0, break_error = -force_at_break / break_force - 1.0;
+  CAPTURE(most_tensile, pull_off, pull_off_error, last_touching, delta_c, force_at_break, break_error);
   CHECK(-most_tensile == Approx(pull_off).epsilon(0.01));
   CHECK(last_touching >= delta_c);
   CHECK(last_touching - delta_c <= step);
-  CHECK(-force_at_break == Approx(5.0 / 6.0 * pi * kWork * p.r_eff).epsilon(0.01));
+  CHECK(-force_at_break == Approx(break_force).epsilon(0.01));
   CHECK(pair.at(last_touching).first == 0.0);  // broken: forgotten, it needs to touch again
 }
 
@@ -263,4 +265,47 @@ TEST_CASE("jkr: a run resumed with contacts held in tension ends in the same bit
   CAPTURE(restart_step);
   CHECK(fmt::format("{:016x}", gfem::state_hash(resumed.model().nodes)) ==
         fmt::format("{:016x}", gfem::state_hash(whole.model().nodes)));
+}
+
+TEST_CASE("jkr: a facet wall of a jkr pair's material is refused at the interaction", "[contact][cohesion][input]") {
+  const std::string plate = R"(
+[[shell_mesh]]
+name = "floor"
+shape = "plate"
+facets = "triangles"
+rigid = true
+material = "rubber"
+thickness = 0.001
+corner = [-0.01, -0.01, 0.0]
+edge_a = [0.02, 0.0, 0.0]
+edge_b = [0.0, 0.02, 0.0]
+)";
+  const std::string toml = jkr_toml(1e-6, 1e-5, sphere_at(0.0, 2.0 * kRadius) + plate);
+  require_refused(toml, spot_of(toml, "cohesion = \"jkr\"", "\"jkr\""), {"facet walls", "rubber", "sjkr"});
+}
+
+TEST_CASE("jkr: gfem check's step is 2 sqrt(m* / (2 E* a)) at the deepest contact of a bounce from rest",
+          "[contact][cohesion][check]") {
+  // Two spheres set touching at rest, undamped (e = 1): adhesion pulls them
+  // in, and they ring between first touch and the deepest overlap, where
+  // the energy the check solves for (zero: they start at rest) is met. The
+  // run's deepest overlap gives a by the law, the check's step 2 E* a.
+  const gfem::JkrParameters p = pair_parameters();
+  const double start = -1e-4 * gfem::jkr_separation_overlap(p);  // m, barely touching
+  const std::string toml = with(jkr_toml(2e-7, 1.0, sphere_at(0.0, 0.0) + sphere_at(2.0 * kRadius - start, 0.0)),
+                                "restitution = 0.3", "restitution = 1.0");
+  const gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  gfem::Simulation sim = gfem::test::simulation_from(scenario);
+  double deepest = 0.0;
+  for (int n = 0; n < 4000; ++n) {
+    sim.step();
+    const gfem::Model& m = sim.model();
+    deepest = std::max(deepest, 2.0 * kRadius - (m.nodes.position[m.spheres.node[1]] - m.nodes.position[m.spheres.node[0]]).norm());
+  }
+  const double a = gfem::jkr_state(p, deepest).contact_radius;
+  const double m_eff = 0.5 * kDensity * 4.0 / 3.0 * pi * kRadius * kRadius * kRadius;
+  const double expected = 2.0 * std::sqrt(m_eff / (2.0 * p.effective_young * a));
+  CAPTURE(deepest, a, expected, scenario.time_step.critical_contact_step);
+  CHECK(deepest > gfem::jkr_rest_radius(p) * gfem::jkr_rest_radius(p) / (3.0 * p.r_eff));  // beyond the rest overlap
+  CHECK(scenario.time_step.critical_contact_step == Approx(expected).epsilon(1e-3));
 }
