@@ -32,8 +32,9 @@ struct JkrState {
 // The contact at overlap delta (m, >= delta_c; below it, the state at a_c).
 // Newton on u = sqrt(a) from above the root, where the quartic
 // u^4 / R* - sqrt(2 pi w / E*) u - delta is convex and rising: it converges
-// monotonically; it stops once a step is below 1e-14 u (or after 100), a
-// fixed sequence of operations for given inputs.
+// monotonically; it stops once a step is below 1e-14 u (or after 100: 6 to
+// 9 usually, 16 next to delta_c, where the root becomes double), a fixed
+// sequence of operations for given inputs.
 JkrState jkr_state(const JkrParameters& p, double delta);
 
 // a_c (m), where d(delta)/da = 0: the stable branch's end.
