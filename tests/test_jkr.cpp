@@ -309,3 +309,53 @@ TEST_CASE("jkr: gfem check's step is 2 sqrt(m* / (2 E* a)) at the deepest contac
   CHECK(deepest > gfem::jkr_rest_radius(p) * gfem::jkr_rest_radius(p) / (3.0 * p.r_eff));  // beyond the rest overlap
   CHECK(scenario.time_step.critical_contact_step == Approx(expected).epsilon(1e-3));
 }
+
+TEST_CASE("jkr: an undamped bounce on a floor keeps its energy in contact and loses V(delta_c) at the break",
+          "[contact][cohesion][energy]") {
+  // With e = 1 the force is conservative on the branch; a snap-in keeps the
+  // energy (the potential is continuous at delta = 0) and the break at
+  // delta_c drops V(delta_c) = int_0^delta_c F d(delta), by Simpson's rule
+  // over a from a1 (first touch, delta(a1) = 0) to a_c on the closed forms:
+  // 1/2 m v_out^2 = 1/2 m v_in^2 - V(delta_c).
+  const gfem::JkrParameters p{kWork, effective_young(), kRadius};
+  const double a1 = std::cbrt(2.0 * pi * kWork * kRadius * kRadius / p.effective_young);
+  const double a_c = std::cbrt(pi * kWork * kRadius * kRadius / (8.0 * p.effective_young));
+  REQUIRE(std::abs(overlap_at(p, a1)) < 1e-12 * kRadius);
+  const auto work_rate = [&](double a) {  // F d(delta)/da
+    const double h = 1e-6 * a;
+    return force_at(p, a) * (overlap_at(p, a + h) - overlap_at(p, a - h)) / (2.0 * h);
+  };
+  const int n = 2000;  // even
+  double held = work_rate(a1) + work_rate(a_c);
+  for (int k = 1; k < n; ++k) held += (k % 2 ? 4.0 : 2.0) * work_rate(a1 + (a_c - a1) * k / n);
+  held *= (a_c - a1) / (3.0 * n);  // J, V(delta_c) > 0
+  const double mass = kDensity * 4.0 / 3.0 * pi * kRadius * kRadius * kRadius;
+  const double v_in = 0.05;  // m/s: 1/2 m v^2 about 10 V(delta_c)
+  const std::string toml = with(jkr_toml(1e-7, 1.0, fmt::format("[[sphere]]\nmaterial = \"rubber\"\nradius = {}\n"
+                                                                "position = [0.0, 0.0, {:.17g}]\nvelocity = [0.0, 0.0, {}]\n\n",
+                                                                kRadius, kRadius + 1e-7, -v_in) + kFloor),
+                                "restitution = 0.3", "restitution = 1.0");
+  gfem::Simulation sim = gfem::test::simulation_from(gfem::test::scenario_from(toml));
+  // While it touches, kinetic and contact energy keep their sum.
+  const double energy_in = 0.5 * mass * v_in * v_in;
+  double drift = 0.0;  // J, the largest |total - energy_in| in contact
+  bool touched = false;
+  gfem::SynchronisedState state;
+  for (int step = 0; step < 40000 && !(touched && sim.touching_contacts() == 0); ++step) {
+    sim.step();
+    if (sim.touching_contacts() == 0) continue;
+    touched = true;
+    sim.synchronised(state);
+    drift = std::max(drift, std::abs(sim.energies(state).total() - energy_in));
+  }
+  REQUIRE(touched);
+  const double drift_of_held = drift / held;
+  CAPTURE(drift, drift_of_held);
+  CHECK(drift < 0.01 * held);
+  REQUIRE(sim.touching_contacts() == 0);
+  const gfem::Vec3 v = sim.model().nodes.velocity[sim.model().spheres.node[0]];
+  const double expected = std::sqrt(v_in * v_in - 2.0 * held / mass);
+  CAPTURE(held, energy_in, v.z(), expected);
+  CHECK(v.z() == Approx(expected).epsilon(1e-3));
+  CHECK(v.z() < v_in * (1.0 - 0.01));  // the loss is seen: about 5 % of the speed
+}
