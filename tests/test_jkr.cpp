@@ -13,12 +13,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <numbers>
 
 #include <unistd.h>
 
 #include "solver/contact/contact_forces.hpp"
+#include "solver/contact/contact_law.hpp"
 #include "solver/contact/jkr.hpp"
 #include "solver/state_hash.hpp"
 #include "support/input.hpp"
@@ -358,4 +358,19 @@ TEST_CASE("jkr: an undamped bounce on a floor keeps its energy in contact and lo
   CAPTURE(held, energy_in, v.z(), expected);
   CHECK(v.z() == Approx(expected).epsilon(1e-3));
   CHECK(v.z() < v_in * (1.0 - 0.01));  // the loss is seen: about 5 % of the speed
+}
+
+TEST_CASE("jkr: Mindlin's k_t is 8 G* a at the JKR contact radius, not at Hertz's sqrt(R* delta)", "[contact][cohesion]") {
+  gfem::ContactLaw given(gfem::NormalModel::hertz);
+  given.friction = 0.5;
+  given.cohesion = {gfem::CohesionModel::jkr, 0.0, kWork};
+  const gfem::Material rubber{"rubber", kYoung, kPoisson, kDensity};
+  const gfem::ContactLaw law = gfem::make_contact_law(given, rubber, rubber);
+  // 1 / G* = 2 (2 - nu) / G, G = E / (2 (1 + nu)).
+  const double g_star = kYoung / (2.0 * (1.0 + kPoisson)) / (2.0 * (2.0 - kPoisson));
+  const gfem::JkrParameters p = pair_parameters();
+  const double ratio = GENERATE(1.5, 4.0, 20.0);  // a / a_c
+  const double a = ratio * gfem::jkr_critical_radius(p);
+  CAPTURE(ratio, a);
+  CHECK(gfem::tangential_stiffness(law, p.r_eff, overlap_at(p, a)) == Approx(8.0 * g_star * a).epsilon(1e-10));
 }

@@ -128,6 +128,10 @@ NormalResponse normal_response(const ContactLaw& law, const NormalGeometry& g) {
 }
 
 double tangential_stiffness(const ContactLaw& law, double r_eff, double delta) {
+  if (law.cohesion.model == CohesionModel::jkr) {  // at the JKR contact radius, as jkr_normal has it
+    const double a = jkr_state({law.cohesion.work_of_adhesion, law.effective_young, r_eff}, delta).contact_radius;
+    return contact::tangential_law_stiffness(law, r_eff, a / std::sqrt(r_eff));
+  }
   return contact::tangential_law_stiffness(law, r_eff, std::sqrt(delta));
 }
 

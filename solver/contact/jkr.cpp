@@ -48,6 +48,8 @@ double energy_at_radius(const JkrParameters& p, double a) {
 
 }  // namespace
 
+double jkr_overlap(const JkrParameters& p, double a) { return a * a / p.r_eff - adhesion_root(p) * std::sqrt(a); }
+
 double jkr_critical_radius(const JkrParameters& p) {
   return std::cbrt(pi * p.work_of_adhesion * p.r_eff * p.r_eff / (8.0 * p.effective_young));
 }

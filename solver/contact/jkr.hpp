@@ -37,6 +37,9 @@ struct JkrState {
 // sequence of operations for given inputs.
 JkrState jkr_state(const JkrParameters& p, double delta);
 
+// delta(a) (m) of the contact radius a (m).
+double jkr_overlap(const JkrParameters& p, double a);
+
 // a_c (m), where d(delta)/da = 0: the stable branch's end.
 double jkr_critical_radius(const JkrParameters& p);
 

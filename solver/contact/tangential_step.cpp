@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solver/contact/contact_dashpots.hpp"
+#include "solver/contact/jkr.hpp"
 #include "solver/integration/stable_time_step.hpp"
 
 namespace gfem {
@@ -10,8 +11,12 @@ namespace gfem {
 namespace {
 
 // The largest overlap of an undamped elastic impact at `speed`, where the
-// law has a closed form for it; 0 otherwise.
+// law has a closed form for it (JKR: an energy balance); 0 otherwise.
 double impact_overlap(const ContactLaw& law, double m_eff, double r_eff, double speed) {
+  if (law.cohesion.model == CohesionModel::jkr) {  // adhesion's pull included: deeper than rest at any speed (jkr.hpp)
+    const JkrParameters p{law.cohesion.work_of_adhesion, law.effective_young, r_eff};
+    return jkr_overlap(p, jkr_largest_radius(p, 0.5 * m_eff * speed * speed));
+  }
   if (speed <= 0.0) return 0.0;
   switch (law.normal) {
     case NormalModel::hooke: return speed * std::sqrt(m_eff / law.stiffness);  // v / omega_n
