@@ -3,7 +3,8 @@
 // normal Hooke, Hertz or Winkler with restitution damping (or a given normal
 // dashpot), the elasto-plastic Coulomb law with co-rotated history for the
 // tangential part (with an optional dashpot: contact_dashpots.hpp),
-// rolling resistance (rolling_resistance.hpp) and cohesion (cohesion.hpp).
+// rolling resistance (rolling_resistance.hpp) and cohesion (cohesion.hpp;
+// its jkr replaces the Hertz spring by the JKR force, jkr.hpp).
 #include <optional>
 #include <vector>
 
@@ -35,7 +36,7 @@ struct ContactLaw {
   // sphere as fast as the normal one (Schaefer, Dippel & Wolf 1996), where
   // Mindlin's makes it about 1.8 times faster and sets the stable step.
   std::optional<double> tangential_stiffness_ratio;
-  bool clip_attraction = false;  // true: the normal force never pulls (raises e)
+  bool clip_attraction = false;  // true: the normal force never pulls (raises e); refused with jkr
   // The tangential dashpot (contact_dashpots.hpp): C_s in N s/m, or its
   // ratio xi_t of the critical 2 sqrt(m* k_t); neither: none.
   double tangential_damping = 0.0;
