@@ -24,6 +24,7 @@
 #include "support/input.hpp"
 #include "support/scenarios.hpp"
 #include "tasks/checkpoint.hpp"
+#include "tasks/thread_limit.hpp"
 
 using namespace gfem::test::input;
 
@@ -373,4 +374,38 @@ TEST_CASE("jkr: Mindlin's k_t is 8 G* a at the JKR contact radius, not at Hertz'
   const double a = ratio * gfem::jkr_critical_radius(p);
   CAPTURE(ratio, a);
   CHECK(gfem::tangential_stiffness(law, p.r_eff, overlap_at(p, a)) == Approx(8.0 * g_star * a).epsilon(1e-10));
+}
+
+TEST_CASE("jkr: sticky grains poured into a box end in the same bits on 1 and 2 threads",
+          "[contact][cohesion][determinism]") {
+  // The frictional grains of the checkpoint tests with JKR (w = 1 J/m2):
+  // contacts snap in, stretch into tension and break in every step.
+  const std::string toml =
+      with(gfem::test::frictional_grains_toml("0.02", "[0.06, 0.06, 0.08]"), "friction = 0.4\n",
+           "friction = 0.4\ncohesion = \"jkr\"\nwork_of_adhesion = 1.0\n") +
+      gfem::test::open_box_toml("grain", gfem::Vec3::Zero(), gfem::Vec3(0.06, 0.06, 0.2));
+  const gfem::Scenario scenario = gfem::test::scenario_from(toml);
+  std::uint64_t hashes[2];
+  std::uint64_t in_tension = 0;  // pair-steps engaged at negative overlap, on one thread
+  for (const int threads : {1, 2}) {
+    const gfem::ThreadLimit limit(threads);
+    gfem::Simulation sim = gfem::test::simulation_from(scenario);
+    while (sim.steps() < 1000) {
+      sim.step();
+      if (threads != 1) continue;
+      const gfem::Model& m = sim.model();
+      const gfem::PairList& pairs = sim.contacts().sphere_pairs;
+      for (std::size_t q = 0; q < pairs.size(); ++q) {
+        if (!pairs.engaged[q]) continue;
+        const std::uint32_t i = pairs.first[q], j = pairs.second[q];
+        const double gap = (m.nodes.position[m.spheres.node[j]] - m.nodes.position[m.spheres.node[i]]).norm() -
+                           m.spheres.radius[i] - m.spheres.radius[j];
+        in_tension += gap > 0.0;
+      }
+    }
+    hashes[threads - 1] = gfem::state_hash(sim.model().nodes);
+  }
+  CAPTURE(in_tension);
+  REQUIRE(in_tension > 100);
+  CHECK(fmt::format("{:016x}", hashes[0]) == fmt::format("{:016x}", hashes[1]));
 }
