@@ -1,0 +1,143 @@
+"""Janssen: the wall stresses of a filled cylindrical silo at rest against
+sigma_v(z) = rho_b g D / (4 mu_w K) (1 - exp(-4 mu_w K z / D)) and
+sigma_h = K sigma_v (Janssen 1895; Nedderman 1992, ch. 3). Driven by
+bench/janssen.sh, which documents what is measured."""
+import argparse
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(__file__))
+import common  # noqa: E402
+import stl     # noqa: E402
+
+SILO_RADIUS = 0.06        # m, the wall's inner contact face: D = 120 mm, 15 mean diameters
+SIDES = 64                # 16 per quarter-ring
+BAND = 0.045              # m, the height of a ring
+END_TIME = 0.8            # s: the pack falls and settles
+AVERAGE = 0.1             # s: the loads averaged over the run's last rows
+PROFILE_TOLERANCE = 0.25  # rms relative deviation of sigma_h from K sigma_v(z), rings under the surface
+FLOOR_TOLERANCE = 0.20    # relative deviation of the floor's load from Janssen's
+BALANCE_TOLERANCE = 0.02  # floor + walls against the fill's weight
+
+
+def ring_name(ring, quarter):
+    return f"ring{ring}_q{quarter}"
+
+
+def scenario(folder, bed_height):
+    """Write the scenario and the walls' STL files; return its path and the number of rings."""
+    t = common.WALL_THICKNESS
+    wall_r = stl.vertex_radius_for_apothem(SILO_RADIUS + t / 2, SIDES)
+    pack_height = 2.0 * bed_height                 # volume fraction 0.3 settles to about 0.6
+    rings = int(0.9 * bed_height / BAND)           # the rings stay under the free surface
+    text = common.header(END_TIME, 0.005, wall_loads=True)
+    text += common.cylinder_pack(SILO_RADIUS - 0.0003, 0.0, round(pack_height, 4))
+    quarter = SIDES // 4
+    for ring in range(rings):
+        for q in range(4):
+            name = ring_name(ring, q)
+            band = stl.cylinder_band(wall_r, SIDES, q * quarter, (q + 1) * quarter, ring * BAND, (ring + 1) * BAND)
+            stl.write_stl(os.path.join(folder, name + ".stl"), name, band)
+            text += common.stl_wall(name, name + ".stl")
+    top = stl.cylinder_band(wall_r, SIDES, 0, SIDES, rings * BAND, pack_height + 0.05)
+    stl.write_stl(os.path.join(folder, "wall_top.stl"), "wall_top", top)
+    text += common.stl_wall("wall_top", "wall_top.stl")
+    text += """
+[[plane]]
+material = "steel"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+"""
+    path = os.path.join(folder, "silo.toml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path, rings
+
+
+def averaged_loads(series):
+    """Each column of series.csv averaged over its rows of the last AVERAGE seconds."""
+    last = series[-1]["t"]
+    rows = [r for r in series if r["t"] >= last - AVERAGE - 1e-9]
+    return {k: sum(r[k] for r in rows) / len(rows) for k in rows[0]}
+
+
+def ring_stresses(loads, ring):
+    """sigma_h (Pa) of a ring: the sum over its quarters of the contact force along
+    the quarter's mean outward normal, over the sum of the quarters' sides' areas
+    projected on that normal (for a pressure uniform round the ring, exact); and
+    the wall shear tau (Pa): minus the vertical force over the ring's area."""
+    quarter = SIDES // 4
+    radial, projected, down = 0.0, 0.0, 0.0
+    for q in range(4):
+        theta = (q + 0.5) * math.pi / 2
+        f = [loads[f"{ring_name(ring, q)}_f{c}"] for c in "xyz"]
+        radial += f[0] * math.cos(theta) + f[1] * math.sin(theta)
+        sides = stl.side_normals_and_widths(SILO_RADIUS, SIDES, q * quarter, (q + 1) * quarter)
+        projected += sum(BAND * w * math.cos(angle - theta) for angle, w in sides)
+        down -= f[2]
+    area = SIDES * BAND * stl.side_normals_and_widths(SILO_RADIUS, SIDES, 0, 1)[0][1]
+    return radial / projected, down / area
+
+
+def janssen_sigma_v(rho_b, mu, k, depth):
+    diameter = 2.0 * SILO_RADIUS
+    return rho_b * common.GRAVITY * diameter / (4.0 * mu * k) * (1.0 - math.exp(-4.0 * mu * k * depth / diameter))
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--gfem", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--quick", action="store_true", help="a bed 1.5 D deep instead of 2.5 D")
+    args = parser.parse_args()
+    bed = (1.5 if args.quick else 2.5) * 2.0 * SILO_RADIUS
+    path, rings = scenario(args.work, bed)
+    out = os.path.join(args.work, "out")
+    done = common.run_gfem(args.gfem, path, out)
+    loads = averaged_loads(common.read_table(os.path.join(out, "series.csv")))
+    spheres = common.read_table(os.path.join(out, "particles.csv"))
+    d = common.mean_number_diameter()
+    area = SIDES * SILO_RADIUS ** 2 * math.tan(math.pi / SIDES)
+    surface = common.free_surface_height(spheres, 0.8 * SILO_RADIUS, cell=0.015)
+    rho_b = common.ORE_DENSITY * common.solid_fraction(spheres, 0.0, surface - d, area)
+    mu = common.WALL_FRICTION
+    floor = -loads["plane_0_fz"]
+    sigma_floor = floor / area
+    profile = [(ring, (ring + 0.5) * BAND) + ring_stresses(loads, ring) for ring in range(rings)]
+    k = profile[0][2] / sigma_floor
+    weight = sum(common.sphere_mass(s["radius"]) for s in spheres) * common.GRAVITY
+    walls_up = -sum(loads[f"{ring_name(r, q)}_fz"] for r in range(rings) for q in range(4)) - loads["wall_top_fz"]
+    print(done)
+    print(f"D = {2e3 * SILO_RADIUS:.0f} mm, {len(spheres)} spheres, d = {d * 1e3:.2f} mm, free surface H = "
+          f"{surface * 1e3:.1f} mm, rho_b = {rho_b:.0f} kg/m3, mu_w = {mu}, loads averaged over the last {AVERAGE} s")
+    print(f"K = sigma_h(deepest ring) / sigma_v(floor) = {profile[0][2]:.1f} / {sigma_floor:.1f} = {k:.3f}")
+    print("| ring | z mid (mm) | depth (mm) | sigma_h (Pa) | K sigma_v Janssen (Pa) | ratio | tau (Pa) | tau / sigma_h |")
+    print("|---|---|---|---|---|---|---|---|")
+    squares, counted = 0.0, 0
+    for ring, z, sigma_h, tau in profile:
+        depth = surface - z
+        expected = k * janssen_sigma_v(rho_b, mu, k, depth)
+        if z + BAND / 2 < surface - d:
+            squares += (sigma_h / expected - 1.0) ** 2
+            counted += 1
+        print(f"| {ring} | {z * 1e3:.1f} | {depth * 1e3:.1f} | {sigma_h:.1f} | {expected:.1f} | "
+              f"{sigma_h / expected:.3f} | {tau:.1f} | {tau / sigma_h:.3f} |")
+    rms = math.sqrt(squares / counted)
+    floor_janssen = janssen_sigma_v(rho_b, mu, k, surface) * area
+    mu_mobilised = sum(p[3] for p in profile) / sum(p[2] for p in profile)
+    floor_mobilised = janssen_sigma_v(rho_b, mu_mobilised, k, surface) * area
+    print(f"floor load {floor:.2f} N; Janssen with mu_w {mu}: {floor_janssen:.2f} N (ratio {floor / floor_janssen:.3f}); "
+          f"with the mobilised sum(tau) / sum(sigma_h) = {mu_mobilised:.3f}: {floor_mobilised:.2f} N "
+          f"(ratio {floor / floor_mobilised:.3f}); hydrostatic rho_b g H A = {rho_b * common.GRAVITY * surface * area:.2f} N")
+    print(f"balance: floor {floor:.2f} N + walls' friction {walls_up:.2f} N = {floor + walls_up:.2f} N against the "
+          f"fill's weight {weight:.2f} N (ratio {(floor + walls_up) / weight:.4f})")
+    ok = (rms <= PROFILE_TOLERANCE and abs(floor / floor_janssen - 1.0) <= FLOOR_TOLERANCE
+          and abs((floor + walls_up) / weight - 1.0) <= BALANCE_TOLERANCE)
+    print(f"tolerance: sigma_h profile rms {rms:.3f} <= {PROFILE_TOLERANCE} over {counted} rings under the surface, "
+          f"floor within {FLOOR_TOLERANCE}, balance within {BALANCE_TOLERANCE}: {'PASS' if ok else 'FAIL'}")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
