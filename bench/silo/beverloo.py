@@ -11,11 +11,11 @@ sys.path.insert(0, os.path.dirname(__file__))
 import common  # noqa: E402
 import stl     # noqa: E402
 
-SILO_RADIUS = 0.1          # m, the wall's inner contact face (25 mean diameters across)
+SILO_RADIUS = 0.13         # m, the wall's inner contact face (32 mean diameters across)
 SIDES = 64                 # of the wall's and the outlet's polygons
-BED_HEIGHT = 0.09          # m, settled (a pack at volume fraction 0.3 settles to about 0.6)
-WALL_HEIGHT = 0.22         # m
-T_OPEN = 0.3               # s: the gate starts to slide away
+BED_HEIGHT = 0.11          # m, settled (a pack at volume fraction 0.3 settles to about 0.6)
+WALL_HEIGHT = 0.26         # m
+T_OPEN = 0.25              # s: the gate starts to slide away
 GATE_SPEED = 1.0           # m/s
 FLOW_DELAY = 0.1           # s after the gate clears the outlet before the fit window
 WINDOW = 0.25              # s fitted

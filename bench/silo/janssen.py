@@ -14,7 +14,8 @@ import stl     # noqa: E402
 SILO_RADIUS = 0.06        # m, the wall's inner contact face: D = 120 mm, 15 mean diameters
 SIDES = 64                # 16 per quarter-ring
 BAND = 0.045              # m, the height of a ring
-END_TIME = 0.8            # s: the pack falls and settles
+END_TIME = 0.9            # s: the pack falls and settles by 0.6 s, the floor drops, the bed rests
+FLOOR_DROP = (0.6, 0.65, 0.02)  # s, s, m/s: the floor sinks 1 mm, so that the fill slides down the wall
 AVERAGE = 0.1             # s: the loads averaged over the run's last rows
 PROFILE_TOLERANCE = 0.25  # rms relative deviation of sigma_h from K sigma_v(z), rings under the surface
 FLOOR_TOLERANCE = 0.20    # relative deviation of the floor's load from Janssen's
@@ -43,11 +44,16 @@ def scenario(folder, bed_height):
     top = stl.cylinder_band(wall_r, SIDES, 0, SIDES, rings * BAND, pack_height + 0.05)
     stl.write_stl(os.path.join(folder, "wall_top.stl"), "wall_top", top)
     text += common.stl_wall("wall_top", "wall_top.stl")
-    text += """
+    # Wall friction holds the fill (Janssen) only where the fill has slid down
+    # the wall: a bed that came to rest by falling leaves it far from mu_w
+    # sigma_h, so the floor sinks a little once the bed has settled.
+    start, stop, speed = FLOOR_DROP
+    text += f"""
 [[plane]]
 material = "steel"
 point = [0.0, 0.0, 0.0]
 normal = [0.0, 0.0, 1.0]
+motion = {{ kind = "translate", velocity = [0.0, 0.0, {-speed}], start = {start}, stop = {stop} }}
 """
     path = os.path.join(folder, "silo.toml")
     with open(path, "w") as f:
