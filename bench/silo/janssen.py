@@ -91,58 +91,74 @@ def janssen_sigma_v(rho_b, mu, k, depth):
     return rho_b * common.GRAVITY * diameter / (4.0 * mu * k) * (1.0 - math.exp(-4.0 * mu * k * depth / diameter))
 
 
+def analyse(out):
+    """The bed, the floor and the rings' stresses of the run in folder `out`."""
+    loads = averaged_loads(common.read_table(os.path.join(out, "series.csv")))
+    spheres = common.read_table(os.path.join(out, "particles.csv"))
+    rings = sum(1 for key in loads if key.startswith("ring") and key.endswith("_q0_fx"))
+    d = common.mean_number_diameter()
+    area = SIDES * SILO_RADIUS ** 2 * math.tan(math.pi / SIDES)
+    surface = common.free_surface_height(spheres, 0.8 * SILO_RADIUS, cell=0.015)
+    profile = [(ring, (ring + 0.5) * BAND) + ring_stresses(loads, ring) for ring in range(rings)]
+    floor = -loads["plane_0_fz"]
+    walls_up = -sum(loads[f"{ring_name(r, q)}_fz"] for r in range(rings) for q in range(4)) - loads["wall_top_fz"]
+    return {"spheres": len(spheres), "d": d, "area": area, "surface": surface, "profile": profile,
+            "rho_b": common.ORE_DENSITY * common.solid_fraction(spheres, 0.0, surface - d, area),
+            "floor": floor, "walls_up": walls_up,
+            "weight": sum(common.sphere_mass(s["radius"]) for s in spheres) * common.GRAVITY,
+            "mobilised": sum(p[3] for p in profile) / sum(p[2] for p in profile)}
+
+
+def compare(m):
+    """Print the comparison with Janssen; True when within the tolerances."""
+    mu_w, mu_m, area, surface, rho_b = common.WALL_FRICTION, m["mobilised"], m["area"], m["surface"], m["rho_b"]
+    k = m["profile"][0][2] / (m["floor"] / area)
+    print(f"D = {2e3 * SILO_RADIUS:.0f} mm, {m['spheres']} spheres, d = {m['d'] * 1e3:.2f} mm, free surface H = "
+          f"{surface * 1e3:.1f} mm, rho_b = {rho_b:.0f} kg/m3, loads averaged over the last {AVERAGE} s")
+    print(f"K = sigma_h(deepest ring) / sigma_v(floor) = {k:.3f}; wall friction mu_w = {mu_w}, mobilised "
+          f"mu_m = sum(tau) / sum(sigma_h) = {mu_m:.3f}")
+    print("| ring | z mid (mm) | depth (mm) | sigma_h (Pa) | K sigma_v, mu_m (Pa) | ratio | K sigma_v, mu_w (Pa) | ratio | tau (Pa) | tau / sigma_h |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    squares, counted, coulomb = 0.0, 0, True
+    for ring, z, sigma_h, tau in m["profile"]:
+        depth = surface - z
+        with_m, with_w = (k * janssen_sigma_v(rho_b, mu, k, depth) for mu in (mu_m, mu_w))
+        coulomb &= tau <= mu_w * sigma_h
+        if z + BAND / 2 < surface - m["d"]:
+            squares += (sigma_h / with_m - 1.0) ** 2
+            counted += 1
+        print(f"| {ring} | {z * 1e3:.1f} | {depth * 1e3:.1f} | {sigma_h:.1f} | {with_m:.1f} | {sigma_h / with_m:.3f} | "
+              f"{with_w:.1f} | {sigma_h / with_w:.3f} | {tau:.1f} | {tau / sigma_h:.3f} |")
+    rms = math.sqrt(squares / counted)
+    floor, floor_m, floor_w = m["floor"], janssen_sigma_v(rho_b, mu_m, k, surface) * area, janssen_sigma_v(rho_b, mu_w, k, surface) * area
+    balance = (floor + m["walls_up"]) / m["weight"]
+    print(f"floor load {floor:.2f} N; Janssen's sigma_v(H) x area with mu_m: {floor_m:.2f} N (ratio {floor / floor_m:.3f}), "
+          f"with mu_w: {floor_w:.2f} N (ratio {floor / floor_w:.3f}); hydrostatic rho_b g H A = "
+          f"{rho_b * common.GRAVITY * surface * area:.2f} N")
+    print(f"balance: floor {floor:.2f} N + walls' friction {m['walls_up']:.2f} N = {floor + m['walls_up']:.2f} N against "
+          f"the fill's weight {m['weight']:.2f} N (ratio {balance:.4f})")
+    ok = (rms <= PROFILE_TOLERANCE and abs(floor / floor_m - 1.0) <= FLOOR_TOLERANCE
+          and abs(balance - 1.0) <= BALANCE_TOLERANCE and coulomb)
+    print(f"tolerance (with mu_m): sigma_h profile rms {rms:.3f} <= {PROFILE_TOLERANCE} over {counted} rings under the "
+          f"surface, floor within {FLOOR_TOLERANCE}, balance within {BALANCE_TOLERANCE}, tau <= mu_w sigma_h on every "
+          f"ring ({'yes' if coulomb else 'no'}): {'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--gfem", required=True)
     parser.add_argument("--work", required=True)
     parser.add_argument("--quick", action="store_true", help="a bed 1.5 D deep instead of 2.5 D")
+    parser.add_argument("--from-run", help="compare the outputs of an earlier run in this folder instead of running")
     args = parser.parse_args()
-    bed = (1.5 if args.quick else 2.5) * 2.0 * SILO_RADIUS
-    path, rings = scenario(args.work, bed)
-    out = os.path.join(args.work, "out")
-    done = common.run_gfem(args.gfem, path, out)
-    loads = averaged_loads(common.read_table(os.path.join(out, "series.csv")))
-    spheres = common.read_table(os.path.join(out, "particles.csv"))
-    d = common.mean_number_diameter()
-    area = SIDES * SILO_RADIUS ** 2 * math.tan(math.pi / SIDES)
-    surface = common.free_surface_height(spheres, 0.8 * SILO_RADIUS, cell=0.015)
-    rho_b = common.ORE_DENSITY * common.solid_fraction(spheres, 0.0, surface - d, area)
-    mu = common.WALL_FRICTION
-    floor = -loads["plane_0_fz"]
-    sigma_floor = floor / area
-    profile = [(ring, (ring + 0.5) * BAND) + ring_stresses(loads, ring) for ring in range(rings)]
-    k = profile[0][2] / sigma_floor
-    weight = sum(common.sphere_mass(s["radius"]) for s in spheres) * common.GRAVITY
-    walls_up = -sum(loads[f"{ring_name(r, q)}_fz"] for r in range(rings) for q in range(4)) - loads["wall_top_fz"]
-    print(done)
-    print(f"D = {2e3 * SILO_RADIUS:.0f} mm, {len(spheres)} spheres, d = {d * 1e3:.2f} mm, free surface H = "
-          f"{surface * 1e3:.1f} mm, rho_b = {rho_b:.0f} kg/m3, mu_w = {mu}, loads averaged over the last {AVERAGE} s")
-    print(f"K = sigma_h(deepest ring) / sigma_v(floor) = {profile[0][2]:.1f} / {sigma_floor:.1f} = {k:.3f}")
-    print("| ring | z mid (mm) | depth (mm) | sigma_h (Pa) | K sigma_v Janssen (Pa) | ratio | tau (Pa) | tau / sigma_h |")
-    print("|---|---|---|---|---|---|---|---|")
-    squares, counted = 0.0, 0
-    for ring, z, sigma_h, tau in profile:
-        depth = surface - z
-        expected = k * janssen_sigma_v(rho_b, mu, k, depth)
-        if z + BAND / 2 < surface - d:
-            squares += (sigma_h / expected - 1.0) ** 2
-            counted += 1
-        print(f"| {ring} | {z * 1e3:.1f} | {depth * 1e3:.1f} | {sigma_h:.1f} | {expected:.1f} | "
-              f"{sigma_h / expected:.3f} | {tau:.1f} | {tau / sigma_h:.3f} |")
-    rms = math.sqrt(squares / counted)
-    floor_janssen = janssen_sigma_v(rho_b, mu, k, surface) * area
-    mu_mobilised = sum(p[3] for p in profile) / sum(p[2] for p in profile)
-    floor_mobilised = janssen_sigma_v(rho_b, mu_mobilised, k, surface) * area
-    print(f"floor load {floor:.2f} N; Janssen with mu_w {mu}: {floor_janssen:.2f} N (ratio {floor / floor_janssen:.3f}); "
-          f"with the mobilised sum(tau) / sum(sigma_h) = {mu_mobilised:.3f}: {floor_mobilised:.2f} N "
-          f"(ratio {floor / floor_mobilised:.3f}); hydrostatic rho_b g H A = {rho_b * common.GRAVITY * surface * area:.2f} N")
-    print(f"balance: floor {floor:.2f} N + walls' friction {walls_up:.2f} N = {floor + walls_up:.2f} N against the "
-          f"fill's weight {weight:.2f} N (ratio {(floor + walls_up) / weight:.4f})")
-    ok = (rms <= PROFILE_TOLERANCE and abs(floor / floor_janssen - 1.0) <= FLOOR_TOLERANCE
-          and abs((floor + walls_up) / weight - 1.0) <= BALANCE_TOLERANCE)
-    print(f"tolerance: sigma_h profile rms {rms:.3f} <= {PROFILE_TOLERANCE} over {counted} rings under the surface, "
-          f"floor within {FLOOR_TOLERANCE}, balance within {BALANCE_TOLERANCE}: {'PASS' if ok else 'FAIL'}")
-    sys.exit(0 if ok else 1)
+    out = args.from_run
+    if out is None:
+        bed = (1.5 if args.quick else 2.5) * 2.0 * SILO_RADIUS
+        path, _ = scenario(args.work, bed)
+        out = os.path.join(args.work, "out")
+        print(common.run_gfem(args.gfem, path, out))
+    sys.exit(0 if compare(analyse(out)) else 1)
 
 
 if __name__ == "__main__":
