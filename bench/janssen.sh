@@ -39,4 +39,4 @@ if [[ ! -x $build/app/gfem ]]; then
 fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/gfem-janssen.XXXXXX")
 [[ ${GFEM_BENCH_KEEP:-0} == 1 ]] && echo "scratch folder: $work" || trap 'rm -rf "$work"' EXIT
-python3 "$root/bench/silo/janssen.py" --gfem "$build/app/gfem" --work "$work" "$@"
+PYTHONDONTWRITEBYTECODE=1 python3 "$root/bench/silo/janssen.py" --gfem "$build/app/gfem" --work "$work" "$@"

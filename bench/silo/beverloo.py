@@ -124,6 +124,8 @@ def main():
     g = common.GRAVITY
     ratios = (6.5,) if args.quick else OUTLETS
     results = [measure(args.gfem, os.path.join(args.work, f"D{r}"), r, d) for r in ratios]
+    for r in results:
+        print(f"D/d {r['ratio']}: {r['done']}")
     print(f"d = {d * 1e3:.2f} mm (number-weighted mean diameter); silo diameter {2e3 * SILO_RADIUS:.0f} mm")
     print("| D/d | D (mm) | wall gap / D | spheres | surface (mm) | rho_b (kg/m3) | W (kg/s) | late/early rate | C (k = 1.5) |")
     print("|---|---|---|---|---|---|---|---|---|")
