@@ -22,8 +22,8 @@
 # straight-line fit of W^(2/5) against D (slope (C rho_b sqrt(g))^(2/5),
 # intercept -k d). Exit 1 unless every C and the fitted C lie in 0.5-0.7 and
 # the fitted k in 1-3 (the scatter of the correlation: Beverloo, Leniger & van
-# de Velde 1961; Nedderman 1992). About 4 minutes a run on one quiet core
-# (7 on the shared machine), three runs.
+# de Velde 1961; Nedderman 1992). About 7 minutes a run (three runs) on the
+# shared 2-core machine at a load of 5-7.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${GFEM_BUILD_DIR:-$root/build}
