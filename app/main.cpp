@@ -331,9 +331,12 @@ gfem::RunPlan plan_of(const std::string& file, const gfem::Scenario& s, const Ru
   plan.stop_when_kinetic_below = s.run.stop_when_kinetic_below;
   if (s.output.wall_loads) {
     gfem::WallLoadPlan loads;
-    loads.point = gfem::Vec3(s.output.load_point[0], s.output.load_point[1], s.output.load_point[2]);
-    loads.planes = s.model.planes.size();
-    for (const gfem::WallSource& w : s.walls) loads.meshes.push_back({w.name, w.first_node, w.node_count});
+    const gfem::Vec3 common(s.output.load_point[0], s.output.load_point[1], s.output.load_point[2]);
+    for (std::size_t k = 0; k < s.model.planes.size(); ++k)
+      loads.plane_points.push_back(k < s.plane_load_points.size() && s.plane_load_points[k] ? *s.plane_load_points[k]
+                                                                                            : common);
+    for (const gfem::WallSource& w : s.walls)
+      loads.meshes.push_back({w.name, w.first_node, w.node_count, w.load_point.value_or(common)});
     plan.wall_loads = std::move(loads);
   }
   if (element_total(s.model) > 0) plan.reference_positions = s.model.nodes.position;  // nodes.csv

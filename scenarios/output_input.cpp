@@ -214,4 +214,17 @@ void read_static_output(const toml::table& root, const std::string& file, Scenar
                       "VTK files and gives the supports' reactions in nodes.csv", key)));
 }
 
+std::optional<Vec3> read_wall_load_point(const TableReader& t, Scenario& out) {
+  if (!t.has("load_point")) return std::nullopt;
+  if (out.analysis.structural()) {
+    out.warnings.push_back(located_message(t.where("load_point"), "warning",
+                                           fmt::format("{}.load_point is ignored: a {} analysis has no wall loads",
+                                                       t.name(), analysis_name(out.analysis.type))));
+    return std::nullopt;
+  }
+  if (!out.output.wall_loads)
+    t.fail("load_point", "is the point of this wall's load moment in series.csv: it needs [output] wall_loads = true");
+  return t.vector("load_point");
+}
+
 }  // namespace gfem

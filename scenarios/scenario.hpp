@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,7 @@ struct WallSource {
   std::size_t element_kind = 0;  // kind_index of its elements' kind (solver/elements/element_kinds.hpp)
   std::uint32_t first_element = 0, element_count = 0;
   std::uint32_t first_facet = 0, facet_count = 0;
+  std::optional<Vec3> load_point;  // m, its wall load's moment point; none: [output] load_point
 };
 
 struct RunSettings {
@@ -101,6 +103,8 @@ struct Scenario {
   std::vector<NodeProbe> probed_nodes;  // [[probe]], in file order
   std::vector<SphereSource> sphere_sources;
   std::vector<WallSource> walls;
+  // Per [[plane]], the point of its wall load's moment (m); none: [output] load_point.
+  std::vector<std::optional<Vec3>> plane_load_points;
   CensusPlan census;  // [[region]] and [run].domain_min / domain_max
   TimeStepEstimate time_step;
   std::vector<std::string> warnings;  // "file:line:col: warning: ...", one each

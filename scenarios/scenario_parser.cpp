@@ -289,7 +289,7 @@ struct Parser {
     int number = 0;
     for (const auto& node : *array) {
       TableReader t(*node.as_table(), fmt::format("[[plane]] #{}", ++number), file,
-                    {"material", "point", "normal", "motion"});
+                    {"material", "point", "normal", "motion", "load_point"});
       Plane p;
       p.material = material(t, "material");
       p.point = t.vector("point");
@@ -303,6 +303,7 @@ struct Parser {
                                          out.model.materials[s].name, out.model.materials[p.material].name));
       if (const std::optional<WallMotion> motion = read_motion(*node.as_table(), t, file))
         out.model.motions.planes.push_back({*motion, static_cast<std::uint32_t>(out.model.planes.size()), p});
+      out.plane_load_points.push_back(read_wall_load_point(t, out));
       out.model.planes.push_back(p);
     }
   }

@@ -9,6 +9,7 @@
 
 #include "scenarios/gmsh_backend.hpp"
 #include "scenarios/mesh_import.hpp"
+#include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/solid_loads.hpp"
 #include "scenarios/solid_mesh.hpp"
@@ -106,7 +107,7 @@ SolidMesh solid_of_shape(const TableReader& t, const std::string& shape, const s
 // refused as unknown).
 std::vector<std::string_view> solid_mesh_keys(const std::string& shape) {
   std::vector<std::string_view> keys = {"name",     "shape",   "material", "formulation", "velocity",
-                                        "angular_velocity", "support", "load", "contact_penalty"};
+                                        "angular_velocity", "support", "load", "contact_penalty", "load_point"};
   if (shape == "box") keys.insert(keys.end(), {"corner", "size", "element_size"});
   if (shape == "cylinder") keys.insert(keys.end(), {"base", "axis", "radius", "element_size"});
   if (shape == "sphere") keys.insert(keys.end(), {"centre", "radius", "element_size"});
@@ -116,7 +117,7 @@ std::vector<std::string_view> solid_mesh_keys(const std::string& shape) {
 
 std::string solid_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
   const TableReader probe(table, entry, file,
-                          {"name", "shape", "material", "formulation", "velocity", "angular_velocity", "support",
+                          {"name", "shape", "material", "formulation", "velocity", "angular_velocity", "support", "load_point",
                            "load", "contact_penalty", "corner", "size", "element_size", "base", "axis", "radius", "centre", "file",
                            "scale", "translate"});
   std::string shape = probe.string("shape");
@@ -199,6 +200,7 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
     wall.where = t.where();
     for (const WallSource& other : out.walls)
       if (other.name == wall.name) t.fail("name", fmt::format("'{}' names {} already", wall.name, other.entry));
+    wall.load_point = read_wall_load_point(t, out);
     const std::uint16_t material = material_named(t, "material", material_index);
     for (const std::uint16_t s : model.spheres.material)
       if (!model.interactions.has(s, material))

@@ -9,6 +9,7 @@
 
 #include "scenarios/imported_wall.hpp"
 #include "scenarios/motion_input.hpp"
+#include "scenarios/output_input.hpp"
 #include "scenarios/parse_helpers.hpp"
 #include "scenarios/shell_mesh.hpp"
 #include "scenarios/toml_reader.hpp"
@@ -218,7 +219,7 @@ namespace {
 // are refused as unknown).
 std::vector<std::string_view> shell_mesh_keys(const std::string& shape) {
   std::vector<std::string_view> keys = {"name", "shape", "material", "thickness", "element_size", "rigid", "support",
-                                        "load", "motion"};
+                                        "load", "motion", "load_point"};
   if (shape != "file") keys.push_back("facets");
   if (shape == "plate") keys.insert(keys.end(), {"corner", "edge_a", "edge_b"});
   if (shape == "open_box") keys.insert(keys.end(), {"floor_centre", "width_x", "width_y", "height"});
@@ -233,7 +234,7 @@ std::vector<std::string_view> shell_mesh_keys(const std::string& shape) {
 std::string shell_mesh_shape(const toml::table& table, const std::string& entry, const std::string& file) {
   const TableReader probe(table, entry, file,
                           {"name", "shape", "material", "thickness", "element_size", "rigid", "support", "load",
-                           "motion", "facets", "corner", "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height",
+                           "motion", "load_point", "facets", "corner", "edge_a", "edge_b", "floor_centre", "width_x", "width_y", "height",
                            "outlet_centre", "top_width", "outlet_width", "file", "scale", "translate"});
   std::string shape = probe.string("shape");
   if (shape != "plate" && shape != "open_box" && shape != "hopper" && shape != "file")
@@ -316,6 +317,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     wall.where = t.where();
     for (const WallSource& other : out.walls)
       if (other.name == wall.name) t.fail("name", fmt::format("'{}' names {} already", wall.name, other.entry));
+    wall.load_point = read_wall_load_point(t, out);
     const std::uint16_t material = material_named(t, "material", material_index);
     for (const std::uint16_t s : model.spheres.material)
       if (!model.interactions.has(s, material))

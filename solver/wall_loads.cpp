@@ -31,13 +31,14 @@ WallLoads measure_wall_loads(const Model& model, const std::vector<Vec3>& positi
     const ForceRecord& r = plane_pairs.record[p];
     if (r.touching)
       add_reaction_of(loads.planes[plane_pairs.second[p]], r, position[model.spheres.node[plane_pairs.first[p]]],
-                      plan.point);
+                      plan.plane_points[plane_pairs.second[p]]);
   }
   for (std::size_t p = 0; p < node_pairs.size(); ++p) {
     const ForceRecord& r = node_pairs.record[p];
     if (r.touching && is_plane_target(node_pairs.second[p]))
       add_reaction_of(loads.planes[node_pairs.second[p] & ~kPlaneTarget], r,
-                      position[model.contact_nodes.node[node_pairs.first[p]]], plan.point);
+                      position[model.contact_nodes.node[node_pairs.first[p]]],
+                      plan.plane_points[node_pairs.second[p] & ~kPlaneTarget]);
   }
   for (const WallLoadPlan::Mesh& mesh : plan.meshes) {
     WallLoad wall;
@@ -45,7 +46,7 @@ WallLoads measure_wall_loads(const Model& model, const std::vector<Vec3>& positi
     for (std::uint32_t v = mesh.first_node; v < mesh.first_node + mesh.node_count; ++v) {
       const Vec3& f = model.nodes.contact_force[v];
       wall.force += f;
-      wall.moment += (position[v] - plan.point).cross(f);
+      wall.moment += (position[v] - mesh.point).cross(f);
       reaction += support_reaction(model, v);
     }
     loads.meshes.push_back(wall);

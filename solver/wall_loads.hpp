@@ -15,20 +15,22 @@
 namespace gfem {
 
 struct WallLoadPlan {
-  Vec3 point = Vec3::Zero();  // m, the moments' point
-  std::size_t planes = 0;     // the model's planes, all measured (their columns)
+  // m, per plane of the model (all measured: their columns) the point its
+  // moment is taken about.
+  std::vector<Vec3> plane_points;
   // The meshes by their node ranges (a [[shell_mesh]] or [[solid_mesh]],
-  // rigid or not).
+  // rigid or not), each with the point of its moment (m).
   struct Mesh {
     std::string name;
     std::uint32_t first_node = 0, node_count = 0;
+    Vec3 point = Vec3::Zero();
   };
   std::vector<Mesh> meshes;
 };
 
 struct WallLoad {
   Vec3 force = Vec3::Zero();   // N, the contacts' total force on the wall
-  Vec3 moment = Vec3::Zero();  // N m, their moment about WallLoadPlan::point
+  Vec3 moment = Vec3::Zero();  // N m, their moment about the wall's point of the WallLoadPlan
 };
 
 struct WallLoads {

@@ -122,7 +122,7 @@ std::string RunOutput::wall_load_columns() const {
   auto load = [&](const std::string& wall) {
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) columns += fmt::format(",{}_{}", wall, c);
   };
-  for (std::size_t k = 0; k < wall_loads_->planes; ++k) load(fmt::format("plane_{}", k));
+  for (std::size_t k = 0; k < wall_loads_->plane_points.size(); ++k) load(fmt::format("plane_{}", k));
   for (const WallLoadPlan::Mesh& mesh : wall_loads_->meshes) {
     load(mesh.name);
     for (const char* c : {"x", "y", "z"}) columns += fmt::format(",{}_reaction_{}", mesh.name, c);

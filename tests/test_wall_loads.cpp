@@ -28,8 +28,9 @@ double sphere_mass() { return 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3
 // A sphere at (kOffset, 0.02, z) resting on the floor z = 0 (a plane, or a
 // rigid plate), placed at its static overlap m g / k so that it starts at
 // rest in equilibrium; restitution 0.1 and mass damping take out what the
-// first half step stirs. `output` lines go into [output].
-std::string resting_sphere(bool on_plate, const std::string& output) {
+// first half step stirs. `output` lines go into [output], `wall` lines into
+// the floor's table.
+std::string resting_sphere(bool on_plate, const std::string& output, const std::string& wall = "") {
   const double overlap = sphere_mass() * kGravity / kStiffness;
   std::string toml = fmt::format(R"([run]
 dt = 1e-5
@@ -74,9 +75,9 @@ element_size = 0.25
 corner = [-0.5, -0.5, -0.001]
 edge_a = [1.0, 0.0, 0.0]
 edge_b = [0.0, 1.0, 0.0]
-)";
+)" + wall + "\n";
   else
-    toml += "\n[[plane]]\nmaterial = \"bead\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
+    toml += "\n[[plane]]\nmaterial = \"bead\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n" + wall + "\n";
   return toml;
 }
 
@@ -155,4 +156,38 @@ TEST_CASE("wall loads: load_point without wall_loads is refused", "[wall_loads][
   const Result r = gfem_test::gfem(dir, "check rest.toml");
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("rest.toml:10:14: error: [output].load_point") && Contains("needs wall_loads = true"));
+}
+
+TEST_CASE("wall loads: a wall's own load_point takes the place of [output]'s for its moment", "[wall_loads][cli]") {
+  const bool on_plate = GENERATE(false, true);
+  CAPTURE(on_plate);
+  const TempDir dir("wall_own_load_point");
+  // [output]'s point far off; the floor's own under the sphere: its moment vanishes.
+  write_file(dir / "rest.toml", resting_sphere(on_plate, "load_point = [1.0, 1.0, 0.0]",
+                                               fmt::format("load_point = [{}, 0.02, 0.0]", kOffset)));
+  const Result r = gfem_test::gfem(dir, "run rest.toml --out out --threads 1");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const std::map<std::string, double> row = last_row(dir / "out" / "series.csv");
+  const std::string wall = on_plate ? "floor" : "plane_0";
+  const double weight = sphere_mass() * kGravity;
+  CHECK(row.at(wall + "_fz") == Approx(-weight).epsilon(1e-6));
+  CHECK(std::abs(row.at(wall + "_mx")) < 1e-6 * weight * kOffset);
+  CHECK(std::abs(row.at(wall + "_my")) < 1e-6 * weight * kOffset);
+}
+
+TEST_CASE("wall loads: a wall's load_point without wall_loads is refused at the key", "[wall_loads][input]") {
+  const bool on_plate = GENERATE(false, true);
+  CAPTURE(on_plate);
+  const TempDir dir("wall_own_load_point_refused");
+  std::string toml = resting_sphere(on_plate, "", "load_point = [0.0, 0.0, 0.0]");
+  toml.replace(toml.find("wall_loads = true\n"), std::string("wall_loads = true\n").size(), "");
+  write_file(dir / "rest.toml", toml);
+  const Result r = gfem_test::gfem(dir, "check rest.toml");
+  CHECK(r.status == 2);
+  const std::string entry = on_plate ? "[[shell_mesh]] #1.load_point" : "[[plane]] #1.load_point";
+  CHECK_THAT(r.err, Contains(entry) && Contains("needs [output] wall_loads = true"));
+  const std::size_t at = toml.find("load_point = [0.0, 0.0, 0.0]");
+  const auto line = 1 + std::count(toml.begin(), toml.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  CHECK_THAT(r.err, Contains(fmt::format("rest.toml:{}:14: error: ", line)));
 }
