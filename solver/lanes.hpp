@@ -88,8 +88,9 @@ struct Lanes {
   Lanes() = default;
   GFEM_ALWAYS_INLINE explicit Lanes(Vector a) : v(a) {}
   // Implicit: constants of the scalar code mix with lanes.
+  // a - 0 is a in every lane to the bit, -0 included (0 + a would make +0).
   GFEM_ALWAYS_INLINE Lanes(double a) {  // NOLINT(google-explicit-constructor)
-    v = Vector{} + a;
+    v = a - Vector{};
   }
 
 #define GFEM_LANES_OP(op)                                                     \
