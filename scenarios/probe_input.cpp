@@ -69,6 +69,31 @@ std::uint32_t probed_mesh_node(const TableReader& t, const WallSource& mesh, Sce
   return static_cast<std::uint32_t>(index);
 }
 
+// A probe of a named node set of the mesh (node_set; neither node nor position).
+NodeProbe probed_node_set(const TableReader& t, const WallSource& mesh, const Scenario& out) {
+  if (t.has("node") || t.has("position"))
+    t.fail("node_set", "probes a set of nodes: give node_set, or a node or a position, one of them");
+  const std::string name = t.string("node_set");
+  const auto it = mesh.node_sets.find(name);
+  if (it == mesh.node_sets.end() || it->second.empty()) {
+    std::string known;
+    for (const auto& [n, nodes] : mesh.node_sets) known += (known.empty() ? "'" : ", '") + n + "'";
+    t.fail("node_set", fmt::format("'{}' has no node set '{}'; it has {}", mesh.name, name,
+                                   known.empty() ? "none (an imported or triangulated mesh has none)" : known));
+  }
+  NodeProbe probe;
+  probe.mesh = mesh.name;
+  probe.node_set = name;
+  for (const std::uint32_t i : it->second) {
+    probe.set_nodes.push_back(mesh.first_node + i);
+    probe.set_starts.push_back(out.model.nodes.position[mesh.first_node + i]);
+  }
+  for (const NodeProbe& earlier : out.probed_nodes)
+    if (earlier.mesh == probe.mesh && earlier.node_set == name)
+      t.fail("node_set", fmt::format("node set '{}' of '{}' is probed already", name, mesh.name));
+  return probe;
+}
+
 }  // namespace
 
 void read_node_probes(const toml::table& root, const std::string& file, Scenario& out) {
@@ -76,15 +101,20 @@ void read_node_probes(const toml::table& root, const std::string& file, Scenario
   if (!array) return;
   int number = 0;
   for (const auto& entry : *array) {
-    const TableReader t(*entry.as_table(), fmt::format("[[probe]] #{}", ++number), file, {"mesh", "node", "position"});
+    const TableReader t(*entry.as_table(), fmt::format("[[probe]] #{}", ++number), file,
+                        {"mesh", "node", "position", "node_set"});
     const WallSource& mesh = mesh_named(t, out.walls);
+    if (t.has("node_set")) {
+      out.probed_nodes.push_back(probed_node_set(t, mesh, out));
+      continue;
+    }
     NodeProbe probe;
     probe.mesh = mesh.name;
     probe.mesh_node = probed_mesh_node(t, mesh, out);
     probe.node = mesh.first_node + probe.mesh_node;
     probe.start = out.model.nodes.position[probe.node];
     for (const NodeProbe& earlier : out.probed_nodes)
-      if (earlier.node == probe.node)
+      if (!earlier.is_set() && earlier.node == probe.node)
         t.fail(t.has("node") ? "node" : "position",
                fmt::format("node {} of '{}' is probed already", probe.mesh_node, mesh.name));
     out.probed_nodes.push_back(std::move(probe));

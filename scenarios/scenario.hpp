@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,8 @@ struct WallSource {
   std::uint32_t first_element = 0, element_count = 0;
   std::uint32_t first_facet = 0, facet_count = 0;
   std::optional<Vec3> load_point;  // m, its wall load's moment point; none: [output] load_point
+  // The mesh's named node sets (indices among its nodes, sorted), for [[probe]]s.
+  std::map<std::string, std::vector<std::uint32_t>> node_sets;
 };
 
 struct RunSettings {

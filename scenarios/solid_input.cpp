@@ -223,6 +223,7 @@ void read_solid_meshes(const toml::table& root, const std::string& file,
     add_contact_nodes(model.contact_nodes, model.facets, wall.first_facet, wall.facet_count, solid_elements(model),
                       wall.first_element, wall.element_count, body, material, model.materials, penalty,
                       model.nodes);
+    wall.node_sets = mesh.node_sets;
     read_supports(table, t, file, ShellMesh{mesh.points, {}, mesh.node_sets}, wall.first_node, model, true);
     read_solid_loads(table, t, file, mesh, wall, out);
     if (const std::string warning = aspect_ratio_warning(wall, worst_tetrahedron(model, wall)); !warning.empty())

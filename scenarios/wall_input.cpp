@@ -349,6 +349,7 @@ void read_shell_meshes(const toml::table& root, const std::string& file,
     if (mesh.points.size() > kMaxMeshNodes)
       t.fail("element_size", fmt::format("makes {} nodes, more than {}", mesh.points.size(), kMaxMeshNodes));
     add_quad_wall(mesh, thickness, material, model, wall);
+    wall.node_sets = mesh.node_sets;
     read_supports(table, t, file, mesh, wall.first_node, model, false, wall.rigid);
     read_loads(table, t, file, mesh, wall, out);
     if (motion) add_wall_motion(model, *motion, wall);

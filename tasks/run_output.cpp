@@ -14,6 +14,8 @@ namespace gfem {
 namespace {
 constexpr const char* kNodeProbeHeader =
     "t,x,y,z,ux,uy,uz,vx,vy,vz,fx,fy,fz,contact_fx,contact_fy,contact_fz,reaction_x,reaction_y,reaction_z\n";
+constexpr const char* kSetProbeHeader =
+    "t,nodes,ux,uy,uz,vx,vy,vz,fx,fy,fz,contact_fx,contact_fy,contact_fz,reaction_x,reaction_y,reaction_z\n";
 }  // namespace
 
 std::vector<std::string> RunOutput::row_file_names(const std::vector<std::uint32_t>& probed_spheres,
@@ -73,7 +75,8 @@ RunOutput::RunOutput(const std::filesystem::path& dir, std::vector<std::uint32_t
   header += "\n";
   series_ = open(0, header);
   for (std::size_t k = 0; k < probed_.size(); ++k) probes_.push_back(open(k + 1, "t,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n"));
-  for (std::size_t k = 0; k < probed_nodes_.size(); ++k) probes_.push_back(open(probed_.size() + 1 + k, kNodeProbeHeader));
+  for (std::size_t k = 0; k < probed_nodes_.size(); ++k)
+    probes_.push_back(open(probed_.size() + 1 + k, probed_nodes_[k].is_set() ? kSetProbeHeader : kNodeProbeHeader));
 }
 
 RunOutput::~RunOutput() = default;
@@ -146,6 +149,7 @@ void RunOutput::append_wall_loads(const Simulation& sim, std::string& row) const
 }
 
 void RunOutput::write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const {
+  if (probe.is_set()) return write_set_probe_row(sim, t, probe, file);
   const NodeStore& nodes = sim.model().nodes;
   const Vec3& x = state_.position[probe.node];
   const Vec3 u = x - probe.start;
@@ -156,6 +160,29 @@ void RunOutput::write_node_probe_row(const Simulation& sim, double t, const Node
   fmt::format_to(std::back_inserter(file.row()), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, x.x(),
                  x.y(), x.z(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), f.x(), f.y(), f.z(), c.x(), c.y(), c.z(),
                  r.x(), r.y(), r.z());
+  file.end_row();
+}
+
+// The set's mean displacement and velocity (each node counts once, whatever
+// its mass) and the sums of its forces, contact forces and support reactions,
+// summed in node order.
+void RunOutput::write_set_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const {
+  const NodeStore& nodes = sim.model().nodes;
+  Vec3 u = Vec3::Zero(), v = Vec3::Zero(), f = Vec3::Zero(), c = Vec3::Zero(), r = Vec3::Zero();
+  for (std::size_t k = 0; k < probe.set_nodes.size(); ++k) {
+    const std::uint32_t node = probe.set_nodes[k];
+    u += state_.position[node] - probe.set_starts[k];
+    v += state_.velocity[node];
+    f += nodes.force[node];
+    c += nodes.contact_force[node];
+    r += support_reaction(sim.model(), node);
+  }
+  const double n = static_cast<double>(probe.set_nodes.size());
+  u /= n;
+  v /= n;
+  fmt::format_to(std::back_inserter(file.row()), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t,
+                 probe.set_nodes.size(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), f.x(), f.y(), f.z(), c.x(), c.y(),
+                 c.z(), r.x(), r.y(), r.z());
   file.end_row();
 }
 

@@ -64,6 +64,7 @@ class RunOutput {
 
  private:
   void write_node_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const;
+  void write_set_probe_row(const Simulation& sim, double t, const NodeProbe& probe, RowFile& file) const;
   std::string wall_load_columns() const;
   void append_wall_loads(const Simulation& sim, std::string& row) const;
 

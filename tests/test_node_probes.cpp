@@ -131,3 +131,63 @@ TEST_CASE("gfem refuses a probe of an unknown mesh with exit 2, naming the file,
   CHECK_THAT(r.err, Contains("column.toml:26:8: error: [[probe]] #1.mesh: no [[shell_mesh]] or [[solid_mesh]] is "
                              "named 'colum'"));
 }
+
+TEST_CASE("[[probe]] node_set: one table for a mesh's named set, refused when unknown, mixed or twice",
+          "[probe][input]") {
+  const gfem::Scenario s = gfem::test::scenario_from(column("", probe("node_set = \"z1\"")));
+  REQUIRE(s.probed_nodes.size() == 1);
+  const gfem::NodeProbe& top = s.probed_nodes[0];
+  CHECK(top.file_name() == "probe_set_column_z1.csv");
+  REQUIRE(top.set_nodes.size() == 4);  // the 2 x 2 nodes of the top face
+  for (std::size_t k = 0; k < 4; ++k) {
+    CHECK(s.model.nodes.position[top.set_nodes[k]].z() == Approx(0.4));
+    CHECK(top.set_starts[k] == s.model.nodes.position[top.set_nodes[k]]);
+  }
+  struct Case {
+    std::string probes, message;
+  };
+  const Case c = GENERATE(Case{probe("node_set = \"top\""), "'column' has no node set 'top'; it has 'x0', 'x1'"},
+                          Case{probe("node_set = \"z1\"\nnode = 3"), "give node_set, or a node or a position"},
+                          Case{probe("node_set = \"z1\"") + probe("node_set = \"z1\""),
+                               "node set 'z1' of 'column' is probed already"});
+  CAPTURE(c.probes);
+  try {
+    (void)gfem::parse_scenario(column("", c.probes), "column.toml");
+    FAIL("the scenario was accepted");
+  } catch (const gfem::ScenarioError& e) {
+    CHECK_THAT(e.what(), Contains("column.toml:") && Contains("[[probe]] #") && Contains("node_set") &&
+                             Contains(c.message));
+  }
+}
+
+TEST_CASE("probe_set: a column settled under its own weight: the base set carries it, the top sinks rho g L^2 / 2E",
+          "[probe][cli]") {
+  // As the node-probe case above: rollers at z = 0, mass damping to rest.
+  // nu = 0: uniaxial stress rho g (L - z), so u_z(L) = -rho g L^2 / (2 E);
+  // linear tetrahedra with lumped (= consistent, for a uniform body force)
+  // loads give it at the nodes of this straight column, up to what the damping
+  // has left of the motion.
+  const TempDir dir("probe_sets");
+  const std::string toml =
+      column("probe_every = 1e-3\nmass_damping = 400.0", probe("node_set = \"z0\"") + probe("node_set = \"z1\""), 0.05);
+  write_file(dir / "column.toml", toml);
+  const gfem::Scenario s = gfem::test::scenario_from(toml);
+  double weight = 0.0;  // N
+  for (std::uint32_t v = 0; v < s.model.nodes.size(); ++v) weight += s.model.nodes.mass[v] * 9.81;
+  const Result r = gfem_test::gfem(dir, "run column.toml --out out --threads 1");
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const auto base_lines = lines_of(read_file(dir / "out" / "probe_set_column_z0.csv"));
+  REQUIRE(base_lines.at(0) ==
+          "t,nodes,ux,uy,uz,vx,vy,vz,fx,fy,fz,contact_fx,contact_fy,contact_fz,reaction_x,reaction_y,reaction_z");
+  const std::vector<double> base = fields_of(base_lines.back());
+  const std::vector<double> top = fields_of(lines_of(read_file(dir / "out" / "probe_set_column_z1.csv")).back());
+  CHECK(base[1] == 4.0);
+  CHECK(base[4] == 0.0);  // held in z
+  CHECK(base[16] == Approx(weight).epsilon(1e-3));
+  CHECK(top[16] == 0.0);  // free: no reaction
+  const double rho = 1000.0, young = 1e7, length = 0.4;
+  const double expected = -rho * 9.81 * length * length / (2.0 * young);
+  CAPTURE(top[4], expected);
+  CHECK(top[4] == Approx(expected).epsilon(0.005));  // measured: 0.06 % off
+}
