@@ -131,6 +131,9 @@ TEST_CASE("gfem's output names are recognised and nothing else is", "[reliabilit
       {"notes.txt", false},          {"vtk/mesh.vtu", false},         {"frames/frame_7.png", false},
       {"probe_.csv", false},         {"frames", false},               {"sub/series.csv", false},
       {"checkpoint.gfem", false},     {"shellsxcsv", false},  // the element tables' dots are literal
+      {"nodes.csv", true},           {"static.png", true},
+      {"static_walls.vtu", true},    {"static_solids.vtu", true},     {"probe_set_column_z1.csv", true},
+      {"probe_node_column_3.csv", true}, {"probe_set_.csv", false},   {"static_shells.vtu", false},
   }));
   CAPTURE(name);
   CHECK(gfem::is_gfem_output_name(name) == ours);

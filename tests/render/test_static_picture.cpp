@@ -173,12 +173,18 @@ TEST_CASE("static run: frames_every asks for static.png, of the frame size, and 
   CHECK_THAT(read_file(dir / "out" / "gfem-outputs.txt"), Contains("static.png"));
 }
 
-TEST_CASE("static run without frames draws no picture", "[static][render][cli]") {
+TEST_CASE("static run without frames draws no picture, and removes an earlier run's", "[static][render][cli]") {
   const TempDir dir("static_no_picture");
+  write_file(dir / "drawn.toml", strip_toml("[output]\nframes_every = 1.0\nframe_size = [64, 48]"));
   write_file(dir / "strip.toml", strip_toml(""));
+  REQUIRE(gfem_test::gfem(dir, "run drawn.toml --out out").status == 0);
+  REQUIRE(fs::exists(dir / "out" / "static.png"));
   const Result r = gfem_test::gfem(dir, "run strip.toml --out out");
+  INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_FALSE(fs::exists(dir / "out" / "static.png"));
+  CHECK_THAT(r.err, Contains("static.png"));  // named among the earlier run's files it removed
+  CHECK(fs::exists(dir / "out" / "nodes.csv"));
 }
 
 TEST_CASE("deformation_scale: refused unless positive, and in a dynamic run, at its file:line:col", "[static][input][cli]") {
