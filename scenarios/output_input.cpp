@@ -106,16 +106,24 @@ void read_look(const TableReader& t, Scenario& out) {
   o.camera.zoom = t.optional_positive("camera_zoom").value_or(o.camera.zoom);
 }
 
+// [output], if the scenario has one, with the keys of every analysis: each
+// reader refuses or ignores, with its reason, those it does not read.
+std::optional<TableReader> output_table(const toml::table& root, const std::string& file) {
+  const toml::node* node = root.get("output");
+  if (!node) return std::nullopt;
+  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
+  return TableReader(*node->as_table(), "[output]", file,
+                     {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
+                      "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads",
+                      "load_point", "deformation_scale"});
+}
+
 }  // namespace
 
 void read_output(const toml::table& root, const std::string& file, Scenario& out) {
-  const toml::node* node = root.get("output");
-  if (!node) return;
-  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
-  TableReader t(*node->as_table(), "[output]", file,
-                {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
-                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point",
-                 "deformation_scale"});
+  const std::optional<TableReader> table = output_table(root, file);
+  if (!table) return;
+  const TableReader& t = *table;
   OutputSettings& o = out.output;
   const double dt = out.run.dt, end_time = out.run.end_time;
   if (t.has("deformation_scale"))
@@ -173,13 +181,9 @@ void read_output(const toml::table& root, const std::string& file, Scenario& out
 }
 
 void read_static_output(const toml::table& root, const std::string& file, Scenario& out) {
-  const toml::node* node = root.get("output");
-  if (!node) return;
-  if (!node->is_table()) throw ScenarioError(location_of(node->source(), file), "'output' must be a table, written [output]");
-  TableReader t(*node->as_table(), "[output]", file,
-                {"frames_every", "frame_times", "frame_size", "colour_by", "wall_colour_by", "wall_opacity",
-                 "camera_direction", "camera_up", "camera_zoom", "vtk_every", "vtk_contacts", "wall_loads", "load_point",
-                 "deformation_scale"});
+  const std::optional<TableReader> table = output_table(root, file);
+  if (!table) return;
+  const TableReader& t = *table;
   OutputSettings& o = out.output;
   // No spheres to see through walls, and the stress is what the picture is for.
   o.wall_colour = WallColouring::von_mises;

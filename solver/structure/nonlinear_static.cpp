@@ -13,6 +13,7 @@
 #include "solver/elements/tet/tet_kind.hpp"
 #include "solver/elements/tet/tet_stiffness.hpp"
 #include "solver/elements/tet/tet_tangent.hpp"
+#include "solver/structure/stiffness_assembly.hpp"
 
 namespace gfem {
 
@@ -58,14 +59,7 @@ Eigen::SparseMatrix<double> assemble_tangent(const Model& model, const Structura
         tets.formulation[e] == TetFormulation::linear
             ? tet_stiffness(tets.reference[e].position, material)
             : tet_almansi_tangent(tets.reference[e], displaced_corners(model, tets.nodes[e], displacement), lame(material));
-    for (int i = 0; i < 12; ++i) {
-      const int row = dofs.unknown_of[static_cast<std::size_t>(kNodeDofs * tets.nodes[e][i / 3] + i % 3)];
-      if (row < 0) continue;
-      for (int j = 0; j < 12; ++j) {
-        const int column = dofs.unknown_of[static_cast<std::size_t>(kNodeDofs * tets.nodes[e][j / 3] + j % 3)];
-        if (column >= 0) entries.emplace_back(row, column, k(i, j));
-      }
-    }
+    add_unknowns_entries(k, tets.nodes[e], 3, dofs, entries);
   }
   Eigen::SparseMatrix<double> out(dofs.count(), dofs.count());
   out.setFromTriplets(entries.begin(), entries.end());

@@ -36,16 +36,9 @@ Eigen::SparseMatrix<double> assemble_unknowns_stiffness(const Model& model, cons
     constexpr int per_corner = Kind::rotational ? 6 : 3;
     constexpr int element_dofs = static_cast<int>(Kind::corners) * per_corner;
     entries.reserve(entries.size() + arrays.size() * element_dofs * element_dofs);
-    std::array<int, element_dofs> unknown;
-    for (std::size_t e = 0; e < arrays.size(); ++e) {
-      const ElementStiffness<Kind::corners, Kind::rotational> k = Kind::stiffness(arrays, e, model.materials, model.nodes);
-      for (int a = 0; a < element_dofs; ++a)
-        unknown[a] = dofs.unknown_of[kNodeDofs * arrays.nodes[e][a / per_corner] + a % per_corner];
-      for (int b = 0; b < element_dofs; ++b)
-        if (unknown[b] >= 0)
-          for (int a = 0; a < element_dofs; ++a)
-            if (unknown[a] >= 0) entries.emplace_back(unknown[a], unknown[b], k(a, b));
-    }
+    for (std::size_t e = 0; e < arrays.size(); ++e)
+      add_unknowns_entries(Kind::stiffness(arrays, e, model.materials, model.nodes), arrays.nodes[e], per_corner, dofs,
+                           entries);
   });
   Eigen::SparseMatrix<double> block(dofs.count(), dofs.count());
   block.setFromTriplets(entries.begin(), entries.end());

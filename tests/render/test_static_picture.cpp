@@ -6,10 +6,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <regex>
 
 #include "render/static_picture.hpp"
 #include "solver/structure/static_solve.hpp"
+#include "../support/input.hpp"
 #include "../support/program.hpp"
 #include "../support/scenarios.hpp"
 
@@ -193,8 +193,8 @@ TEST_CASE("deformation_scale: refused unless positive, and in a dynamic run, at 
   const Result bad = gfem_test::gfem(dir, "run bad.toml --out out");
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("bad.toml:6:21: error: [output].deformation_scale: expected a positive factor"));
-  std::string dynamic = std::regex_replace(strip_toml("[output]\ndeformation_scale = 2.0"),
-                                           std::regex("type = \"static\""), "type = \"dynamic\"");
+  std::string dynamic = gfem::test::input::with(strip_toml("[output]\ndeformation_scale = 2.0"), "type = \"static\"",
+                                                "type = \"dynamic\"");
   dynamic += "\n[run]\ndt = 1e-6\nend_time = 1e-5\n";
   write_file(dir / "dynamic.toml", dynamic);
   const Result refused = gfem_test::gfem(dir, "check dynamic.toml");
